@@ -1,0 +1,121 @@
+#include "nmg/powerflow/powerflow.hpp"
+
+#include "klu_solver.hpp"
+#include "nodal_model.hpp"
+#include "nmg/network/opendss_reader.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace nmg::powerflow {
+namespace {
+
+using detail::Complex;
+
+// Floor on KLU's cheap reciprocal condition estimate (smallest over largest pivot). A floating
+// node gives round-off pivots, about 1e-16 (machine epsilon); the IEEE 123 matrix, with 1e-6 ohm
+// switches beside lines of about 0.1 ohm, is at 4.5e-8. 1e-13 separates the two by 1000x each way.
+constexpr double kMinRcond = 1e-13;
+
+// Current a load piece draws at voltage v across it, by its own model.
+Complex load_current(const detail::LoadTerm& t, Complex v) {
+  const double mag = std::abs(v);
+  if (mag < 1e-6 * t.v_rated_v) return t.y_nominal * v;  // no voltage: no division by zero
+  switch (t.model) {
+    case network::LoadModel::constant_power: return std::conj(t.s_va / v);
+    case network::LoadModel::constant_current: return std::conj(t.s_va) / t.v_rated_v * (v / mag);
+    case network::LoadModel::constant_impedance: break;
+  }
+  return t.y_nominal * v;
+}
+
+Complex at(const std::vector<Complex>& v, int i) { return i < 0 ? Complex{} : v[static_cast<std::size_t>(i)]; }
+
+}  // namespace
+
+double NodeVoltage::magnitude_pu() const { return base_ln_volt > 0.0 ? std::abs(v_volt) / base_ln_volt : 0.0; }
+double NodeVoltage::angle_deg() const { return std::arg(v_volt) * 180.0 / std::numbers::pi; }
+
+const NodeVoltage& PowerFlowResult::at(const std::string& bus, int node) const {
+  const std::string key = network::to_lower(bus);
+  for (const NodeVoltage& v : voltages)
+    if (v.bus == key && v.node == node) return v;
+  throw std::out_of_range("no node " + bus + "." + std::to_string(node) + " in the power-flow result");
+}
+
+PowerFlowResult solve(const network::Network& network, const SolveOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const detail::NodalModel model = detail::build_nodal_model(network, options.constant_impedance_loads);
+  const auto& y = model.y;
+  const auto n = static_cast<std::size_t>(y.rows());
+  detail::KluComplex lu(static_cast<int>(n), std::vector<int>(y.outerIndexPtr(), y.outerIndexPtr() + y.cols() + 1),
+                        std::vector<int>(y.innerIndexPtr(), y.innerIndexPtr() + y.nonZeros()),
+                        std::vector<Complex>(y.valuePtr(), y.valuePtr() + y.nonZeros()), kMinRcond);
+
+  // Start from the loads at their rated admittance, then correct for their own models.
+  std::vector<Complex> v = model.source_current;
+  lu.solve(v);
+  PowerFlowResult result;
+  std::vector<Complex> rhs(n);
+  for (int iteration = 1;; ++iteration) {
+    rhs = model.source_current;
+    for (const detail::LoadTerm& t : model.loads) {
+      const Complex across = at(v, t.from) - at(v, t.to);
+      const Complex correction = load_current(t, across) - t.y_nominal * across;
+      if (t.from >= 0) rhs[static_cast<std::size_t>(t.from)] -= correction;
+      if (t.to >= 0) rhs[static_cast<std::size_t>(t.to)] += correction;
+    }
+    lu.solve(rhs);
+    double change = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = std::abs(rhs[i] - v[i]) / model.nodes[i].base_ln_volt;
+      if (!std::isfinite(d)) throw std::runtime_error("power flow produced a non-finite voltage");
+      change = std::max(change, d);
+    }
+    v.swap(rhs);
+    result.iterations = iteration;
+    result.last_change_pu = change;
+    if (change < options.tolerance_pu) break;
+    if (iteration >= options.max_iterations)
+      throw std::runtime_error("power flow did not converge in " + std::to_string(options.max_iterations) +
+                               " iterations (last change " + std::to_string(change) + " pu)");
+  }
+
+  for (std::size_t b = 0; b < network.buses.size(); ++b) {
+    const network::Bus& bus = network.buses[b];
+    for (int node : bus.nodes) {
+      NodeVoltage nv{bus.name, node, {}, bus.base_kv_ll * 1e3 / std::sqrt(3.0), model.bus_energized[b]};
+      if (nv.energized) nv.v_volt = v[static_cast<std::size_t>(model.index.at({b, node}))];
+      result.voltages.push_back(nv);
+    }
+  }
+  // Power the sources deliver: V conj(I), with I = Y_source (E - V) = Norton current - Y_source V.
+  for (const network::VoltageSource& s : network.sources) {
+    const Eigen::MatrixXcd ys = s.z_ohm.inverse();
+    const std::size_t bus = static_cast<std::size_t>(
+        std::find_if(network.buses.begin(), network.buses.end(), [&](const network::Bus& x) { return x.name == s.terminal.bus; }) -
+        network.buses.begin());
+    Eigen::VectorXcd vt(static_cast<Eigen::Index>(s.terminal.nodes.size()));
+    for (std::size_t k = 0; k < s.terminal.nodes.size(); ++k)
+      vt(static_cast<Eigen::Index>(k)) = s.terminal.nodes[k] == 0 ? Complex{} : v[static_cast<std::size_t>(model.index.at({bus, s.terminal.nodes[k]}))];
+    const double e_volt = s.pu * s.base_kv_ll * 1e3 / (vt.size() == 1 ? 1.0 : std::sqrt(3.0));
+    Eigen::VectorXcd e(vt.size());
+    for (Eigen::Index k = 0; k < vt.size(); ++k)
+      e(k) = std::polar(e_volt, (s.angle_deg - 360.0 / static_cast<double>(vt.size()) * static_cast<double>(k)) * std::numbers::pi / 180.0);
+    const Eigen::VectorXcd current = ys * (e - vt);
+    for (Eigen::Index k = 0; k < vt.size(); ++k) result.source_power_va += vt(k) * std::conj(current(k));
+  }
+  result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+PowerFlowResult run_powerflow(const PowerFlowOptions& options) {
+  network::Network net = network::read_opendss(options.feeder);
+  network::set_regulator_taps(net, options.taps);
+  return solve(net, options.solve);
+}
+
+}  // namespace nmg::powerflow

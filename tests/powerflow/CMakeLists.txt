@@ -1,0 +1,4 @@
+nmg_add_test(nmg_powerflow_tests
+  SOURCES analytic_cases_test.cpp ieee123_published_test.cpp voltage_csv_test.cpp
+  LIBS nmg_powerflow
+  LABELS unit)
