@@ -1,0 +1,136 @@
+#pragma once
+// One IBR's controller, called by its agent once per control tick: soft
+// start, setpoint hand-over, droop (eqs. 4-5), phase consensus (eq. 8), DAPI
+// (eqs. 6-7) and the two sync stages (Figs. 2-3), with the consensus gains
+// switched by topology. Everything it knows about other processes arrives in
+// the inputs with its age; it holds no clock and does no I/O.
+//
+// Tick order: the references are computed from the state at this tick and
+// the inputs, then the state advances one control period. The phase
+// reference delta is the state at this tick, omega_ref is omega* + d delta/dt
+// over the coming period, so a plant that ramps delta at omega_ref between
+// ticks meets the next delta exactly.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "nmg/control/dapi_eq6_7.h"
+#include "nmg/control/droop_eq4_5.h"
+#include "nmg/control/participation.h"
+#include "nmg/control/phase_consensus_eq8.h"
+#include "nmg/control/soft_start.h"
+#include "nmg/control/sync_check_local_fig2.h"
+#include "nmg/control/topology_gains.h"
+
+namespace nmg::control {
+
+struct IbrControllerParams {
+  MgId id = 1;
+  IslandedSetpoint islanded{.p_star_w = 0.0, .q_star_var = 0.0,
+                            .s_rated_va = brief::kRatedPowerVa};  // scenario: the MG's load
+  double q_rated_var = brief::kRatedPowerVa;  // Q_i* of the b-term of eq. (7): rated (brief)
+  DroopParams droop;
+  DapiParams dapi;
+  PhaseConsensusParams phase;
+  SoftStartParams soft_start;
+  SyncCheckLocalParams sync_local;
+  Nanoseconds control_period_ns = paper::kControlPeriodNs;  // 11.1 ms (Section IV)
+  // A consensus sample (every T_com = 1 s) older than this is not used: 2.5
+  // T_com tolerates one lost sample plus 0.5 s of latency (chosen).
+  Nanoseconds consensus_max_age_ns = 2500 * kNsPerMilli;
+  // A neighbour's sync flag (every tick) older than this is not used (chosen,
+  // as for the relay: see RelayLogicParams).
+  Nanoseconds sync_flag_max_age_ns = 500 * kNsPerMilli;
+  bool hand_over_setpoints = true;  // Section IV; false keeps the islanded setpoints
+};
+
+struct IbrMeasurement {
+  double p_w = 0.0;          // filtered active power
+  double q_var = 0.0;        // filtered reactive power
+  double v_v = 0.0;          // PCC voltage magnitude, peak phase
+  double omega_rad_s = 0.0;  // PCC angular frequency
+  double theta_rad = 0.0;    // PCC angle against the nominal-frequency frame
+};
+
+// The content of the Consensus topic.
+struct ConsensusSample {
+  MgId ibr_id = 0;
+  double omega_secondary_rad_s = 0.0;  // Omega_i
+  double q_ratio = 0.0;                // Q_i / Q_i^r
+  double theta_rad = 0.0;              // PCC angle
+  double p_star_islanded_w = 0.0;
+  double q_star_islanded_var = 0.0;
+  double s_rated_va = 0.0;
+};
+
+struct NeighbourConsensus {
+  MgId ibr_id = 0;  // a communication neighbour
+  SampleAge age;
+  ConsensusSample last;  // meaningful when age.received
+};
+
+struct AdjacentSync {
+  MgId ibr_id = 0;  // the IBR of a physically adjacent MG
+  SampleAge age;
+  bool sync_local = false;
+};
+
+struct IbrControllerInputs {
+  Nanoseconds time_ns = 0;  // since the run's t = 0 (drives the soft start)
+  IbrMeasurement measured;
+  std::span<const NeighbourConsensus> consensus;  // every communication neighbour
+  std::span<const AdjacentSync> adjacent;         // every physically adjacent MG
+};
+
+struct IbrControllerState {
+  DapiState dapi;
+  PhaseConsensusState phase;
+  DwellState sync_dwell;
+};
+
+struct IbrControllerOutputs {
+  // Command.
+  double omega_ref_rad_s = 0.0;
+  double v_ref_v = 0.0;
+  double delta_ref_rad = 0.0;
+  // Consensus sample to publish when the T_com schedule fires.
+  ConsensusSample consensus;
+  // SyncStatus.
+  bool sync_local = false;  // Fig. 2
+  bool sync = false;        // Fig. 3
+  // Diagnostics.
+  DroopOutputs droop;
+  SyncCheckLocalResult local_check;
+  ClusterShare share;
+  bool soft_start_active = false;
+};
+
+class IbrController {
+ public:
+  IbrController(IbrControllerParams params, std::size_t mg_count,
+                IbrControllerState initial = IbrControllerState{});
+
+  IbrControllerOutputs step(const IbrControllerInputs& in, const ClusterMap& clusters);
+
+  const IbrControllerParams& params() const { return params_; }
+  const IbrControllerState& state() const { return state_; }
+  // Preload entries here for MGs beyond one communication hop (participation.h).
+  SetpointLedger& ledger() { return ledger_; }
+
+ private:
+  void learn_setpoints(std::span<const NeighbourConsensus> consensus);
+  void build_neighbour_terms(const IbrControllerInputs& in, const ClusterMap& clusters,
+                             bool soft_start_active);
+  void build_adjacent_flags(std::span<const AdjacentSync> adjacent);
+
+  IbrControllerParams params_;
+  IbrControllerState state_;
+  SetpointLedger ledger_;
+  // Per-tick scratch, sized once: a tick allocates nothing after the first.
+  std::vector<NeighbourTerm> omega_terms_;
+  std::vector<NeighbourTerm> q_ratio_terms_;
+  std::vector<NeighbourTerm> theta_terms_;
+  std::vector<PeerFlag> adjacent_flags_;
+};
+
+}  // namespace nmg::control

@@ -1,0 +1,108 @@
+#include "nmg/control/ibr_controller.h"
+
+#include "nmg/control/sync_check_stage2_fig3.h"
+
+namespace nmg::control {
+
+namespace {
+constexpr std::size_t kExpectedMaxNeighbours = 16;
+}
+
+IbrController::IbrController(IbrControllerParams params, std::size_t mg_count,
+                             IbrControllerState initial)
+    : params_(params), state_(initial), ledger_(mg_count) {
+  ledger_.record(params_.id, params_.islanded);
+  omega_terms_.reserve(kExpectedMaxNeighbours);
+  q_ratio_terms_.reserve(kExpectedMaxNeighbours);
+  theta_terms_.reserve(kExpectedMaxNeighbours);
+  adjacent_flags_.reserve(kExpectedMaxNeighbours);
+}
+
+void IbrController::learn_setpoints(std::span<const NeighbourConsensus> consensus) {
+  // Islanded setpoints are static per MG: any received sample is good evidence.
+  for (const NeighbourConsensus& n : consensus) {
+    if (!n.age.received || n.age.lost) continue;
+    ledger_.record(n.ibr_id, IslandedSetpoint{n.last.p_star_islanded_w, n.last.q_star_islanded_var,
+                                              n.last.s_rated_va});
+  }
+}
+
+void IbrController::build_neighbour_terms(const IbrControllerInputs& in,
+                                          const ClusterMap& clusters, bool soft_start_active) {
+  const std::size_t count = in.consensus.size();
+  omega_terms_.resize(count);
+  q_ratio_terms_.resize(count);
+  theta_terms_.resize(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const NeighbourConsensus& n = in.consensus[j];
+    const Freshness freshness = classify_sample(n.age, params_.consensus_max_age_ns);
+    const ConsensusGains gains =
+        consensus_gains(true, clusters.connected(params_.id, n.ibr_id), soft_start_active);
+    omega_terms_[j] = {n.last.omega_secondary_rad_s, gains.a, freshness};
+    q_ratio_terms_[j] = {n.last.q_ratio, gains.b, freshness};
+    theta_terms_[j] = {n.last.theta_rad, gains.d, freshness};
+  }
+}
+
+void IbrController::build_adjacent_flags(std::span<const AdjacentSync> adjacent) {
+  adjacent_flags_.resize(adjacent.size());
+  for (std::size_t j = 0; j < adjacent.size(); ++j) {
+    adjacent_flags_[j] = {adjacent[j].sync_local,
+                          classify_sample(adjacent[j].age, params_.sync_flag_max_age_ns)};
+  }
+}
+
+IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
+                                         const ClusterMap& clusters) {
+  IbrControllerOutputs out;
+  const double h_s = to_seconds(params_.control_period_ns);
+  const IbrMeasurement& meas = in.measured;
+
+  const SoftStartOutputs ramp = soft_start(params_.soft_start, in.time_ns);
+  out.soft_start_active = ramp.ramping;
+
+  learn_setpoints(in.consensus);
+  out.share = params_.hand_over_setpoints
+                  ? cluster_share(params_.id, params_.islanded, clusters, ledger_)
+                  : ClusterShare{1.0, params_.islanded.p_star_w, params_.islanded.q_star_var, 1, true};
+
+  out.droop = droop_step(params_.droop, DroopInputs{meas.p_w, meas.q_var, out.share.p_star_w,
+                                                    out.share.q_star_var, ramp.v_star_v,
+                                                    state_.dapi.omega_secondary_rad_s,
+                                                    state_.dapi.e_v});
+
+  build_neighbour_terms(in, clusters, ramp.ramping);
+  build_adjacent_flags(in.adjacent);
+
+  const PhaseConsensusInputs phase_in{out.droop.omega_error_rad_s, meas.theta_rad, theta_terms_};
+  out.omega_ref_rad_s = params_.droop.omega_star_rad_s + phase_rate_rad_s(params_.phase, phase_in);
+  out.v_ref_v = out.droop.v_v;
+  out.delta_ref_rad = state_.phase.delta_rad;
+
+  out.local_check = sync_check_local(
+      params_.sync_local, state_.sync_dwell,
+      SyncCheckLocalInputs{meas.omega_rad_s, params_.droop.omega_star_rad_s, meas.v_v,
+                           params_.soft_start.v_nominal_v, meas.theta_rad, theta_terms_,
+                           !ramp.ramping, params_.control_period_ns});
+  out.sync_local = out.local_check.sync_local;
+  out.sync = sync_check_stage2(SyncStage2Inputs{out.sync_local, adjacent_flags_});
+
+  const double q_ratio = meas.q_var / params_.q_rated_var;
+  out.consensus = ConsensusSample{params_.id,
+                                  state_.dapi.omega_secondary_rad_s,
+                                  q_ratio,
+                                  meas.theta_rad,
+                                  params_.islanded.p_star_w,
+                                  params_.islanded.q_star_var,
+                                  params_.islanded.s_rated_va};
+
+  state_.dapi = dapi_step(params_.dapi, state_.dapi,
+                          DapiInputs{out.droop.omega_error_rad_s, out.droop.v_error_v, q_ratio,
+                                     omega_terms_, q_ratio_terms_},
+                          h_s);
+  state_.phase = phase_consensus_step(params_.phase, state_.phase, phase_in, h_s);
+  state_.sync_dwell = out.local_check.dwell;
+  return out;
+}
+
+}  // namespace nmg::control
