@@ -1,0 +1,115 @@
+// EMT step cost of a ~390-node feeder as a ratio to one bare klu_solve of the same
+// matrix, and the cost of a breaker event (restamp + klu_refactor), measured in one run.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "nmg/emt/klu_solver.hpp"
+#include "synthetic_feeder.hpp"
+
+namespace nmg::emt::bench {
+namespace {
+
+constexpr int kBuses = 130;
+constexpr double kStep_s = 20e-6;
+
+void BM_EmtStep(benchmark::State& state) {
+  SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
+  for (int k = 0; k < 1000; ++k) f.sim->step();
+  for (auto _ : state) {
+    f.sim->step();
+    benchmark::DoNotOptimize(f.sim->solution().data());
+  }
+  state.counters["unknowns"] = f.sim->stats().unknowns;
+  state.counters["nonzeros"] = static_cast<double>(f.sim->stats().nonzeros);
+}
+
+// The same matrix, solved alone: copy of the system, its own KLU factors, and a fixed
+// right-hand side restored before each solve (a 3 kB copy, included in the time).
+void BM_BareKluSolve(benchmark::State& state) {
+  SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
+  for (int k = 0; k < 1000; ++k) f.sim->step();
+  SparseSystem system = f.sim->system();
+  KluSolver solver(system, 1e-12);
+  solver.factor();
+  const std::vector<double> b(f.sim->solution().begin(), f.sim->solution().end());
+  std::vector<double> x(b.size());
+  for (auto _ : state) {
+    std::copy(b.begin(), b.end(), x.begin());
+    solver.solve_in_place(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+void BM_BareKluRefactor(benchmark::State& state) {
+  SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
+  SparseSystem system = f.sim->system();
+  KluSolver solver(system, 1e-12);
+  solver.factor();
+  for (auto _ : state) solver.refactor();
+}
+
+// One breaker event per iteration (toggle, then the step that applies it).
+void BM_BreakerEventAndStep(benchmark::State& state) {
+  SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
+  Breaker<3>& brk = *f.breakers.front();
+  for (auto _ : state) {
+    f.sim->set_switch(brk, !brk.closed());
+    f.sim->step();
+  }
+}
+
+BENCHMARK(BM_EmtStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareKluSolve)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareKluRefactor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BreakerEventAndStep)->Unit(benchmark::kMicrosecond);
+
+// Console output plus the real time of each benchmark, for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    // The median over repetitions if there are any, else the single run.
+    for (const Run& r : runs) {
+      const std::string& name = r.run_name.function_name;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        time_us_[name] = r.GetAdjustedRealTime();
+        has_median_[name] = true;
+      } else if (r.run_type == Run::RT_Iteration && !has_median_[name]) {
+        time_us_[name] = r.GetAdjustedRealTime();
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  double us(const std::string& name) const {
+    auto it = time_us_.find(name);
+    return it == time_us_.end() ? 0.0 : it->second;
+  }
+
+ private:
+  std::map<std::string, double> time_us_;
+  std::map<std::string, bool> has_median_;
+};
+
+}  // namespace
+}  // namespace nmg::emt::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  nmg::emt::bench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double step = reporter.us("BM_EmtStep");
+  const double solve = reporter.us("BM_BareKluSolve");
+  const double refactor = reporter.us("BM_BareKluRefactor");
+  const double event = reporter.us("BM_BreakerEventAndStep");
+  if (step > 0 && solve > 0) std::printf("EMT step / bare klu_solve = %.2f (goal <= 2)\n", step / solve);
+  if (event > 0 && step > 0) {
+    std::printf("breaker event cost (event+step - step) = %.2f us, bare klu_refactor = %.2f us\n", event - step,
+                refactor);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
