@@ -1,1 +1,2 @@
-# filled in by the backbone
+# Benchmarks: Google Benchmark executables and bench commands that print ratios.
+add_subdirectory(emt)

@@ -1,1 +1,3 @@
-# filled in by the backbone
+add_executable(breaker_relay main.cpp relay_node.cpp)
+target_link_libraries(breaker_relay PRIVATE nmg_dds)
+nmg_set_warnings(breaker_relay)

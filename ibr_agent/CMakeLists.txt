@@ -1,1 +1,3 @@
-# filled in by the backbone
+add_executable(ibr_agent main.cpp agent_node.cpp)
+target_link_libraries(ibr_agent PRIVATE nmg_dds)
+nmg_set_warnings(ibr_agent)

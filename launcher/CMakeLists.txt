@@ -1,1 +1,17 @@
-# filled in by the backbone
+add_library(nmg_launcher STATIC
+  supervisor.cpp
+  domain_lock.cpp
+  shm_cleanup.cpp
+  control_channel.cpp
+  results.cpp
+  run_command.cpp
+  bench_command.cpp)
+target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_scenario PRIVATE nlohmann_json::nlohmann_json)
+nmg_set_warnings(nmg_launcher)
+
+add_executable(nmg main.cpp)
+target_link_libraries(nmg PRIVATE nmg_launcher CLI11::CLI11)
+nmg_set_warnings(nmg)
+# nmg starts these: build them whenever nmg is built.
+add_dependencies(nmg plant ibr_agent breaker_relay)

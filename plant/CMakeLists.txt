@@ -1,1 +1,3 @@
-# filled in by the backbone
+add_executable(plant main.cpp plant_node.cpp)
+target_link_libraries(plant PRIVATE nmg_dds nlohmann_json::nlohmann_json spdlog::spdlog)
+nmg_set_warnings(plant)

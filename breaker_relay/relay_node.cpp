@@ -1,0 +1,57 @@
+#include "relay_node.h"
+
+#include <algorithm>
+
+#include "nmg/dds/conversions.h"
+#include "nmg/dds/endpoint_report.h"
+#include "nmg/dds/topics.h"
+#include "nmg/sim/model_factory.h"
+#include "nmg/sim/output_files.h"
+
+namespace nmg {
+
+using dds::QosClass;
+
+RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
+    : FollowerNode(args, s, ProcessId{Role::Relay, args.id}),
+      wiring_(make_wiring(s)),
+      link_(make_link_model(s)),
+      core_(s, wiring_, link_, args.id, sim::make_relay_logic(s, args.id)),
+      command_writer_(ctx_.writer<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(args.id),
+                                                                  QosClass::TickStream, 1)),
+      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {
+  for (auto j : core_.sources()) {
+    sync_readers_.push_back(ctx_.reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), QosClass::TickStream, 1));
+    attach_neighbour_input(sync_readers_.back().condition());
+  }
+  command_msg_.breaker_id(args.id);
+}
+
+bool RelayNode::endpoints_ready() const {
+  return command_writer_.ready() &&
+         std::all_of(sync_readers_.begin(), sync_readers_.end(), [](const auto& r) { return r.ready(); });
+}
+
+std::string RelayNode::unmatched_endpoints() const {
+  return dds::unmatched_report(command_writer_, sync_readers_);
+}
+
+void RelayNode::drain_inputs() {
+  for (auto& r : sync_readers_) {
+    r.take_all([&](const msg::SyncStatus& m, const dds::fdds::SampleInfo&) {
+      core_.on_sync(m.header().tick(), dds::from_msg(m));
+    });
+  }
+}
+
+bool RelayNode::try_handle(const sim::ClockData& clock) {
+  if (!core_.ready(clock)) return false;
+  command_msg_.close(core_.handle(clock));
+  recorder_.record(clock.tick);
+  command_writer_.publish(command_msg_, clock.tick);
+  return true;
+}
+
+void RelayNode::finish() { recorder_.flush(); }
+
+}  // namespace nmg

@@ -1,0 +1,92 @@
+#include "agent_node.h"
+
+#include <algorithm>
+
+#include "nmg/dds/conversions.h"
+#include "nmg/dds/endpoint_report.h"
+#include "nmg/dds/topics.h"
+#include "nmg/sim/model_factory.h"
+#include "nmg/sim/output_files.h"
+
+namespace nmg {
+
+using dds::QosClass;
+
+namespace {
+int as_int(std::size_t n) { return static_cast<int>(n); }
+}  // namespace
+
+AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
+    : FollowerNode(args, s, ProcessId{Role::Agent, args.id}),
+      wiring_(make_wiring(s)),
+      link_(make_link_model(s)),
+      core_(s, wiring_, link_, args.id, sim::make_agent_logic(s, args.id)),
+      measurement_reader_(ctx_.reader<msg::MeasurementPubSubType>(dds::measurement_topic(args.id), QosClass::TickStream, 1)),
+      command_writer_(ctx_.writer<msg::CommandPubSubType>(dds::command_topic(args.id), QosClass::TickStream, 1)),
+      sync_writer_(ctx_.writer<msg::SyncStatusPubSubType>(
+          dds::sync_topic(args.id), QosClass::TickStream,
+          as_int(wiring_.physical_neighbours(args.id).size() + wiring_.relays_reading(args.id).size()))),
+      consensus_writer_(ctx_.writer<msg::ConsensusPubSubType>(dds::consensus_topic(args.id), QosClass::TickStream,
+                                                               as_int(wiring_.comm_neighbours(args.id).size()))),
+      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {
+  attach_tick_input(measurement_reader_.condition());
+  for (auto j : core_.consensus_sources()) {
+    consensus_readers_.push_back(ctx_.reader<msg::ConsensusPubSubType>(dds::consensus_topic(j), QosClass::TickStream, 1));
+    attach_neighbour_input(consensus_readers_.back().condition());
+  }
+  for (auto j : core_.sync_sources()) {
+    sync_readers_.push_back(ctx_.reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), QosClass::TickStream, 1));
+    attach_neighbour_input(sync_readers_.back().condition());
+  }
+}
+
+bool AgentNode::endpoints_ready() const {
+  auto ready = [](const auto& e) { return e.ready(); };
+  return measurement_reader_.ready() && command_writer_.ready() && sync_writer_.ready() && consensus_writer_.ready() &&
+         std::all_of(consensus_readers_.begin(), consensus_readers_.end(), ready) &&
+         std::all_of(sync_readers_.begin(), sync_readers_.end(), ready);
+}
+
+std::string AgentNode::unmatched_endpoints() const {
+  return dds::unmatched_report(measurement_reader_, command_writer_, sync_writer_, consensus_writer_,
+                               consensus_readers_, sync_readers_);
+}
+
+void AgentNode::drain_inputs() {
+  measurement_reader_.take_all([&](const msg::Measurement& m, const dds::fdds::SampleInfo&) {
+    measurements_[m.header().tick()] = dds::from_msg(m);
+  });
+  for (auto& r : consensus_readers_) {
+    r.take_all([&](const msg::Consensus& c, const dds::fdds::SampleInfo&) {
+      core_.on_consensus(c.header().tick(), dds::from_msg(c));
+    });
+  }
+  for (auto& r : sync_readers_) {
+    r.take_all([&](const msg::SyncStatus& c, const dds::fdds::SampleInfo&) {
+      core_.on_sync(c.header().tick(), dds::from_msg(c));
+    });
+  }
+}
+
+bool AgentNode::try_handle(const sim::ClockData& clock) {
+  auto m = measurements_.find(clock.tick);
+  if (m == measurements_.end() || !core_.ready(clock)) return false;
+  const sim::AgentPublish pub = core_.handle(clock, m->second);
+  measurements_.erase(measurements_.begin(), std::next(m));
+  recorder_.record(clock.tick);
+  // The command goes last: once the plant has it, this tick's sync and
+  // consensus samples are already written, which the next tick relies on.
+  dds::to_msg(pub.sync, sync_msg_);
+  sync_writer_.publish(sync_msg_, clock.tick);
+  if (pub.consensus) {
+    dds::to_msg(*pub.consensus, consensus_msg_);
+    consensus_writer_.publish(consensus_msg_, clock.tick);
+  }
+  dds::to_msg(pub.command, command_msg_);
+  command_writer_.publish(command_msg_, clock.tick);
+  return true;
+}
+
+void AgentNode::finish() { recorder_.flush(); }
+
+}  // namespace nmg

@@ -1,0 +1,56 @@
+#include "bench_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "nmg/scenario/scenario_loader.h"
+#include "nmg/sim/in_process_run.h"
+#include "run_command.h"
+
+namespace nmg::launcher {
+
+namespace {
+
+double percentile_us(std::vector<std::int64_t> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return static_cast<double>(v[k]) * 1e-3;
+}
+
+}  // namespace
+
+int bench_lockstep(const BenchOptions& opt) {
+  const Scenario s = load_scenario(opt.scenario_path);
+  RunOptions run;
+  run.scenario_path = opt.scenario_path;
+  run.out_dir = opt.work_dir;
+  run.bin_dir = opt.bin_dir;
+  run.quiet = true;
+  if (run_scenario(run) != 0) {
+    std::fprintf(stderr, "nmg bench-lockstep: the DDS run did not complete (see %s)\n", opt.work_dir.c_str());
+    return 1;
+  }
+  std::ifstream timing_file(opt.work_dir + "/plant_timing.json");
+  const auto timing = nlohmann::json::parse(timing_file);
+  const double dds_median = timing["exchange_median_us"], dds_p99 = timing["exchange_p99_us"];
+
+  // The same cores and models without DDS (no files written).
+  const sim::InProcessStats in_process = sim::run_in_process(s, "", 0);
+  const double ip_median = percentile_us(in_process.tick_ns, 0.5), ip_p99 = percentile_us(in_process.tick_ns, 0.99);
+
+  std::printf("lockstep exchange per tick: %zu agents, %zu relays, %lld ticks, scenario %s\n", s.ibrs.size(),
+              s.breakers.size(), static_cast<long long>(in_process.ticks), opt.scenario_path.c_str());
+  std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "DDS (separate procs)", dds_median, dds_p99);
+  std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "in-process, no DDS", ip_median, ip_p99);
+  std::printf("  ratio DDS / in-process: median %.0fx, p99 %.0fx\n", dds_median / std::max(ip_median, 1e-3),
+              dds_p99 / std::max(ip_p99, 1e-3));
+  std::printf("  goal: DDS median <= 1000 us on 2 cores: %s\n", dds_median <= 1000.0 ? "met" : "NOT met");
+  return 0;
+}
+
+}  // namespace nmg::launcher

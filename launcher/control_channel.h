@@ -1,0 +1,27 @@
+#pragma once
+// The launcher's DDS side: its heartbeat, the run-control commands it sends
+// (a process lost, stop), and the process states it hears. UDP only, so
+// that a killed launcher leaves no shared memory behind.
+#include <string>
+
+#include "nmg/dds/liveness.h"
+#include "nmg/dds/node_runtime.h"
+
+namespace nmg::launcher {
+
+class ControlChannel {
+ public:
+  ControlChannel(int domain_id, const Scenario& s);
+
+  void process_lost(ProcessId who, const std::string& reason);
+  void stop(const std::string& reason);
+
+ private:
+  void send(msg::ControlVerb verb, ProcessId target, const std::string& reason);
+
+  dds::DdsContext ctx_;
+  dds::HeartbeatPublisher heartbeat_;
+  dds::Writer<msg::RunControl> writer_;
+};
+
+}  // namespace nmg::launcher

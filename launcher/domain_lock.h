@@ -1,0 +1,28 @@
+#pragma once
+// A DDS domain id of the run's own: an exclusive lock file per id in a
+// shared folder. The lock is held by the launcher and inherited by its
+// children, so an id is free again only when the whole run is gone.
+#include <optional>
+#include <string>
+
+namespace nmg::launcher {
+
+class DomainLock {
+ public:
+  // Takes `wanted` if given (fails if in use), else the first free id from a
+  // start that depends on the process id, so parallel runs spread out.
+  static DomainLock acquire(std::optional<int> wanted, const std::string& lock_dir = "/tmp/nmg-domains");
+  ~DomainLock();
+  DomainLock(DomainLock&& o) noexcept;
+  DomainLock& operator=(DomainLock&&) = delete;
+  DomainLock(const DomainLock&) = delete;
+
+  int id() const { return id_; }
+
+ private:
+  DomainLock(int id, int fd) : id_(id), fd_(fd) {}
+  int id_;
+  int fd_;
+};
+
+}  // namespace nmg::launcher

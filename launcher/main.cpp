@@ -1,0 +1,79 @@
+// nmg: the launcher and the user's entry point. Each subcommand is wiring to
+// a function of its own file.
+#include <cstdio>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+#include "nmg/core/input_error.h"
+#include "nmg/scenario/scenario_loader.h"
+#include "bench_command.h"
+#include "run_command.h"
+
+namespace {
+
+std::string own_dir() { return std::filesystem::canonical("/proc/self/exe").parent_path().string(); }
+
+int validate(const std::string& path) {
+  const nmg::Scenario s = nmg::load_scenario(path);
+  std::printf("%s: valid: '%s', %zu microgrids, %zu IBRs, %zu breakers, %lld control ticks of %.3f ms\n",
+              path.c_str(), s.name.c_str(), s.microgrids.size(), s.ibrs.size(), s.breakers.size(),
+              static_cast<long long>(s.last_tick()), static_cast<double>(s.time.control_period_ns) * 1e-6);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"nmg: distributed co-simulation of an islanded network of microgrids.\n"
+               "Exit codes: 0 run completed, 1 run failed or interrupted, 2 bad input."};
+  app.require_subcommand(1);
+
+  nmg::launcher::RunOptions run;
+  run.bin_dir = own_dir();
+  auto* run_cmd = app.add_subcommand("run", "Start the plant, one agent per IBR and one relay per breaker as "
+                                            "separate processes, supervise them and collect their outputs in --out");
+  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required();
+  run_cmd->add_option("--out", run.out_dir, "output folder (created; earlier outputs in it are replaced)")->required();
+  run_cmd->add_flag("--in-process", run.in_process,
+                    "run every core in this one process without DDS (reference; same outputs as a lockstep run)");
+  run_cmd->add_option("--domain", run.domain_id, "DDS domain id (default: the scenario's, else a free one)")
+      ->check(CLI::Range(0, 232));
+  run_cmd->add_option("--wall-timeout", run.wall_timeout_s, "stop the run after this many wall seconds (0: never)");
+  run_cmd->add_option("--bin-dir", run.bin_dir, "folder of the plant, ibr_agent and breaker_relay executables");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress line or closing line");
+
+  std::string validate_path;
+  auto* validate_cmd = app.add_subcommand("validate", "Check a scenario file without running it");
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+
+  nmg::launcher::BenchOptions bench;
+  bench.bin_dir = run.bin_dir;
+  bench.scenario_path = std::filesystem::path(run.bin_dir).parent_path().parent_path().parent_path() /
+                        "configs/standin_7mg.yaml";
+  bench.work_dir = "/tmp/nmg-bench-lockstep";
+  auto* bench_cmd = app.add_subcommand("bench-lockstep",
+                                       "Print the per-tick cost (median, p99) of the lockstep exchange over DDS "
+                                       "and its ratio to the same run in one process without DDS");
+  bench_cmd->add_option("scenario", bench.scenario_path, "scenario (default: configs/standin_7mg.yaml)");
+  bench_cmd->add_option("--work-dir", bench.work_dir, "output folder of the DDS run");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return nmg::launcher::run_scenario(run);
+    if (*validate_cmd) return validate(validate_path);
+    if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
+  } catch (const nmg::InputError& e) {
+    std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nmg: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

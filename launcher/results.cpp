@@ -1,0 +1,76 @@
+#include "results.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace nmg::launcher {
+
+namespace {
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+void merge_events(const std::string& out_dir) {
+  std::vector<nlohmann::json> events;
+  for (const auto& e : std::filesystem::directory_iterator(out_dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("events_", 0) != 0 || e.path().extension() != ".jsonl") continue;
+    std::ifstream in(e.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      try {
+        events.push_back(nlohmann::json::parse(line));
+      } catch (const std::exception&) {
+        // A process killed mid-write leaves a partial last line; skip it.
+      }
+    }
+  }
+  std::stable_sort(events.begin(), events.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::make_tuple(a.value("tick", 0LL), a.value("wall_time_s", 0.0)) <
+           std::make_tuple(b.value("tick", 0LL), b.value("wall_time_s", 0.0));
+  });
+  std::ofstream out(out_dir + "/events.csv");
+  out << "sim_time_s,tick,wall_time_s,source,kind,detail\n";
+  for (const auto& e : events) {
+    char times[64];
+    std::snprintf(times, sizeof times, "%.6f,%lld,%.3f", e.value("sim_time_s", 0.0),
+                  static_cast<long long>(e.value("tick", 0LL)), e.value("wall_time_s", 0.0));
+    out << times << "," << csv_field(e.value("source", "")) << "," << csv_field(e.value("kind", "")) << ","
+        << csv_field(e.value("detail", "")) << "\n";
+  }
+}
+
+void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
+  const double sim_time_s = s.clock().seconds_of(r.ticks_run);
+  nlohmann::json j;
+  j["scenario"] = s.source_file;
+  j["name"] = s.name;
+  j["seed"] = s.seed;
+  j["completed"] = r.completed;
+  if (!r.completed) j["incomplete_reason"] = r.incomplete_reason;
+  j["mode"] = r.in_process ? "in_process" : (s.time.mode == ClockMode::Lockstep ? "lockstep" : "realtime");
+  j["ticks_run"] = r.ticks_run;
+  j["last_tick"] = s.last_tick();
+  j["sim_time_s"] = sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? sim_time_s / r.wall_time_s : 0.0;
+  j["domain_id"] = r.domain_id;
+  j["processes_lost"] = nlohmann::json::array();
+  for (const auto& l : r.lost) {
+    j["processes_lost"].push_back({{"process", l.process}, {"sim_time_s", l.sim_time_s}, {"detail", l.detail}});
+  }
+  j["shm_files_removed"] = r.shm_files_removed.size();
+  std::ofstream(out_dir + "/summary.json") << j.dump(2) << "\n";
+}
+
+}  // namespace nmg::launcher

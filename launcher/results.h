@@ -1,0 +1,32 @@
+#pragma once
+// What a run leaves in its output folder besides each process's own files:
+// the merged events table and summary.json.
+#include <string>
+#include <vector>
+
+#include "nmg/scenario/scenario.h"
+
+namespace nmg::launcher {
+
+struct LostProcess {
+  std::string process;
+  double sim_time_s = 0;
+  std::string detail;
+};
+
+struct RunOutcome {
+  bool completed = false;
+  std::string incomplete_reason;
+  Tick ticks_run = 0;
+  double wall_time_s = 0;
+  int domain_id = -1;
+  bool in_process = false;
+  std::vector<LostProcess> lost;
+  std::vector<std::string> shm_files_removed;
+};
+
+// Merges every events_*.jsonl into events.csv, ordered by simulated time.
+void merge_events(const std::string& out_dir);
+void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r);
+
+}  // namespace nmg::launcher

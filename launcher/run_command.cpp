@@ -1,0 +1,222 @@
+#include "run_command.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "control_channel.h"
+#include "domain_lock.h"
+#include "nmg/core/input_error.h"
+#include "nmg/scenario/scenario_loader.h"
+#include "nmg/sim/event_log.h"
+#include "nmg/sim/in_process_run.h"
+#include "nmg/sim/output_files.h"
+#include "nmg/sim/progress_file.h"
+#include "results.h"
+#include "shm_cleanup.h"
+#include "supervisor.h"
+
+namespace nmg::launcher {
+
+namespace fs = std::filesystem;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+
+void install_interrupt_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+}
+
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError(dir, "--out", "cannot create the output folder: " + ec.message());
+  // Outputs of an earlier run in the same folder would mix with this one's.
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".csv" || ext == ".jsonl" || ext == ".json" || ext == ".log") fs::remove(e.path());
+  }
+}
+
+std::vector<std::string> node_argv(const std::string& exe, const std::string& scenario, const std::string& out,
+                                   int domain, std::int64_t epoch, std::optional<std::uint16_t> id) {
+  std::vector<std::string> a{exe, "--scenario", scenario, "--out", out, "--domain", std::to_string(domain),
+                             "--run-epoch-ns", std::to_string(epoch), "--parent-pid", std::to_string(getpid())};
+  if (id) a.insert(a.end(), {"--id", std::to_string(*id)});
+  return a;
+}
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+  void update(const std::string& out_dir) {
+    if (!enabled_ || SteadyClock::now() - last_ < std::chrono::milliseconds(500)) return;
+    last_ = SteadyClock::now();
+    if (auto p = sim::read_progress(out_dir)) {
+      const double rtf = p->wall_time_s > 0 ? p->sim_time_s / p->wall_time_s : 0.0;
+      std::fprintf(stderr, "\rnmg: t = %.2f s of %.2f s, real-time factor %.2f   ", p->sim_time_s,
+                   p->sim_time_s * static_cast<double>(p->last_tick) / static_cast<double>(std::max<std::int64_t>(p->tick, 1)),
+                   rtf);
+    }
+  }
+  void done() {
+    if (enabled_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  SteadyClock::time_point last_{};
+};
+
+struct DdsRun {
+  const Scenario& s;
+  const RunOptions& opt;
+  std::string scenario_abs;
+  std::int64_t epoch;
+  sim::EventLog& events;
+  RunOutcome& outcome;
+
+  Tick current_tick() const {
+    auto p = sim::read_progress(opt.out_dir);
+    return p ? p->tick : 0;
+  }
+
+  void note_lost(const ChildExit& e) {
+    const Tick k = current_tick();
+    events.log(k, "process_lost", e.describe());
+    outcome.lost.push_back({to_string(e.who), s.clock().seconds_of(k), e.describe()});
+  }
+
+  int go() {
+    DomainLock lock = DomainLock::acquire(opt.domain_id ? opt.domain_id : s.dds.domain_id);
+    outcome.domain_id = lock.id();
+    ShmJanitor janitor;
+    ControlChannel channel(lock.id(), s);
+    Supervisor sup;
+    const ProcessId plant{Role::Plant, 0};
+    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id) {
+      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id),
+                opt.out_dir + "/" + to_string(who) + ".log");
+    };
+    spawn(plant, "plant", std::nullopt);
+    for (const auto& i : s.ibrs) spawn({Role::Agent, i.id}, "ibr_agent", i.id);
+    for (const auto& b : s.breakers) spawn({Role::Relay, b.id}, "breaker_relay", b.id);
+    write_process_table(sup);
+    events.log(0, "processes_started", std::to_string(1 + s.ibrs.size() + s.breakers.size()) + " processes");
+
+    ProgressLine progress(!opt.quiet);
+    const auto t0 = SteadyClock::now();
+    std::optional<ChildExit> plant_exit;
+    std::string stop_reason;
+    while (!plant_exit && stop_reason.empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      for (const auto& e : sup.reap()) {
+        if (e.who == plant) {
+          plant_exit = e;
+        } else if (e.signaled || e.exit_code != 0) {
+          // A follower exits 0 only after the final clock or a stop command.
+          note_lost(e);
+          channel.process_lost(e.who, e.describe());
+          // Before tick 0 the others are still matching against it: they
+          // would wait for it until the start-up timeout. Fail at once.
+          if (!sim::read_progress(opt.out_dir)) {
+            stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log)";
+          }
+        }
+      }
+      if (g_interrupted) stop_reason = "interrupted by a signal";
+      if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
+        stop_reason = "wall-clock timeout";
+      }
+      progress.update(opt.out_dir);
+    }
+    progress.done();
+    if (!plant_exit) {
+      const std::string& why = stop_reason;
+      events.log(current_tick(), "run_stopped", why);
+      channel.stop(why);
+      outcome.incomplete_reason = why;
+    } else {
+      // Followers leave on the final clock; give them a moment, then end them.
+      const auto grace_end = SteadyClock::now() + std::chrono::seconds(3);
+      while (sup.any_running() && SteadyClock::now() < grace_end) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        for (const auto& e : sup.reap()) {
+          if (e.signaled || e.exit_code != 0) note_lost(e);
+        }
+      }
+    }
+    for (const auto& e : sup.terminate_all(std::chrono::milliseconds(1500))) {
+      if (plant_exit && (e.signaled || e.exit_code != 0)) note_lost(e);
+    }
+    outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+    outcome.ticks_run = current_tick();
+    outcome.completed = plant_exit && !plant_exit->signaled && plant_exit->exit_code == 0;
+    if (plant_exit && !outcome.completed) {
+      outcome.incomplete_reason = plant_exit->describe();
+      events.log(outcome.ticks_run, "plant_failed", plant_exit->describe());
+    }
+    outcome.shm_files_removed = janitor.clean();
+    return outcome.completed ? 0 : 1;
+  }
+
+  void write_process_table(const Supervisor& sup) const {
+    nlohmann::json j;
+    j["launcher"] = getpid();
+    j["domain_id"] = outcome.domain_id;
+    for (const auto& who : sup.running()) j[to_string(who)] = *sup.pid_of(who);
+    std::ofstream(opt.out_dir + "/processes.json") << j.dump(2) << "\n";
+  }
+};
+
+}  // namespace
+
+int run_scenario(const RunOptions& opt) {
+  const Scenario s = load_scenario(opt.scenario_path);
+  prepare_out_dir(opt.out_dir);
+  fs::copy_file(opt.scenario_path, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  install_interrupt_handlers();
+  const std::int64_t epoch = sim::wall_clock_ns();
+  RunOutcome outcome;
+  int code = 1;
+  {
+    sim::EventLog events(sim::events_path(opt.out_dir, {Role::Launcher, 0}), "launcher", epoch, s.clock());
+    if (opt.in_process) {
+      outcome.in_process = true;
+      const auto t0 = SteadyClock::now();
+      const sim::InProcessStats stats = sim::run_in_process(s, opt.out_dir, epoch);
+      outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+      outcome.ticks_run = stats.ticks;
+      outcome.completed = true;
+      code = 0;
+    } else {
+      DdsRun run{s, opt, fs::absolute(opt.scenario_path).string(), epoch, events, outcome};
+      code = run.go();
+    }
+    events.log(outcome.ticks_run, outcome.completed ? "run_completed" : "run_incomplete", outcome.incomplete_reason);
+  }
+  merge_events(opt.out_dir);
+  write_summary(opt.out_dir, s, outcome);
+  if (!opt.quiet) {
+    std::fprintf(stderr, "nmg: %s: %s, %lld ticks, %.2f s wall, results in %s\n", s.name.c_str(),
+                 outcome.completed ? "completed" : ("INCOMPLETE (" + outcome.incomplete_reason + ")").c_str(),
+                 static_cast<long long>(outcome.ticks_run), outcome.wall_time_s, opt.out_dir.c_str());
+  }
+  return code;
+}
+
+}  // namespace nmg::launcher

@@ -1,0 +1,52 @@
+#pragma once
+// Child processes of a run: started in one process group, each dying with
+// the launcher (PR_SET_PDEATHSIG), reaped without blocking, and ended with
+// SIGTERM then SIGKILL so that none outlives the run.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+#include "nmg/core/process_id.h"
+
+namespace nmg::launcher {
+
+struct ChildExit {
+  ProcessId who;
+  int exit_code = 0;   // valid when !signaled
+  int signal = 0;      // valid when signaled
+  bool signaled = false;
+  std::string describe() const;
+};
+
+class Supervisor {
+ public:
+  Supervisor() = default;
+  ~Supervisor();  // kills whatever is still running
+  Supervisor(const Supervisor&) = delete;
+  Supervisor& operator=(const Supervisor&) = delete;
+
+  // Starts `argv[0]` with the arguments; stdout/stderr go to log_path.
+  pid_t spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path);
+
+  // Reaps every child that exited since the last call.
+  std::vector<ChildExit> reap();
+  bool any_running() const;
+  std::vector<ProcessId> running() const;
+  std::optional<pid_t> pid_of(ProcessId who) const;
+
+  // SIGTERM to all, SIGKILL to the ones still there after grace; reaps them all.
+  std::vector<ChildExit> terminate_all(std::chrono::milliseconds grace);
+
+ private:
+  struct Child {
+    ProcessId who;
+    pid_t pid;
+    bool running;
+  };
+  std::vector<Child> children_;
+  pid_t group_ = 0;
+};
+
+}  // namespace nmg::launcher

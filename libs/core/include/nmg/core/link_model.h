@@ -1,0 +1,58 @@
+#pragma once
+// Per directed link: latency, jitter, loss and outage windows, all in
+// simulated time and drawn from counter-based generators keyed by
+// (seed, stream, sender, receiver, send tick). The receiver applies the model:
+// DDS delivers every sample reliably, and the receiver decides, the same way
+// in every run, whether and at which tick it "arrives".
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "nmg/core/process_id.h"
+#include "nmg/core/sim_time.h"
+
+namespace nmg {
+
+// What kind of sample travels: each stream has its own draws.
+enum class Stream : std::uint8_t { Consensus = 1, Sync = 2 };
+
+struct OutageWindow {
+  SimTimeNs start_ns = 0;  // inclusive
+  SimTimeNs end_ns = 0;    // exclusive
+  bool contains(SimTimeNs t) const { return t >= start_ns && t < end_ns; }
+};
+
+struct LinkParams {
+  std::int64_t latency_ns = 0;   // fixed part of the delay
+  std::int64_t jitter_ns = 0;    // extra delay, uniform in [0, jitter_ns]
+  double loss_probability = 0.0; // independent per sample
+  std::vector<OutageWindow> outages;  // nothing sent or arriving inside gets through
+};
+
+struct Delivery {
+  bool delivered = false;
+  Tick due_tick = 0;  // first tick at which the receiver may use the sample
+};
+
+class LinkModel {
+ public:
+  LinkModel(std::uint64_t seed, ControlClock clock, LinkParams defaults);
+
+  void set_link(ProcessId from, ProcessId to, LinkParams params);
+  const LinkParams& params(ProcessId from, ProcessId to) const;
+
+  // Due tick = send tick + max(1, ceil(delay / control period)): a sample is
+  // never usable in the tick it was sent in, so two neighbours never wait for
+  // each other's sample of the same tick.
+  Delivery decide(Stream stream, ProcessId from, ProcessId to, Tick send_tick) const;
+
+  const ControlClock& clock() const { return clock_; }
+
+ private:
+  std::uint64_t seed_;
+  ControlClock clock_;
+  LinkParams defaults_;
+  std::map<std::pair<ProcessId, ProcessId>, LinkParams> links_;
+};
+
+}  // namespace nmg

@@ -1,0 +1,90 @@
+#pragma once
+// What one receiver holds from one sender on one stream, gated by the link
+// model. Samples from a sender arrive in order (one reliable writer), so all
+// scheduled samples up to the highest received send tick are in; the inbox is
+// complete for tick k when no scheduled, delivered sample due by k is still
+// missing. Physical delivery order therefore never changes what is used.
+#include <deque>
+#include <optional>
+
+#include "nmg/core/link_model.h"
+#include "nmg/core/periodic_schedule.h"
+
+namespace nmg {
+
+template <class T>
+struct HeldSample {
+  Tick send_tick = 0;
+  T value{};
+};
+
+template <class T>
+class PeerInbox {
+ public:
+  PeerInbox(ProcessId sender, ProcessId receiver, Stream stream, PeriodicSchedule sender_schedule,
+            const LinkModel& link)
+      : sender_(sender), receiver_(receiver), stream_(stream), schedule_(sender_schedule), link_(&link) {}
+
+  ProcessId sender() const { return sender_; }
+
+  // A sample physically arrived. Samples the link model loses are dropped here.
+  void receive(Tick send_tick, const T& value) {
+    if (send_tick <= highest_received_) return;  // duplicate or from an earlier incarnation
+    highest_received_ = send_tick;
+    const Delivery d = link_->decide(stream_, sender_, receiver_, send_tick);
+    if (d.delivered) pending_.push_back(Pending{d.due_tick, HeldSample<T>{send_tick, value}});
+  }
+
+  // True when every sample the link model makes due by tick k is in.
+  bool complete_for(Tick k) const {
+    for (Tick s = highest_received_ + 1; s <= k - 1; ++s) {
+      if (!schedule_.fires_at(s)) continue;
+      const Delivery d = link_->decide(stream_, sender_, receiver_, s);
+      if (d.delivered && d.due_tick <= k) return false;
+    }
+    return true;
+  }
+
+  // Makes the samples due by tick k usable; the newest sent wins, so a late
+  // old sample never overwrites a newer one.
+  void release(Tick k) {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      if (it->due_tick <= k) {
+        if (!latest_ || it->sample.send_tick > latest_->send_tick) latest_ = it->sample;
+        it = pending_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // Forget everything, e.g. when the sender is dropped from the run.
+  void clear() {
+    pending_.clear();
+    latest_.reset();
+  }
+
+  // Restart bookkeeping from a given tick (a sender that rejoins).
+  void restart_from(Tick first_send_tick) {
+    clear();
+    highest_received_ = first_send_tick - 1;
+  }
+
+  const std::optional<HeldSample<T>>& latest() const { return latest_; }
+
+ private:
+  struct Pending {
+    Tick due_tick;
+    HeldSample<T> sample;
+  };
+
+  ProcessId sender_, receiver_;
+  Stream stream_;
+  PeriodicSchedule schedule_;
+  const LinkModel* link_;
+  Tick highest_received_ = -1;
+  std::deque<Pending> pending_;
+  std::optional<HeldSample<T>> latest_;
+};
+
+}  // namespace nmg

@@ -1,0 +1,14 @@
+# nmg_dds: everything that touches Fast DDS (participants, QoS per topic
+# class, transports, typed endpoints, heartbeats and liveliness, the common
+# life of a node process). No physics or control.
+add_library(nmg_dds STATIC
+  src/dds_context.cpp
+  src/qos.cpp
+  src/conversions.cpp
+  src/liveness.cpp
+  src/node_runtime.cpp
+  src/follower_node.cpp)
+target_include_directories(nmg_dds PUBLIC include)
+target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
+  PRIVATE spdlog::spdlog)
+nmg_set_warnings(nmg_dds)

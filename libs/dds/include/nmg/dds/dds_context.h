@@ -1,0 +1,89 @@
+#pragma once
+// One participant per process with its publisher, subscriber and topics;
+// deleting it (destructor) removes its shared-memory files.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "nmg/dds/endpoints.h"
+#include "nmg/dds/qos.h"
+
+namespace nmg::dds {
+
+// Who a participant is within its run.
+struct ParticipantSpec {
+  int domain_id = 0;
+  ProcessId self;
+  int participant_id = -1;     // Wiring::participant_index
+  int participant_count = 0;   // Wiring::participant_count: the unicast discovery range
+  std::int64_t control_period_ns = 1;
+};
+
+class DdsContext {
+ public:
+  DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg);
+  ~DdsContext();
+  DdsContext(const DdsContext&) = delete;
+  DdsContext& operator=(const DdsContext&) = delete;
+
+  template <class PubSubType>
+  Writer<typename PubSubType::type> writer(const std::string& topic, QosClass c, int expected_readers) {
+    fdds::DataWriter* w = publisher_->create_datawriter(topic_of<PubSubType>(topic), writer_qos(c, cfg_));
+    check(w, "writer", topic);
+    return Writer<typename PubSubType::type>(w, self_, expected_readers, period_ns_);
+  }
+
+  template <class PubSubType>
+  Reader<typename PubSubType::type> reader(const std::string& topic, QosClass c, int expected_writers,
+                                           fdds::DataReaderListener* listener = nullptr,
+                                           fdds::StatusMask mask = fdds::StatusMask::none()) {
+    fdds::DataReader* r = subscriber_->create_datareader(topic_of<PubSubType>(topic), reader_qos(c, cfg_), listener, mask);
+    check(r, "reader", topic);
+    fdds::ReadCondition* unread =
+        r->create_readcondition(fdds::NOT_READ_SAMPLE_STATE, fdds::ANY_VIEW_STATE, fdds::ANY_INSTANCE_STATE);
+    check(unread, "read condition", topic);
+    conditions_.emplace_back(r, unread);
+    return Reader<typename PubSubType::type>(r, unread, expected_writers);
+  }
+
+  ProcessId self() const { return self_; }
+  const DdsConfig& config() const { return cfg_; }
+  int domain_id() const { return domain_id_; }
+  // How many other participants discovery has found (diagnostics).
+  std::size_t discovered_participants() const;
+
+ private:
+  template <class PubSubType>
+  fdds::Topic* topic_of(const std::string& name) {
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    fdds::TypeSupport type(new PubSubType());
+    type.register_type(participant_);
+    fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    check(t, "topic", name);
+    topics_[name] = t;
+    return t;
+  }
+  void check(const void* entity, const char* what, const std::string& topic) const;
+
+  int domain_id_;
+  DdsConfig cfg_;
+  ProcessId self_;
+  std::int64_t period_ns_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*> topics_;
+  // Fast DDS asserts that read conditions are gone before their reader.
+  std::vector<std::pair<fdds::DataReader*, fdds::ReadCondition*>> conditions_;
+};
+
+}  // namespace nmg::dds

@@ -1,0 +1,78 @@
+#pragma once
+// The common life of a node process (plant, agent, relay): arguments from the
+// launcher, dying with the launcher, stop signals, a wait set, the ready
+// handshake and the process status. A node's main is wiring only.
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+
+#include "nmg/dds/dds_context.h"
+#include "nmg/scenario/scenario.h"
+#include "nmgPubSubTypes.h"
+
+namespace nmg::dds {
+
+struct NodeArgs {
+  std::string scenario_path;
+  std::string out_dir;
+  int domain_id = 0;
+  std::uint16_t id = 0;
+  std::int64_t run_epoch_ns = 0;  // the launcher's wall-clock start of the run
+  int parent_pid = 0;             // exit when this process goes away
+};
+
+// The participant of a node process of this run.
+ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self);
+
+// Parses the arguments, sets up signals and parent-death, loads the scenario
+// and runs body. InputError -> exit 2, any other error -> exit 1.
+int node_main(int argc, char** argv, Role role,
+              const std::function<int(const NodeArgs&, const Scenario&)>& body);
+
+// Set by SIGINT/SIGTERM, or when the parent died.
+bool stop_requested();
+
+// A wait set over read conditions. Every reader attached must be drained
+// after each wake-up, or the next wait returns at once.
+class Waiter {
+ public:
+  void attach(fdds::Condition* c);
+  // Waits until a condition triggers or the timeout passes.
+  void wait(std::chrono::microseconds timeout);
+
+ private:
+  fdds::WaitSet waitset_;
+  fdds::ConditionSeq active_;
+};
+
+// Announces this process's state to the launcher and the plant.
+class StatusWriter {
+ public:
+  explicit StatusWriter(DdsContext& ctx);
+  void publish(msg::ProcessState state, const std::string& detail);
+
+ private:
+  Writer<msg::ProcessStatus> writer_;
+  ProcessId self_;
+};
+
+// Commands from the launcher (stop, a process lost).
+class RunControlReader {
+ public:
+  explicit RunControlReader(DdsContext& ctx);
+  fdds::ReadCondition* condition() const { return reader_.condition(); }
+  // Returns the new commands.
+  std::vector<msg::RunControl> poll();
+
+ private:
+  Reader<msg::RunControl> reader_;
+};
+
+// Polls until done() holds; false on timeout or stop request.
+bool wait_for(const std::function<bool()>& done, std::int64_t timeout_ns);
+
+}  // namespace nmg::dds

@@ -1,0 +1,64 @@
+#include "nmg/dds/conversions.h"
+
+namespace nmg::dds {
+
+sim::ClockData from_msg(const msg::Clock& m) {
+  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick()};
+}
+
+void to_msg(const sim::ClockData& d, bool aborted, msg::Clock& m) {
+  m.state(aborted ? msg::RUN_ABORTED : d.finished() ? msg::RUN_FINISHED : msg::RUN_RUNNING);
+  m.live_agents(d.live_agents);
+  m.live_relays(d.live_relays);
+  m.breakers_closed(d.breakers_closed);
+  m.last_tick(d.last_tick);
+}
+
+sim::MeasurementData from_msg(const msg::Measurement& m) {
+  return sim::MeasurementData{m.ibr_id(), m.p_w(), m.q_var(), m.v_peak_v(), m.omega_rad_s(), m.theta_rad()};
+}
+
+void to_msg(const sim::MeasurementData& d, msg::Measurement& m) {
+  m.ibr_id(d.ibr_id);
+  m.p_w(d.p_w);
+  m.q_var(d.q_var);
+  m.v_peak_v(d.v_peak_v);
+  m.omega_rad_s(d.omega_rad_s);
+  m.theta_rad(d.theta_rad);
+}
+
+sim::CommandData from_msg(const msg::Command& m) {
+  return sim::CommandData{m.ibr_id(), m.omega_rad_s(), m.v_peak_v(), m.delta_rad()};
+}
+
+void to_msg(const sim::CommandData& d, msg::Command& m) {
+  m.ibr_id(d.ibr_id);
+  m.omega_rad_s(d.omega_rad_s);
+  m.v_peak_v(d.v_peak_v);
+  m.delta_rad(d.delta_rad);
+}
+
+sim::ConsensusData from_msg(const msg::Consensus& m) {
+  return sim::ConsensusData{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(),
+                            m.p_star_islanded_w(), m.q_star_islanded_var(), m.s_rated_va()};
+}
+
+void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
+  m.ibr_id(d.ibr_id);
+  m.omega_secondary_rad_s(d.omega_secondary_rad_s);
+  m.q_ratio(d.q_ratio);
+  m.theta_rad(d.theta_rad);
+  m.p_star_islanded_w(d.p_star_islanded_w);
+  m.q_star_islanded_var(d.q_star_islanded_var);
+  m.s_rated_va(d.s_rated_va);
+}
+
+sim::SyncData from_msg(const msg::SyncStatus& m) { return sim::SyncData{m.ibr_id(), m.sync_local(), m.sync()}; }
+
+void to_msg(const sim::SyncData& d, msg::SyncStatus& m) {
+  m.ibr_id(d.ibr_id);
+  m.sync_local(d.sync_local);
+  m.sync(d.sync);
+}
+
+}  // namespace nmg::dds

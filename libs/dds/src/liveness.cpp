@@ -1,0 +1,71 @@
+#include "nmg/dds/liveness.h"
+
+#include <algorithm>
+
+#include "nmg/dds/topics.h"
+
+namespace nmg::dds {
+
+HeartbeatPublisher::HeartbeatPublisher(DdsContext& ctx)
+    : writer_(ctx.writer<msg::HeartbeatPubSubType>(kHeartbeatTopic, QosClass::Heartbeat, 0)),
+      self_(ctx.self()),
+      period_ns_(ctx.config().heartbeat_ns),
+      thread_([this] { run(); }) {}
+
+HeartbeatPublisher::~HeartbeatPublisher() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void HeartbeatPublisher::run() {
+  msg::Heartbeat hb;
+  hb.role(static_cast<msg::Role>(self_.role));
+  hb.id(self_.id);
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    hb.seq(hb.seq() + 1);
+    writer_.publish(hb, 0);
+    wake_.wait_for(lock, std::chrono::nanoseconds(period_ns_), [this] { return stop_; });
+  }
+}
+
+LivenessWatch::LivenessWatch(DdsContext& ctx, std::vector<ProcessId> watched)
+    : watched_(std::move(watched)),
+      reader_(ctx.reader<msg::HeartbeatPubSubType>(kHeartbeatTopic, QosClass::Heartbeat, 0, this,
+                                                   fdds::StatusMask::liveliness_changed())) {}
+
+void LivenessWatch::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) {
+  if (status.not_alive_count_change > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost_handles_.push_back(status.last_publication_handle);
+  }
+}
+
+bool LivenessWatch::seen(ProcessId p) const {
+  return std::any_of(writer_of_.begin(), writer_of_.end(), [&](const auto& kv) { return kv.second == p; });
+}
+
+std::vector<ProcessId> LivenessWatch::poll_lost() {
+  reader_.take_all([&](const msg::Heartbeat& hb, const fdds::SampleInfo& info) {
+    writer_of_[info.publication_handle] = ProcessId{static_cast<Role>(hb.role()), hb.id()};
+  });
+  std::vector<fdds::InstanceHandle_t> handles;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    handles.swap(lost_handles_);
+  }
+  std::vector<ProcessId> lost;
+  for (const auto& h : handles) {
+    auto it = writer_of_.find(h);
+    if (it == writer_of_.end()) continue;
+    if (std::find(watched_.begin(), watched_.end(), it->second) != watched_.end()) lost.push_back(it->second);
+    writer_of_.erase(it);
+  }
+  return lost;
+}
+
+}  // namespace nmg::dds

@@ -1,0 +1,124 @@
+#include "nmg/dds/node_runtime.h"
+
+#include <csignal>
+#include <cstdio>
+#include <sys/prctl.h>
+#include <thread>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "nmg/core/input_error.h"
+#include "nmg/dds/duration.h"
+#include "nmg/dds/topics.h"
+#include "nmg/scenario/scenario_loader.h"
+#include "nmg/scenario/wiring.h"
+
+namespace nmg::dds {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+int g_parent_pid = 0;
+
+extern "C" void on_stop_signal(int) {
+  g_stop = 1;
+  // If the orderly shutdown hangs, the default SIGALRM action ends the process.
+  alarm(2);
+}
+
+void install_signals(int parent_pid) {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+  g_parent_pid = parent_pid;
+  if (parent_pid > 0) {
+    // The launcher's death (even SIGKILL) becomes our SIGTERM.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent_pid) g_stop = 1;  // it died before prctl
+  }
+}
+
+}  // namespace
+
+ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
+  const Wiring w = make_wiring(s);
+  return ParticipantSpec{args.domain_id, self, w.participant_index(self), w.participant_count(),
+                         s.time.control_period_ns};
+}
+
+bool stop_requested() { return g_stop != 0 || (g_parent_pid > 0 && getppid() != g_parent_pid); }
+
+int node_main(int argc, char** argv, Role role,
+              const std::function<int(const NodeArgs&, const Scenario&)>& body) {
+  NodeArgs args;
+  CLI::App app{"NMG " + role_name(role) + " process (started by the launcher, `nmg run`)"};
+  app.add_option("--scenario", args.scenario_path, "scenario YAML file")->required();
+  app.add_option("--out", args.out_dir, "output folder")->required();
+  app.add_option("--domain", args.domain_id, "DDS domain id of the run")->required()->check(CLI::Range(0, 232));
+  if (role == Role::Agent || role == Role::Relay) {
+    app.add_option("--id", args.id, role == Role::Agent ? "IBR id" : "breaker id")->required();
+  }
+  app.add_option("--run-epoch-ns", args.run_epoch_ns, "wall-clock start of the run (ns since epoch)");
+  app.add_option("--parent-pid", args.parent_pid, "exit when this process exits");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  install_signals(args.parent_pid);
+  spdlog::set_pattern("[%H:%M:%S.%e] [" + to_string(ProcessId{role, args.id}) + "] %v");
+  try {
+    const Scenario s = load_scenario(args.scenario_path);
+    return body(args, s);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("failed: {}", e.what());
+    return 1;
+  }
+}
+
+void Waiter::attach(fdds::Condition* c) { waitset_.attach_condition(*c); }
+
+void Waiter::wait(std::chrono::microseconds timeout) {
+  waitset_.wait(active_, duration_of(timeout.count() * 1000));
+}
+
+StatusWriter::StatusWriter(DdsContext& ctx)
+    : writer_(ctx.writer<msg::ProcessStatusPubSubType>(kProcessStatusTopic, QosClass::State, 0)), self_(ctx.self()) {}
+
+void StatusWriter::publish(msg::ProcessState state, const std::string& detail) {
+  msg::ProcessStatus st;
+  st.role(static_cast<msg::Role>(self_.role));
+  st.id(self_.id);
+  st.state(state);
+  st.detail(detail.substr(0, 255));
+  writer_.publish(st, 0);
+}
+
+RunControlReader::RunControlReader(DdsContext& ctx)
+    : reader_(ctx.reader<msg::RunControlPubSubType>(kRunControlTopic, QosClass::State, 0)) {}
+
+std::vector<msg::RunControl> RunControlReader::poll() {
+  std::vector<msg::RunControl> out;
+  reader_.take_all([&](const msg::RunControl& rc, const fdds::SampleInfo&) { out.push_back(rc); });
+  return out;
+}
+
+bool wait_for(const std::function<bool()>& done, std::int64_t timeout_ns) {
+  // Plain polling: the wait set would return at once for samples nobody
+  // takes yet (heartbeats), and start-up is not latency critical.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(timeout_ns);
+  while (!done()) {
+    if (stop_requested() || std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace nmg::dds

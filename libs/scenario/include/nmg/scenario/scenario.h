@@ -1,0 +1,102 @@
+#pragma once
+// The scenario: one YAML file describes a whole run (docs/scenario.md lists
+// every field with its unit and default). Times are kept as integer ns.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nmg/core/link_model.h"
+#include "nmg/core/sim_time.h"
+
+namespace nmg {
+
+enum class ClockMode { Lockstep, Realtime };
+enum class PlantModelKind { Standin, Emt };
+enum class AgentModelKind { Standin, Paper };
+
+struct TimeConfig {
+  ClockMode mode = ClockMode::Lockstep;
+  std::int64_t control_period_ns = 11'100'000;  // paper: 11.1 ms primary/secondary step
+  std::int64_t emt_step_ns = 20'000;            // must divide the control period
+  std::int64_t duration_ns = 10 * kNsPerSecond;
+  double realtime_scale = 1.0;                  // realtime mode: sim seconds per wall second
+};
+
+struct DirectedLinkConfig {
+  std::uint16_t from_ibr = 0;
+  std::uint16_t to_ibr = 0;   // 0 with to_relay set: a link to a relay
+  std::uint16_t to_relay = 0;
+  LinkParams params;
+};
+
+struct CommunicationConfig {
+  std::int64_t t_com_ns = kNsPerSecond;  // paper: T_com = 1 s
+  std::vector<std::pair<std::uint16_t, std::uint16_t>> edges;  // undirected IBR pairs
+  LinkParams default_agent_link;  // agent -> agent
+  LinkParams default_relay_link;  // agent -> relay
+  std::vector<DirectedLinkConfig> links;
+};
+
+struct DdsConfig {
+  std::optional<int> domain_id;          // unset: the launcher picks a free one per run
+  std::string transport = "shm+udp";     // shm+udp | udp
+  bool data_sharing = true;              // for the unkeyed per-sender topics
+  std::int64_t lease_ns = 2 * kNsPerSecond;
+  std::int64_t heartbeat_ns = 250 * kNsPerMilli;
+  std::int64_t stall_timeout_ns = 20 * kNsPerSecond;
+  std::int64_t startup_timeout_ns = 60 * kNsPerSecond;
+  std::string profiles_xml;              // optional Fast DDS XML profiles file
+};
+
+struct MicrogridConfig {
+  std::uint16_t id = 0;
+  std::string name;
+};
+
+struct IbrConfig {
+  std::uint16_t id = 0;
+  std::string name;
+  std::uint16_t mg = 0;
+  std::string bus;
+  double rating_va = 1.0e6;
+};
+
+struct BreakerConfig {
+  std::uint16_t id = 0;
+  std::string name;
+  std::uint16_t mg_a = 0;
+  std::uint16_t mg_b = 0;
+  bool initially_closed = false;
+};
+
+// Stand-in dynamics drive the protocol until the EMT plant and the paper's
+// controllers take over; they are kept for protocol tests and benchmarks.
+struct StandinConfig {
+  double coupling_w_per_rad = 2.0e5;   // active power per rad of angle across a closed breaker
+  double load_w_base = 3.0e5;          // IBR i serves load_w_base * (1 + 0.1 i)
+  double droop_rad_s_per_w = 1.0e-6;   // paper Table II m
+  double consensus_gain = 0.5;         // per second
+  double sync_tolerance_rad_s = 0.02 * 2.0 * 3.141592653589793;
+};
+
+struct Scenario {
+  std::string source_file;
+  std::string name;
+  std::uint64_t seed = 1;
+  TimeConfig time;
+  CommunicationConfig communication;
+  DdsConfig dds;
+  std::vector<MicrogridConfig> microgrids;
+  std::vector<IbrConfig> ibrs;
+  std::vector<BreakerConfig> breakers;
+  PlantModelKind plant_model = PlantModelKind::Standin;
+  AgentModelKind agent_model = AgentModelKind::Standin;
+  StandinConfig standin;
+  int record_decimation = 1;  // record every n-th control tick
+
+  ControlClock clock() const { return ControlClock{time.control_period_ns}; }
+  Tick last_tick() const { return time.duration_ns / time.control_period_ns; }
+};
+
+}  // namespace nmg

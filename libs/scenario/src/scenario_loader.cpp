@@ -1,0 +1,183 @@
+#include "nmg/scenario/scenario_loader.h"
+
+#include "nmg/scenario/scenario_checks.h"
+#include "nmg/scenario/yaml_field.h"
+
+namespace nmg {
+
+namespace {
+
+constexpr double kMs = 1.0e6;
+constexpr double kS = 1.0e9;
+constexpr double kUs = 1.0e3;
+
+std::uint16_t as_id(const YamlField& f) { return static_cast<std::uint16_t>(f.as_int_in(1, kMaxIds)); }
+
+LinkParams read_link_params(const YamlField& f, const LinkParams& base) {
+  LinkParams p = base;
+  if (!f.present()) return p;
+  if (f["latency_ms"].present()) p.latency_ns = f["latency_ms"].as_duration_ns(kMs);
+  if (f["jitter_ms"].present()) p.jitter_ns = f["jitter_ms"].as_duration_ns(kMs);
+  if (f["loss"].present()) p.loss_probability = f["loss"].as_double_in(0.0, 1.0);
+  f["outages_s"].for_each([&](const YamlField& w) {
+    if (w.size() != 2) w.fail("must be [start_s, end_s]");
+    OutageWindow o{w.at(0).as_duration_ns(kS), w.at(1).as_duration_ns(kS)};
+    if (o.end_ns <= o.start_ns) w.fail("end must be after start");
+    p.outages.push_back(o);
+  });
+  return p;
+}
+
+void read_time(const YamlField& f, TimeConfig& t) {
+  f.allow_keys({"mode", "control_period_ms", "emt_step_us", "duration_s", "realtime_scale"});
+  const std::string mode = f["mode"].as_string_or("lockstep");
+  if (mode == "lockstep") t.mode = ClockMode::Lockstep;
+  else if (mode == "realtime") t.mode = ClockMode::Realtime;
+  else f["mode"].fail("must be lockstep or realtime, not '" + mode + "'");
+  if (f["control_period_ms"].present()) t.control_period_ns = f["control_period_ms"].as_duration_ns(kMs, 1.0e-3);
+  if (f["emt_step_us"].present()) t.emt_step_ns = f["emt_step_us"].as_duration_ns(kUs, 1.0e-3);
+  if (f["duration_s"].present()) t.duration_ns = f["duration_s"].as_duration_ns(kS, 0.0);
+  if (f["realtime_scale"].present()) t.realtime_scale = f["realtime_scale"].as_double_in(1.0e-3, 1.0e3);
+  if (t.control_period_ns % t.emt_step_ns != 0) {
+    f["emt_step_us"].fail("must divide the control period exactly (" + std::to_string(t.control_period_ns) +
+                          " ns is not a multiple of " + std::to_string(t.emt_step_ns) + " ns)");
+  }
+}
+
+void read_communication(const YamlField& f, const Scenario& s, CommunicationConfig& c) {
+  f.allow_keys({"t_com_ms", "graph", "edges", "agent_link", "relay_link", "links"});
+  if (f["t_com_ms"].present()) c.t_com_ns = f["t_com_ms"].as_duration_ns(kMs, 1.0e-3);
+  const std::string graph = f["graph"].as_string_or("mg_adjacency");
+  if (graph == "explicit") {
+    f.required("edges").for_each([&](const YamlField& e) {
+      if (e.size() != 2) e.fail("must be a pair [ibr_a, ibr_b]");
+      c.edges.emplace_back(as_id(e.at(0)), as_id(e.at(1)));
+    });
+  } else if (graph == "mg_adjacency") {
+    if (f["edges"].present()) f["edges"].fail("only allowed with graph: explicit");
+    // IBRs are neighbours when their MGs share a breaker or are the same MG.
+    for (std::size_t a = 0; a < s.ibrs.size(); ++a) {
+      for (std::size_t b = a + 1; b < s.ibrs.size(); ++b) {
+        const auto ma = s.ibrs[a].mg, mb = s.ibrs[b].mg;
+        bool adjacent = ma == mb;
+        for (const auto& br : s.breakers) {
+          adjacent = adjacent || (br.mg_a == ma && br.mg_b == mb) || (br.mg_a == mb && br.mg_b == ma);
+        }
+        if (adjacent) c.edges.emplace_back(s.ibrs[a].id, s.ibrs[b].id);
+      }
+    }
+  } else {
+    f["graph"].fail("must be mg_adjacency or explicit, not '" + graph + "'");
+  }
+  for (const char* key : {"agent_link", "relay_link"}) {
+    f[key].allow_keys({"latency_ms", "jitter_ms", "loss", "outages_s"});
+  }
+  c.default_agent_link = read_link_params(f["agent_link"], LinkParams{});
+  c.default_relay_link = read_link_params(f["relay_link"], LinkParams{});
+  f["links"].for_each([&](const YamlField& l) {
+    l.allow_keys({"from", "to", "to_relay", "latency_ms", "jitter_ms", "loss", "outages_s"});
+    DirectedLinkConfig d;
+    d.from_ibr = as_id(l.required("from"));
+    if (l["to"].present() == l["to_relay"].present()) l.fail("needs exactly one of 'to' (an IBR) or 'to_relay'");
+    if (l["to"].present()) d.to_ibr = as_id(l["to"]);
+    else d.to_relay = as_id(l["to_relay"]);
+    d.params = read_link_params(l, d.to_ibr ? c.default_agent_link : c.default_relay_link);
+    c.links.push_back(d);
+  });
+}
+
+void read_dds(const YamlField& f, DdsConfig& d) {
+  f.allow_keys({"domain_id", "transport", "data_sharing", "lease_ms", "heartbeat_ms", "stall_timeout_ms",
+                "startup_timeout_ms", "profiles_xml"});
+  if (f["domain_id"].present() && f["domain_id"].as_string() != "auto") {
+    d.domain_id = static_cast<int>(f["domain_id"].as_int_in(0, 232));
+  }
+  d.transport = f["transport"].as_string_or(d.transport);
+  // UDP on loopback is always on: the launcher talks over it (it keeps no
+  // shared memory of its own, so even a killed launcher leaves none behind).
+  if (d.transport != "shm+udp" && d.transport != "udp") {
+    f["transport"].fail("must be shm+udp or udp, not '" + d.transport + "'");
+  }
+  d.data_sharing = f["data_sharing"].as_bool_or(d.data_sharing);
+  if (f["lease_ms"].present()) d.lease_ns = f["lease_ms"].as_duration_ns(kMs, 10.0);
+  if (f["heartbeat_ms"].present()) d.heartbeat_ns = f["heartbeat_ms"].as_duration_ns(kMs, 1.0);
+  if (f["stall_timeout_ms"].present()) d.stall_timeout_ns = f["stall_timeout_ms"].as_duration_ns(kMs, 10.0);
+  if (f["startup_timeout_ms"].present()) d.startup_timeout_ns = f["startup_timeout_ms"].as_duration_ns(kMs, 10.0);
+  d.profiles_xml = f["profiles_xml"].as_string_or("");
+  if (d.heartbeat_ns * 2 > d.lease_ns) f["heartbeat_ms"].fail("must be at most half of lease_ms");
+}
+
+void read_topology(const YamlField& root, Scenario& s) {
+  root.required("microgrids").for_each([&](const YamlField& m) {
+    m.allow_keys({"id", "name"});
+    s.microgrids.push_back({as_id(m.required("id")), m["name"].as_string_or("")});
+  });
+  root.required("ibrs").for_each([&](const YamlField& i) {
+    i.allow_keys({"id", "name", "mg", "bus", "rating_kva"});
+    IbrConfig c;
+    c.id = as_id(i.required("id"));
+    c.name = i["name"].as_string_or("IBR" + std::to_string(c.id));
+    c.mg = as_id(i.required("mg"));
+    c.bus = i["bus"].as_string_or("");
+    if (i["rating_kva"].present()) c.rating_va = 1.0e3 * i["rating_kva"].as_double_in(1.0e-3, 1.0e6);
+    s.ibrs.push_back(c);
+  });
+  root["breakers"].for_each([&](const YamlField& b) {
+    b.allow_keys({"id", "name", "mg_a", "mg_b", "initially_closed"});
+    BreakerConfig c;
+    c.id = as_id(b.required("id"));
+    c.name = b["name"].as_string_or("BRK" + std::to_string(c.id));
+    c.mg_a = as_id(b.required("mg_a"));
+    c.mg_b = as_id(b.required("mg_b"));
+    c.initially_closed = b["initially_closed"].as_bool_or(false);
+    s.breakers.push_back(c);
+  });
+}
+
+void read_models(const YamlField& root, Scenario& s) {
+  const YamlField plant = root["plant"];
+  plant.allow_keys({"model", "standin"});
+  const std::string pm = plant["model"].as_string_or("standin");
+  if (pm == "standin") s.plant_model = PlantModelKind::Standin;
+  else if (pm == "emt") s.plant_model = PlantModelKind::Emt;
+  else plant["model"].fail("must be standin or emt, not '" + pm + "'");
+  const YamlField st = plant["standin"];
+  st.allow_keys({"coupling_w_per_rad", "load_w_base", "droop_rad_s_per_w", "consensus_gain", "sync_tolerance_hz"});
+  s.standin.coupling_w_per_rad = st["coupling_w_per_rad"].as_double_or(s.standin.coupling_w_per_rad);
+  s.standin.load_w_base = st["load_w_base"].as_double_or(s.standin.load_w_base);
+  s.standin.droop_rad_s_per_w = st["droop_rad_s_per_w"].as_double_or(s.standin.droop_rad_s_per_w);
+  s.standin.consensus_gain = st["consensus_gain"].as_double_or(s.standin.consensus_gain);
+  if (st["sync_tolerance_hz"].present()) {
+    s.standin.sync_tolerance_rad_s = 2.0 * 3.141592653589793 * st["sync_tolerance_hz"].as_double_in(0.0, 10.0);
+  }
+  const YamlField agents = root["agents"];
+  agents.allow_keys({"model"});
+  const std::string am = agents["model"].as_string_or("standin");
+  if (am == "standin") s.agent_model = AgentModelKind::Standin;
+  else if (am == "paper") s.agent_model = AgentModelKind::Paper;
+  else agents["model"].fail("must be standin or paper, not '" + am + "'");
+  const YamlField out = root["output"];
+  out.allow_keys({"decimation"});
+  if (out["decimation"].present()) s.record_decimation = static_cast<int>(out["decimation"].as_int_in(1, 1000000));
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const YamlField root = YamlField::load_file(path);
+  root.allow_keys({"name", "seed", "time", "communication", "dds", "microgrids", "ibrs", "breakers", "plant",
+                   "agents", "output"});
+  Scenario s;
+  s.source_file = path;
+  s.name = root.required("name").as_string();
+  if (root["seed"].present()) s.seed = static_cast<std::uint64_t>(root["seed"].as_int_in(0, INT64_MAX));
+  read_time(root["time"], s.time);
+  read_topology(root, s);
+  read_communication(root["communication"], s, s.communication);
+  read_dds(root["dds"], s.dds);
+  read_models(root, s);
+  check_scenario(s);
+  return s;
+}
+
+}  // namespace nmg

@@ -1,0 +1,52 @@
+#pragma once
+// The transport-free part of an IBR agent process: it files incoming
+// neighbour samples through the link model, says when tick k may be handled
+// (every sample due by k from every live neighbour is in), and runs the logic.
+// The DDS node and the in-process runner both drive exactly this code.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "nmg/core/periodic_schedule.h"
+#include "nmg/scenario/wiring.h"
+#include "nmg/sim/agent_logic.h"
+
+namespace nmg::sim {
+
+struct AgentPublish {
+  CommandData command;
+  std::optional<ConsensusData> consensus;  // set on T_com ticks
+  SyncData sync;
+};
+
+class AgentCore {
+ public:
+  AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
+            std::unique_ptr<AgentLogic> logic);
+
+  std::uint16_t id() const { return id_; }
+  const std::vector<std::uint16_t>& consensus_sources() const { return consensus_ids_; }
+  const std::vector<std::uint16_t>& sync_sources() const { return sync_ids_; }
+
+  void on_consensus(Tick send_tick, const ConsensusData& c);
+  void on_sync(Tick send_tick, const SyncData& s);
+
+  // Every sample the link model makes due by clock.tick from every live source is in.
+  bool ready(const ClockData& clock) const;
+  AgentPublish handle(const ClockData& clock, const MeasurementData& m);
+
+  const AgentLogic& logic() const { return *logic_; }
+
+ private:
+  template <class T>
+  static std::vector<NeighbourView<T>> release(std::vector<PeerInbox<T>>& boxes, const ClockData& clock);
+
+  std::uint16_t id_;
+  PeriodicSchedule consensus_schedule_;
+  std::vector<std::uint16_t> consensus_ids_, sync_ids_;
+  std::vector<PeerInbox<ConsensusData>> consensus_in_;
+  std::vector<PeerInbox<SyncData>> sync_in_;
+  std::unique_ptr<AgentLogic> logic_;
+};
+
+}  // namespace nmg::sim

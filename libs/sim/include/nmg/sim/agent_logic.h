@@ -1,0 +1,40 @@
+#pragma once
+// One IBR agent's control law, called once per control tick with everything
+// the link model lets it see. Implementations: the stand-in (protocol tests)
+// and the paper's controller.
+#include <optional>
+#include <vector>
+
+#include "nmg/core/peer_inbox.h"
+#include "nmg/sim/recordable.h"
+#include "nmg/sim/sample_data.h"
+
+namespace nmg::sim {
+
+template <class T>
+struct NeighbourView {
+  std::uint16_t ibr_id = 0;
+  bool live = false;                      // in the run at this tick
+  std::optional<HeldSample<T>> latest;    // newest sample the link let through
+  Tick age_ticks(Tick now) const { return latest ? now - latest->send_tick : -1; }
+};
+
+struct AgentTickInput {
+  ClockData clock;
+  MeasurementData measurement;
+  std::vector<NeighbourView<ConsensusData>> consensus;  // communication neighbours
+  std::vector<NeighbourView<SyncData>> sync;            // physically adjacent IBRs
+};
+
+struct AgentTickOutput {
+  CommandData command;
+  ConsensusData consensus;  // published only when the T_com schedule fires
+  SyncData sync;
+};
+
+class AgentLogic : public Recordable {
+ public:
+  virtual AgentTickOutput step(const AgentTickInput& in) = 0;
+};
+
+}  // namespace nmg::sim

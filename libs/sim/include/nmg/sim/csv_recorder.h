@@ -1,0 +1,33 @@
+#pragma once
+// Time series of one process: a row per recorded tick, values printed with a
+// fixed format so that equal runs give byte-identical files.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "nmg/core/sim_time.h"
+#include "nmg/sim/recordable.h"
+
+namespace nmg::sim {
+
+class CsvRecorder {
+ public:
+  CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation);
+  ~CsvRecorder();
+  CsvRecorder(const CsvRecorder&) = delete;
+  CsvRecorder& operator=(const CsvRecorder&) = delete;
+
+  // Records tick k if it falls on the decimation grid.
+  void record(Tick k);
+  void flush();
+
+ private:
+  std::FILE* file_;
+  const Recordable& source_;
+  ControlClock clock_;
+  int decimation_;
+  std::vector<double> row_;
+  std::string line_;
+};
+
+}  // namespace nmg::sim

@@ -1,0 +1,13 @@
+#pragma once
+// Where each process writes in the run's output folder.
+#include <cstdint>
+#include <string>
+
+#include "nmg/core/process_id.h"
+
+namespace nmg::sim {
+
+std::string timeseries_path(const std::string& out_dir, ProcessId p);  // <name>.csv
+std::string events_path(const std::string& out_dir, ProcessId p);      // events_<name>.jsonl
+
+}  // namespace nmg::sim

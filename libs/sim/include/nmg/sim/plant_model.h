@@ -1,0 +1,20 @@
+#pragma once
+// The physics behind the plant process, advanced one control period at a
+// time with the commands held over the period.
+#include <cstdint>
+
+#include "nmg/sim/recordable.h"
+#include "nmg/sim/sample_data.h"
+
+namespace nmg::sim {
+
+class PlantModel : public Recordable {
+ public:
+  virtual void set_breaker(std::uint16_t breaker_id, bool closed) = 0;
+  virtual void apply_command(const CommandData& command) = 0;
+  // Advances from t_from to t_to (one control period).
+  virtual void advance(SimTimeNs t_from, SimTimeNs t_to) = 0;
+  virtual MeasurementData measure(std::uint16_t ibr_id) const = 0;
+};
+
+}  // namespace nmg::sim

@@ -1,0 +1,33 @@
+#pragma once
+// The transport-free part of a breaker relay process (see AgentCore).
+#include <memory>
+#include <vector>
+
+#include "nmg/scenario/wiring.h"
+#include "nmg/sim/relay_logic.h"
+
+namespace nmg::sim {
+
+class RelayCore {
+ public:
+  RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t breaker_id,
+            std::unique_ptr<RelayLogic> logic);
+
+  std::uint16_t id() const { return id_; }
+  const std::vector<std::uint16_t>& sources() const { return source_ids_; }
+
+  void on_sync(Tick send_tick, const SyncData& s);
+  bool ready(const ClockData& clock) const;
+  // The close decision for this tick.
+  bool handle(const ClockData& clock);
+
+  const RelayLogic& logic() const { return *logic_; }
+
+ private:
+  std::uint16_t id_;
+  std::vector<std::uint16_t> source_ids_;
+  std::vector<PeerInbox<SyncData>> sync_in_;
+  std::unique_ptr<RelayLogic> logic_;
+};
+
+}  // namespace nmg::sim

@@ -1,0 +1,21 @@
+#pragma once
+// One breaker relay's close logic, called once per control tick.
+#include <vector>
+
+#include "nmg/sim/agent_logic.h"
+
+namespace nmg::sim {
+
+struct RelayTickInput {
+  ClockData clock;
+  std::uint16_t breaker_id = 0;
+  std::vector<NeighbourView<SyncData>> sides;  // IBRs of the two MGs
+};
+
+class RelayLogic : public Recordable {
+ public:
+  // True: close (or keep closed) the breaker.
+  virtual bool step(const RelayTickInput& in) = 0;
+};
+
+}  // namespace nmg::sim

@@ -1,0 +1,42 @@
+#pragma once
+// The content of the samples as plain structs: the logic works on these, the
+// DDS nodes convert them to and from the generated IDL types.
+#include <cstdint>
+
+#include "nmg/core/process_id.h"
+#include "nmg/core/sim_time.h"
+
+namespace nmg::sim {
+
+struct ClockData {
+  Tick tick = 0;
+  IdMask live_agents = 0;
+  IdMask live_relays = 0;
+  IdMask breakers_closed = 0;
+  Tick last_tick = 0;
+  bool finished() const { return tick >= last_tick; }
+};
+
+struct MeasurementData {
+  std::uint16_t ibr_id = 0;
+  double p_w = 0, q_var = 0, v_peak_v = 0, omega_rad_s = 0, theta_rad = 0;
+};
+
+struct CommandData {
+  std::uint16_t ibr_id = 0;
+  double omega_rad_s = 0, v_peak_v = 0, delta_rad = 0;
+};
+
+struct ConsensusData {
+  std::uint16_t ibr_id = 0;
+  double omega_secondary_rad_s = 0, q_ratio = 0, theta_rad = 0;
+  double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
+};
+
+struct SyncData {
+  std::uint16_t ibr_id = 0;
+  bool sync_local = false;
+  bool sync = false;
+};
+
+}  // namespace nmg::sim

@@ -1,0 +1,70 @@
+#pragma once
+// Stand-in dynamics that exercise every topic of the protocol before (and
+// besides) the EMT plant and the paper's controllers: a linearized
+// swing-free angle network, droop with a consensus-based frequency
+// restoration, a phase pull, a sync flag and a latch. Not a physical model;
+// kept for protocol tests and benchmarks.
+#include <map>
+#include <vector>
+
+#include "nmg/scenario/scenario.h"
+#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/plant_model.h"
+#include "nmg/sim/relay_logic.h"
+
+namespace nmg::sim {
+
+inline constexpr double kNominalOmega = 2.0 * 3.141592653589793 * 60.0;
+
+class StandinPlant : public PlantModel {
+ public:
+  explicit StandinPlant(const Scenario& s);
+
+  void set_breaker(std::uint16_t breaker_id, bool closed) override;
+  void apply_command(const CommandData& command) override;
+  void advance(SimTimeNs t_from, SimTimeNs t_to) override;
+  MeasurementData measure(std::uint16_t ibr_id) const override;
+  std::vector<std::string> record_columns() const override;
+  void record_values(std::vector<double>& out) const override;
+
+ private:
+  struct Ibr {
+    std::uint16_t id, mg;
+    double load_w, theta_rad, omega_rad_s, v_peak_v;
+    CommandData command;
+  };
+  double p_of(const Ibr& i) const;
+
+  StandinConfig cfg_;
+  std::vector<Ibr> ibrs_;
+  std::vector<BreakerConfig> breakers_;
+  std::map<std::uint16_t, bool> closed_;
+};
+
+class StandinAgent : public AgentLogic {
+ public:
+  StandinAgent(const Scenario& s, std::uint16_t ibr_id);
+  AgentTickOutput step(const AgentTickInput& in) override;
+  std::vector<std::string> record_columns() const override;
+  void record_values(std::vector<double>& out) const override;
+
+ private:
+  StandinConfig cfg_;
+  double dt_s_;
+  double p_star_w_;
+  double omega_secondary_ = 0.0;
+  double omega_cmd_ = kNominalOmega;
+  bool sync_local_ = false, sync_ = false;
+};
+
+class StandinRelay : public RelayLogic {
+ public:
+  bool step(const RelayTickInput& in) override;
+  std::vector<std::string> record_columns() const override { return {"close"}; }
+  void record_values(std::vector<double>& out) const override { out.push_back(closed_ ? 1.0 : 0.0); }
+
+ private:
+  bool closed_ = false;
+};
+
+}  // namespace nmg::sim

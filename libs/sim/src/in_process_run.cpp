@@ -1,0 +1,80 @@
+#include "nmg/sim/in_process_run.h"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "nmg/sim/agent_core.h"
+#include "nmg/sim/csv_recorder.h"
+#include "nmg/sim/event_log.h"
+#include "nmg/sim/model_factory.h"
+#include "nmg/sim/output_files.h"
+#include "nmg/sim/plant_core.h"
+#include "nmg/sim/relay_core.h"
+
+namespace nmg::sim {
+
+InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns) {
+  const Wiring wiring = make_wiring(s);
+  const LinkModel link = make_link_model(s);
+  const bool write = !out_dir.empty();
+  const ProcessId plant_id{Role::Plant, 0};
+  std::unique_ptr<EventLog> plant_events;
+  if (write) plant_events = std::make_unique<EventLog>(events_path(out_dir, plant_id), "plant", run_epoch_ns, s.clock());
+  PlantCore plant(s, wiring, make_plant_model(s), [&](Tick k, const std::string& kind, const std::string& detail) {
+    if (plant_events) plant_events->log(k, kind, detail);
+  });
+
+  std::vector<AgentCore> agents;
+  std::vector<RelayCore> relays;
+  for (const auto& i : s.ibrs) agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id));
+  for (const auto& b : s.breakers) relays.emplace_back(s, wiring, link, b.id, make_relay_logic(s, b.id));
+
+  std::vector<std::unique_ptr<CsvRecorder>> recorders;
+  std::unique_ptr<CsvRecorder> plant_rec;
+  if (write) {
+    plant_rec = std::make_unique<CsvRecorder>(timeseries_path(out_dir, plant_id), plant, s.clock(), s.record_decimation);
+    for (const auto& a : agents) {
+      recorders.push_back(std::make_unique<CsvRecorder>(timeseries_path(out_dir, {Role::Agent, a.id()}), a.logic(),
+                                                        s.clock(), s.record_decimation));
+    }
+    for (const auto& r : relays) {
+      recorders.push_back(std::make_unique<CsvRecorder>(timeseries_path(out_dir, {Role::Relay, r.id()}), r.logic(),
+                                                        s.clock(), s.record_decimation));
+    }
+  }
+
+  InProcessStats stats;
+  stats.tick_ns.reserve(static_cast<std::size_t>(s.last_tick()));
+  while (true) {
+    const ClockData clock = plant.clock();
+    if (plant_rec) plant_rec->record(clock.tick);
+    if (clock.finished()) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      if (!agents[a].ready(clock)) throw std::logic_error("in-process agent not ready: protocol error");
+      const AgentPublish pub = agents[a].handle(clock, plant.measurements()[a]);
+      if (write) recorders[a]->record(clock.tick);
+      plant.on_command(clock.tick, pub.command);
+      for (auto& other : agents) {
+        other.on_sync(clock.tick, pub.sync);
+        if (pub.consensus) other.on_consensus(clock.tick, *pub.consensus);
+      }
+      for (auto& r : relays) r.on_sync(clock.tick, pub.sync);
+    }
+    for (std::size_t r = 0; r < relays.size(); ++r) {
+      if (!relays[r].ready(clock)) throw std::logic_error("in-process relay not ready: protocol error");
+      const bool close = relays[r].handle(clock);
+      if (write) recorders[agents.size() + r]->record(clock.tick);
+      plant.on_breaker_command(clock.tick, relays[r].id(), close);
+    }
+    if (!plant.tick_complete()) throw std::logic_error("in-process tick incomplete: protocol error");
+    plant.advance();
+    stats.tick_ns.push_back(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    ++stats.ticks;
+  }
+  return stats;
+}
+
+}  // namespace nmg::sim

@@ -1,0 +1,11 @@
+#include "nmg/sim/output_files.h"
+
+namespace nmg::sim {
+
+std::string timeseries_path(const std::string& out_dir, ProcessId p) { return out_dir + "/" + to_string(p) + ".csv"; }
+
+std::string events_path(const std::string& out_dir, ProcessId p) {
+  return out_dir + "/events_" + to_string(p) + ".jsonl";
+}
+
+}  // namespace nmg::sim

@@ -1,0 +1,113 @@
+#include "nmg/sim/standin.h"
+
+#include <cmath>
+
+namespace nmg::sim {
+
+namespace {
+constexpr double kNominalV = 480.0 * 1.4142135623730951 / 1.7320508075688772;
+double wrap(double a) { return std::remainder(a, 2.0 * 3.141592653589793); }
+}  // namespace
+
+StandinPlant::StandinPlant(const Scenario& s) : cfg_(s.standin), breakers_(s.breakers) {
+  for (const auto& i : s.ibrs) {
+    const double load = cfg_.load_w_base * (1.0 + 0.1 * i.id);
+    ibrs_.push_back(Ibr{i.id, i.mg, load, 0.1 * i.id, kNominalOmega, kNominalV,
+                        CommandData{i.id, kNominalOmega, kNominalV, 0.0}});
+  }
+}
+
+void StandinPlant::set_breaker(std::uint16_t breaker_id, bool closed) { closed_[breaker_id] = closed; }
+
+void StandinPlant::apply_command(const CommandData& command) {
+  for (auto& i : ibrs_) {
+    if (i.id == command.ibr_id) i.command = command;
+  }
+}
+
+double StandinPlant::p_of(const Ibr& i) const {
+  double p = i.load_w;
+  for (const auto& b : breakers_) {
+    if (!closed_.at(b.id) || (b.mg_a != i.mg && b.mg_b != i.mg)) continue;
+    const auto other_mg = b.mg_a == i.mg ? b.mg_b : b.mg_a;
+    for (const auto& j : ibrs_) {
+      if (j.mg == other_mg) p += cfg_.coupling_w_per_rad * std::sin(i.theta_rad - j.theta_rad);
+    }
+  }
+  return p;
+}
+
+void StandinPlant::advance(SimTimeNs t_from, SimTimeNs t_to) {
+  const double dt = static_cast<double>(t_to - t_from) * 1e-9;
+  for (auto& i : ibrs_) {
+    i.omega_rad_s = i.command.omega_rad_s;
+    i.v_peak_v = i.command.v_peak_v;
+    i.theta_rad = wrap(i.theta_rad + (i.omega_rad_s - kNominalOmega) * dt);
+  }
+}
+
+MeasurementData StandinPlant::measure(std::uint16_t ibr_id) const {
+  for (const auto& i : ibrs_) {
+    if (i.id == ibr_id) return MeasurementData{i.id, p_of(i), 0.5 * i.load_w, i.v_peak_v, i.omega_rad_s, i.theta_rad};
+  }
+  return MeasurementData{ibr_id, 0, 0, 0, 0, 0};
+}
+
+std::vector<std::string> StandinPlant::record_columns() const {
+  std::vector<std::string> c;
+  for (const auto& i : ibrs_) {
+    const std::string p = "ibr" + std::to_string(i.id) + "_";
+    c.insert(c.end(), {p + "p_w", p + "omega_rad_s", p + "theta_rad"});
+  }
+  return c;
+}
+
+void StandinPlant::record_values(std::vector<double>& out) const {
+  for (const auto& i : ibrs_) out.insert(out.end(), {p_of(i), i.omega_rad_s, i.theta_rad});
+}
+
+StandinAgent::StandinAgent(const Scenario& s, std::uint16_t /*ibr_id*/)
+    : cfg_(s.standin),
+      dt_s_(static_cast<double>(s.time.control_period_ns) * 1e-9),
+      p_star_w_(s.standin.load_w_base) {}  // all alike: unequal loads pull the frequencies apart
+
+AgentTickOutput StandinAgent::step(const AgentTickInput& in) {
+  const auto& m = in.measurement;
+  double consensus_sum = 0.0, phase_pull = 0.0;
+  for (const auto& n : in.consensus) {
+    if (!n.live || !n.latest) continue;
+    consensus_sum += omega_secondary_ - n.latest->value.omega_secondary_rad_s;
+    phase_pull += wrap(m.theta_rad - n.latest->value.theta_rad);
+  }
+  omega_secondary_ += dt_s_ * cfg_.consensus_gain * (-(m.omega_rad_s - kNominalOmega) - consensus_sum);
+  omega_cmd_ = kNominalOmega - cfg_.droop_rad_s_per_w * (m.p_w - p_star_w_) + omega_secondary_ -
+               cfg_.consensus_gain * phase_pull;
+  sync_local_ = std::abs(m.omega_rad_s - kNominalOmega) < cfg_.sync_tolerance_rad_s;
+  bool neighbours_synced = true;
+  for (const auto& n : in.sync) {
+    if (n.live) neighbours_synced = neighbours_synced && n.latest && n.latest->value.sync_local;
+  }
+  sync_ = sync_local_ && neighbours_synced;
+  AgentTickOutput out;
+  out.command = CommandData{m.ibr_id, omega_cmd_, kNominalV, 0.0};
+  out.consensus = ConsensusData{m.ibr_id, omega_secondary_, 0.0, m.theta_rad, p_star_w_, 0.0, 1.0e6};
+  out.sync = SyncData{m.ibr_id, sync_local_, sync_};
+  return out;
+}
+
+std::vector<std::string> StandinAgent::record_columns() const {
+  return {"omega_secondary_rad_s", "omega_cmd_rad_s", "sync_local", "sync"};
+}
+
+void StandinAgent::record_values(std::vector<double>& out) const {
+  out.insert(out.end(), {omega_secondary_, omega_cmd_, sync_local_ ? 1.0 : 0.0, sync_ ? 1.0 : 0.0});
+}
+
+bool StandinRelay::step(const RelayTickInput& in) {
+  bool all = !in.sides.empty();
+  for (const auto& s : in.sides) all = all && s.live && s.latest && s.latest->value.sync;
+  closed_ = closed_ || all;  // latch: set once both sides are synced
+  return closed_;
+}
+
+}  // namespace nmg::sim

@@ -1,0 +1,228 @@
+#include "plant_node.h"
+
+#include <algorithm>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "nmg/dds/conversions.h"
+#include "nmg/dds/topics.h"
+#include "nmg/sim/model_factory.h"
+#include "nmg/sim/output_files.h"
+#include "nmg/sim/progress_file.h"
+
+namespace nmg {
+
+using dds::QosClass;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::vector<ProcessId> watched_processes(const Scenario& s) {
+  std::vector<ProcessId> w;
+  for (const auto& i : s.ibrs) w.push_back({Role::Agent, i.id});
+  for (const auto& b : s.breakers) w.push_back({Role::Relay, b.id});
+  return w;
+}
+
+int follower_count(const Scenario& s) { return static_cast<int>(s.ibrs.size() + s.breakers.size()); }
+
+std::int64_t percentile(std::vector<std::int64_t> v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
+    : scenario_(s),
+      args_(args),
+      wiring_(make_wiring(s)),
+      ctx_(dds::participant_spec(args, s, ProcessId{Role::Plant, 0}), s.dds),
+      events_(sim::events_path(args.out_dir, {Role::Plant, 0}), "plant", args.run_epoch_ns, s.clock()),
+      heartbeat_(ctx_),
+      status_(ctx_),
+      control_(ctx_),
+      watch_(ctx_, watched_processes(s)),
+      core_(s, wiring_, sim::make_plant_model(s),
+            [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); }),
+      clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, follower_count(s))),
+      breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
+      status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
+      recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation) {
+  for (const auto& i : s.ibrs) {
+    measurement_writers_.push_back(
+        ctx_.writer<msg::MeasurementPubSubType>(dds::measurement_topic(i.id), QosClass::TickStream, 1));
+    command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(dds::command_topic(i.id), QosClass::TickStream, 1));
+    waiter_.attach(command_readers_.back().condition());
+  }
+  for (const auto& b : s.breakers) {
+    breaker_command_readers_.push_back(
+        ctx_.reader<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(b.id), QosClass::TickStream, 1));
+    waiter_.attach(breaker_command_readers_.back().condition());
+  }
+  waiter_.attach(control_.condition());
+  // Heartbeats are polled each iteration rather than waking the plant.
+  exchange_ns_.reserve(static_cast<std::size_t>(s.last_tick()) + 1);
+}
+
+bool PlantNode::start() {
+  auto all_ready = [&] {
+    status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo&) {
+      if (st.state() != msg::PROCESS_READY) return;
+      if (st.role() == msg::ROLE_AGENT) ready_agents_ |= id_bit(st.id());
+      if (st.role() == msg::ROLE_RELAY) ready_relays_ |= id_bit(st.id());
+    });
+    auto ready = [](const auto& e) { return e.ready(); };
+    return ready_agents_ == wiring_.all_agents && ready_relays_ == wiring_.all_relays && clock_writer_.ready() &&
+           std::all_of(measurement_writers_.begin(), measurement_writers_.end(), ready) &&
+           std::all_of(command_readers_.begin(), command_readers_.end(), ready) &&
+           std::all_of(breaker_command_readers_.begin(), breaker_command_readers_.end(), ready);
+  };
+  if (!dds::wait_for(all_ready, scenario_.dds.startup_timeout_ns)) {
+    const std::string missing = "agents ready mask " + std::to_string(ready_agents_) + " of " +
+                                std::to_string(wiring_.all_agents) + ", relays " + std::to_string(ready_relays_) +
+                                " of " + std::to_string(wiring_.all_relays) + ", clock readers " +
+                                std::to_string(clock_writer_.matched()) + ", participants discovered " +
+                                std::to_string(ctx_.discovered_participants());
+    events_.log(0, "startup_failed", missing);
+    spdlog::error("start-up failed: {}", missing);
+    return false;
+  }
+  events_.log(0, "run_started", std::to_string(follower_count(scenario_)) + " followers ready");
+  return true;
+}
+
+void PlantNode::publish_tick() {
+  const Tick k = core_.tick();
+  const auto& ms = core_.measurements();
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    dds::to_msg(ms[i], measurement_msg_);
+    measurement_writers_[i].publish(measurement_msg_, k);
+  }
+  // The clock goes after the measurements; followers wait for both anyway.
+  dds::to_msg(core_.clock(), stop_, clock_msg_);
+  clock_writer_.publish(clock_msg_, k);
+}
+
+void PlantNode::take_answers() {
+  for (auto& r : command_readers_) {
+    r.take_all([&](const msg::Command& c, const dds::fdds::SampleInfo&) {
+      core_.on_command(c.header().tick(), dds::from_msg(c));
+    });
+  }
+  for (auto& r : breaker_command_readers_) {
+    r.take_all([&](const msg::BreakerCommand& c, const dds::fdds::SampleInfo&) {
+      core_.on_breaker_command(c.header().tick(), c.breaker_id(), c.close());
+    });
+  }
+}
+
+bool PlantNode::handle_control_and_liveness() {
+  if (dds::stop_requested()) {
+    events_.log(core_.tick(), "stopped", "stop signal");
+    return false;
+  }
+  for (const auto& rc : control_.poll()) {
+    if (rc.verb() == msg::CONTROL_STOP) {
+      events_.log(core_.tick(), "stopped", "stop command: " + rc.reason().to_string());
+      return false;
+    }
+    if (rc.verb() == msg::CONTROL_PROCESS_LOST) {
+      core_.drop(ProcessId{static_cast<Role>(rc.target_role()), rc.target_id()}, "launcher: " + rc.reason().to_string());
+    }
+  }
+  for (const auto& p : watch_.poll_lost()) core_.drop(p, "DDS liveliness lost");
+  return true;
+}
+
+bool PlantNode::wait_for_answers() {
+  const auto t_start = Clock::now();
+  const bool realtime = scenario_.time.mode == ClockMode::Realtime;
+  const auto deadline = run_start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                         static_cast<double>(scenario_.clock().time_of(core_.tick() + 1)) /
+                                         scenario_.time.realtime_scale));
+  while (true) {
+    take_answers();
+    if (!handle_control_and_liveness()) return false;
+    if (realtime) {
+      // Real time: no barrier; use what came in by the deadline.
+      if (Clock::now() >= deadline) return true;
+      waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now()));
+      continue;
+    }
+    if (core_.tick_complete()) return true;
+    if (Clock::now() - t_start > std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns)) {
+      for (const auto& p : watched_processes(scenario_)) {
+        const IdMask waiting = p.role == Role::Agent ? core_.barrier().waiting_agents() : core_.barrier().waiting_relays();
+        if (mask_has(waiting, p.id)) core_.drop(p, "no answer within the stall timeout");
+      }
+      continue;
+    }
+    waiter_.wait(std::chrono::milliseconds(20));
+  }
+}
+
+void PlantNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& changes) {
+  for (const auto& c : changes) {
+    msg::BreakerStatus st;
+    st.breaker_id(c.breaker_id);
+    st.closed(c.closed);
+    st.cause(msg::CAUSE_RELAY);
+    breaker_status_writer_.publish(st, core_.tick());
+  }
+}
+
+void PlantNode::report_progress(bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_progress_ < std::chrono::milliseconds(200)) return;
+  last_progress_ = now;
+  const double wall_s = std::chrono::duration<double>(now - run_start_).count();
+  sim::write_progress(args_.out_dir, {core_.tick(), core_.clock().last_tick, scenario_.clock().seconds_of(core_.tick()), wall_s});
+}
+
+void PlantNode::write_timing() const {
+  nlohmann::json j;
+  j["ticks"] = exchange_ns_.size();
+  j["exchange_median_us"] = static_cast<double>(percentile(exchange_ns_, 0.5)) * 1e-3;
+  j["exchange_p99_us"] = static_cast<double>(percentile(exchange_ns_, 0.99)) * 1e-3;
+  std::ofstream(args_.out_dir + "/plant_timing.json") << j.dump(2) << "\n";
+}
+
+int PlantNode::run() {
+  if (!start()) {
+    status_.publish(msg::PROCESS_FAILED, "start-up failed");
+    return 1;
+  }
+  run_start_ = Clock::now();
+  int code = 0;
+  while (true) {
+    const auto t0 = Clock::now();
+    publish_tick();
+    recorder_.record(core_.tick());
+    if (core_.finished()) break;
+    if (!wait_for_answers()) {
+      stop_ = true;
+      publish_tick();  // tells the followers the run is aborted
+      code = 1;
+      break;
+    }
+    exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+    publish_breaker_changes(core_.advance());
+    report_progress(false);
+  }
+  report_progress(true);
+  recorder_.flush();
+  write_timing();
+  events_.log(core_.tick(), code == 0 ? "run_finished" : "run_incomplete", "");
+  status_.publish(code == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED, "");
+  // Give late readers a moment to take the final clock before the participant goes.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  return code;
+}
+
+}  // namespace nmg

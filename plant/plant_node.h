@@ -1,0 +1,62 @@
+#pragma once
+// The plant process, time master of the run. Each tick: publish the
+// measurements and the clock, wait (lockstep) until every live agent and
+// relay has answered, apply the answers and advance the physics one control
+// period. Drops processes that die (DDS liveliness, the launcher's word, or a
+// stall) so that the run never hangs.
+#include <chrono>
+#include <vector>
+
+#include "nmg/dds/liveness.h"
+#include "nmg/dds/node_runtime.h"
+#include "nmg/sim/csv_recorder.h"
+#include "nmg/sim/event_log.h"
+#include "nmg/sim/plant_core.h"
+#include "nmgPubSubTypes.h"
+
+namespace nmg {
+
+class PlantNode {
+ public:
+  PlantNode(const dds::NodeArgs& args, const Scenario& s);
+  // 0: the run completed; 1: it was stopped or failed.
+  int run();
+
+ private:
+  bool start();
+  void publish_tick();
+  // Waits until the tick's barrier completes; false if the run must stop.
+  bool wait_for_answers();
+  void take_answers();
+  bool handle_control_and_liveness();
+  void publish_breaker_changes(const std::vector<sim::BreakerChange>& changes);
+  void write_timing() const;
+  void report_progress(bool force);
+
+  const Scenario& scenario_;
+  dds::NodeArgs args_;
+  Wiring wiring_;
+  dds::DdsContext ctx_;
+  sim::EventLog events_;
+  dds::HeartbeatPublisher heartbeat_;
+  dds::StatusWriter status_;
+  dds::RunControlReader control_;
+  dds::LivenessWatch watch_;
+  dds::Waiter waiter_;
+  sim::PlantCore core_;
+  dds::Writer<msg::Clock> clock_writer_;
+  dds::Writer<msg::BreakerStatus> breaker_status_writer_;
+  std::vector<dds::Writer<msg::Measurement>> measurement_writers_;
+  std::vector<dds::Reader<msg::Command>> command_readers_;
+  std::vector<dds::Reader<msg::BreakerCommand>> breaker_command_readers_;
+  dds::Reader<msg::ProcessStatus> status_reader_;
+  sim::CsvRecorder recorder_;
+  IdMask ready_agents_ = 0, ready_relays_ = 0;
+  bool stop_ = false;
+  std::vector<std::int64_t> exchange_ns_;
+  std::chrono::steady_clock::time_point run_start_, last_progress_;
+  msg::Clock clock_msg_;
+  msg::Measurement measurement_msg_;
+};
+
+}  // namespace nmg

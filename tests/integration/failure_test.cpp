@@ -1,0 +1,94 @@
+// Processes that die or are stopped never hang a run nor outlive it.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <thread>
+
+#include "nmg_process.h"
+
+namespace nmg::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A run long enough to act on while it is going.
+std::string long_scenario() {
+  return scenario_variant(source_path("configs/standin_7mg.yaml"), "long_7mg.yaml", "duration_s: 6.0",
+                          "duration_s: 30.0");
+}
+
+pid_t pid_of(const std::string& out, const std::string& name) {
+  return read_json(out + "/processes.json")[name].get<pid_t>();
+}
+
+bool all_gone(const std::vector<pid_t>& pids, std::chrono::milliseconds within) {
+  const auto deadline = std::chrono::steady_clock::now() + within;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::none_of(pids.begin(), pids.end(), alive)) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return std::none_of(pids.begin(), pids.end(), alive);
+}
+
+TEST(Failures, SigkillOfOneAgentMidRunCompletesTheRunAndLogsTheLoss) {
+  const std::string out = fresh_dir("kill_agent");
+  const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "kill_7mg.yaml",
+                                                "duration_s: 6.0", "duration_s: 8.0");
+  NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 150, 60s));
+  const auto shm_files = shm_files_of(child_pids(out));
+  ASSERT_EQ(kill(pid_of(out, "agent3"), SIGKILL), 0);
+  const Finished f = nmg.wait(120s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  ASSERT_EQ(summary["processes_lost"].size(), 1u);
+  EXPECT_EQ(summary["processes_lost"][0]["process"], "agent3");
+  EXPECT_GT(summary["processes_lost"][0]["sim_time_s"].get<double>(), 1.0);
+  const std::string events = read_text(out + "/events.csv");
+  EXPECT_NE(events.find("launcher,process_lost,agent3 killed by signal 9"), std::string::npos) << events;
+  EXPECT_NE(events.find("plant,process_dropped,agent3"), std::string::npos) << events;
+  // The plant kept recording to the end, and agent 3 is out of the clock's live set.
+  const auto plant = csv_rows(out + "/plant.csv");
+  EXPECT_EQ(static_cast<long>(plant.size()), summary["last_tick"].get<long>() + 2);
+  EXPECT_TRUE(all_gone(child_pids(out), 100ms));
+  // The killed agent could not delete its files; the launcher did.
+  EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
+}
+
+TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsIncomplete) {
+  const std::string out = fresh_dir("sigterm_launcher");
+  NmgProcess nmg({"run", long_scenario(), "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 100, 60s));
+  const auto children = child_pids(out);
+  const auto shm_files = shm_files_of(children);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(kill(nmg.pid(), SIGTERM), 0);
+  const Finished f = nmg.wait(30s);
+  EXPECT_TRUE(all_gone(children, 100ms));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2s);
+  EXPECT_EQ(f.exit_code, 1);
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_FALSE(summary["completed"].get<bool>());
+  EXPECT_EQ(summary["incomplete_reason"], "interrupted by a signal");
+  EXPECT_GT(csv_rows(out + "/plant.csv").size(), 100u);  // partial results were flushed
+  EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
+}
+
+TEST(Failures, SigkillOfTheLauncherLeavesNoOrphansAndNoStaleSharedMemory) {
+  const std::string out = fresh_dir("sigkill_launcher");
+  NmgProcess nmg({"run", long_scenario(), "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 100, 60s));
+  const auto children = child_pids(out);
+  const auto shm_files = shm_files_of(children);
+  const int domain = domain_of_running(out);
+  ASSERT_EQ(kill(nmg.pid(), SIGKILL), 0);
+  nmg.wait(10s);
+  // PR_SET_PDEATHSIG turns the launcher's death into SIGTERM for each child,
+  // which then deletes its participant (and its shared memory) and exits.
+  EXPECT_TRUE(all_gone(children, 3s));
+  EXPECT_EQ(left_behind(shm_files, domain), std::vector<std::string>{});
+}
+
+}  // namespace
+}  // namespace nmg::test

@@ -1,0 +1,180 @@
+#include "nmg_process.h"
+
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "nmg/sim/progress_file.h"
+#include "shm_cleanup.h"
+
+namespace nmg::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string test_root() {
+  const char* t = std::getenv("TMPDIR");
+  return std::string(t ? t : "/tmp") + "/nmg-tests-" + std::to_string(getpid());
+}
+}  // namespace
+
+NmgProcess::NmgProcess(const std::vector<std::string>& args) {
+  static int counter = 0;
+  fs::create_directories(test_root());
+  stderr_path_ = test_root() + "/nmg-stderr-" + std::to_string(++counter) + ".txt";
+  std::vector<std::string> argv{std::string(NMG_BIN_DIR) + "/nmg"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargv;
+  for (auto& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    setpgid(0, 0);  // its own group, so a timeout can end everything it started
+    const int fd = open(stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    dup2(fd, STDOUT_FILENO);
+    execv(cargv[0], cargv.data());
+    _exit(127);
+  }
+  setpgid(pid_, pid_);
+}
+
+NmgProcess::~NmgProcess() {
+  if (!reaped_) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+}
+
+Finished NmgProcess::wait(std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  Finished f;
+  while (true) {
+    if (waitpid(pid_, &status, WNOHANG) == pid_) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(-pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+      reaped_ = true;
+      f.stderr_text = read_text(stderr_path_);
+      return f;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  reaped_ = true;
+  f.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  f.stderr_text = read_text(stderr_path_);
+  return f;
+}
+
+Finished run_nmg(const std::vector<std::string>& args, std::chrono::seconds timeout) {
+  NmgProcess p(args);
+  return p.wait(timeout);
+}
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir = test_root() + "/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string source_path(const std::string& relative) { return std::string(NMG_SOURCE_DIR) + "/" + relative; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("missing " + path);
+  return nlohmann::json::parse(in);
+}
+
+std::vector<std::string> csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(line);
+  return rows;
+}
+
+std::string scenario_variant(const std::string& path, const std::string& name, const std::string& from,
+                             const std::string& to) {
+  std::string text = read_text(path);
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("'" + from + "' not in " + path);
+  text.replace(at, from.size(), to);
+  fs::create_directories(test_root());
+  const std::string out = test_root() + "/" + name;
+  std::ofstream(out) << text;
+  return out;
+}
+
+bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (auto p = sim::read_progress(out_dir); p && p->tick >= tick) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+int domain_of_running(const std::string& out_dir) { return read_json(out_dir + "/processes.json")["domain_id"]; }
+
+std::vector<pid_t> child_pids(const std::string& out_dir) {
+  std::vector<pid_t> pids;
+  const nlohmann::json table = read_json(out_dir + "/processes.json");
+  for (const auto& [name, pid] : table.items()) {
+    if (name != "launcher" && name != "domain_id") pids.push_back(pid.get<pid_t>());
+  }
+  return pids;
+}
+
+bool alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  if (!stat) return false;
+  std::string pid_field, comm, state;
+  stat >> pid_field >> comm >> state;
+  return state != "Z";  // a zombie has exited; only its parent's reaping is left
+}
+
+std::set<std::string> shm_files_of(const std::vector<pid_t>& pids) {
+  std::set<std::string> files;
+  for (pid_t pid : pids) {
+    std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      const auto at = line.find("/dev/shm/");
+      if (at != std::string::npos) files.insert(line.substr(at + 9, line.find(' ', at) - at - 9));
+    }
+  }
+  return files;
+}
+
+std::vector<std::string> left_behind(const std::set<std::string>& files, int domain_id) {
+  const auto used = launcher::shm_paths_in_use("/dev/shm");
+  std::vector<std::string> left;
+  for (const auto& name : files) {
+    if (fs::exists("/dev/shm/" + name)) left.push_back(name);
+  }
+  // RTPS ports of domain d are 7400 + 250 d + [0, 250).
+  const int first_port = 7400 + 250 * domain_id;
+  for (const auto& e : fs::directory_iterator("/dev/shm")) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.find("fastrtps_port");
+    if (at == std::string::npos || used.count(name)) continue;
+    const int port = std::atoi(name.c_str() + at + 13);
+    if (port >= first_port && port < first_port + 250) left.push_back(name);
+  }
+  return left;
+}
+
+}  // namespace nmg::test
