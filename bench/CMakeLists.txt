@@ -1,2 +1,4 @@
-# Benchmarks: Google Benchmark executables and bench commands that print ratios.
+# Benchmarks: Google Benchmark executables; `nmg bench-lockstep` is the protocol one.
 add_subdirectory(emt)
+add_subdirectory(inverter)
+add_subdirectory(feeder)

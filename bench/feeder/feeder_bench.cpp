@@ -1,0 +1,132 @@
+// EMT step cost of the full islanded 7-microgrid IEEE 123 network (one stub source per
+// microgrid) as a ratio to one bare klu_solve of the same matrix, and the cost of a breaker
+// event (restamp + klu_refactor + history rebuild), measured in one run.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nmg/emt/klu_solver.hpp"
+#include "nmg/emt/simulation.hpp"
+#include "nmg/feeder/assembled_circuit.hpp"
+#include "nmg/feeder/nmg_network.hpp"
+#include "nmg/feeder/steady_state.hpp"
+#include "nmg/network/opendss_reader.hpp"
+#include "nmg/network/regulators.hpp"
+#include "nmg/powerflow/powerflow.hpp"
+
+namespace nmg::feeder::bench {
+namespace {
+
+constexpr double kStep_s = 20e-6;  // the plant's averaged-model step
+
+struct NmgRun {
+  AssembledCircuit circuit;  // handles into the simulation's components
+  std::unique_ptr<emt::Simulation> sim;
+};
+
+// Islanded NMG at the published taps, started in its phasor steady state.
+NmgRun islanded_nmg() {
+  network::Network feeder =
+      network::read_opendss(std::filesystem::path(NMG_SOURCE_DIR) / "configs/ieee123/IEEE123Master_IEEElengths.dss");
+  network::set_regulator_taps(feeder, network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5"));
+  const NmgNetwork nmg = build_nmg_network(std::move(feeder), default_nmg_layout());
+  NmgRun run{build_emt_circuit(nmg.network), nullptr};
+  const powerflow::PowerFlowResult pf =
+      powerflow::solve(phasor_equivalent_network(nmg.network), {.constant_impedance_loads = true});
+  run.sim = std::make_unique<emt::Simulation>(std::move(run.circuit.circuit), emt::SimulationOptions{.step_s = kStep_s});
+  run.sim->initialize_from_phasors(steady_state_phasors(run.circuit.description, pf), 60.0);
+  return run;
+}
+
+void BM_NmgEmtStep(benchmark::State& state) {
+  NmgRun run = islanded_nmg();
+  for (int k = 0; k < 1000; ++k) run.sim->step();
+  for (auto _ : state) {
+    run.sim->step();
+    benchmark::DoNotOptimize(run.sim->solution().data());
+  }
+  state.counters["unknowns"] = run.sim->stats().unknowns;
+  state.counters["nonzeros"] = static_cast<double>(run.sim->stats().nonzeros);
+}
+
+// The same matrix solved alone: a copy of the system with its own KLU factors, and a fixed
+// right-hand side restored before each solve (included in the time, as in bench/emt).
+void BM_BareKluSolve(benchmark::State& state) {
+  NmgRun run = islanded_nmg();
+  for (int k = 0; k < 1000; ++k) run.sim->step();
+  emt::SparseSystem system = run.sim->system();
+  emt::KluSolver solver(system, 1e-14);
+  solver.factor();
+  const std::vector<double> b(run.sim->solution().begin(), run.sim->solution().end());
+  std::vector<double> x(b.size());
+  for (auto _ : state) {
+    std::copy(b.begin(), b.end(), x.begin());
+    solver.solve_in_place(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+void BM_BareKluRefactor(benchmark::State& state) {
+  NmgRun run = islanded_nmg();
+  emt::SparseSystem system = run.sim->system();
+  emt::KluSolver solver(system, 1e-14);
+  solver.factor();
+  for (auto _ : state) solver.refactor();
+}
+
+// One breaker event per iteration (toggle 13-18, then the step that applies it).
+void BM_BreakerEventAndStep(benchmark::State& state) {
+  NmgRun run = islanded_nmg();
+  emt::Switch& brk = run.circuit.switch_named("br13-18");
+  for (auto _ : state) {
+    run.sim->set_switch(brk, !brk.closed());
+    run.sim->step();
+  }
+}
+
+BENCHMARK(BM_NmgEmtStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareKluSolve)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareKluRefactor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BreakerEventAndStep)->Unit(benchmark::kMicrosecond);
+
+// Console output, keeping each benchmark's real time (the median when repeated) for the ratios.
+class TimeKeeper : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (median || (r.run_type == Run::RT_Iteration && !median_seen_[r.run_name.function_name])) {
+        us_[r.run_name.function_name] = r.GetAdjustedRealTime();
+      }
+      if (median) median_seen_[r.run_name.function_name] = true;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  double us(const std::string& name) { return us_[name]; }
+
+ private:
+  std::map<std::string, double> us_;
+  std::map<std::string, bool> median_seen_;
+};
+
+}  // namespace
+}  // namespace nmg::feeder::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  nmg::feeder::bench::TimeKeeper times;
+  benchmark::RunSpecifiedBenchmarks(&times);
+  const double step = times.us("BM_NmgEmtStep"), solve = times.us("BM_BareKluSolve");
+  const double refactor = times.us("BM_BareKluRefactor"), event = times.us("BM_BreakerEventAndStep");
+  if (step > 0 && solve > 0) std::printf("7-MG NMG: EMT step / bare klu_solve = %.2f (goal <= 2)\n", step / solve);
+  if (event > 0 && step > 0) {
+    std::printf("breaker event cost (event+step - step) = %.2f us, bare klu_refactor = %.2f us\n", event - step, refactor);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

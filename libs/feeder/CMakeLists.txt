@@ -1,0 +1,18 @@
+# nmg_feeder: the EMT circuit of the IEEE 123 feeder and its 7-microgrid layout, built from the
+# network model; export of the assembled circuit as JSON (docs/feeder.md, docs/network_json.md).
+add_library(nmg_feeder STATIC
+  src/assembled_circuit.cpp
+  src/circuit_description.cpp
+  src/describe_network.cpp
+  src/inverter_slot.cpp
+  src/layout_check.cpp
+  src/network_edits.cpp
+  src/network_json_read.cpp
+  src/network_json_write.cpp
+  src/nmg_layout.cpp
+  src/nmg_network.cpp
+  src/power_accounting.cpp
+  src/steady_state.cpp)
+target_include_directories(nmg_feeder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nmg_feeder PUBLIC nmg_network nmg_powerflow nmg_emt PRIVATE nlohmann_json::nlohmann_json)
+nmg_set_warnings(nmg_feeder)

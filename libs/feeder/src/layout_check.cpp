@@ -1,0 +1,252 @@
+#include "nmg/feeder/layout_check.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "nmg/feeder/describe_network.hpp"
+
+namespace nmg::feeder {
+namespace {
+
+using network::to_lower;
+
+std::string joined(const std::vector<std::string>& lines, const char* separator) {
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : separator) + l;
+  return out;
+}
+
+// Union-find over bus indices.
+class Components {
+ public:
+  explicit Components(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t find(std::size_t a) { return parent_[a] == a ? a : parent_[a] = find(parent_[a]); }
+  void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+class Checker {
+ public:
+  Checker(const network::Network& net, const NmgLayout& layout) : net_(net), layout_(layout) {
+    for (std::size_t b = 0; b < net.buses.size(); ++b) bus_index_[net.buses[b].name] = b;
+  }
+
+  std::vector<std::string> run() {
+    assign_buses();
+    check_breakers();
+    check_ties_and_grid_switch();
+    check_islands();
+    check_breakers_connect_all();
+    check_pcc_buses();
+    return std::move(problems_);
+  }
+
+ private:
+  void problem(std::string text) { problems_.push_back(std::move(text)); }
+  bool bus_exists(const std::string& bus) const { return bus_index_.count(bus) > 0; }
+  std::string owner(const std::string& bus) const {
+    const auto it = owner_.find(bus);
+    return it == owner_.end() ? std::string() : it->second;
+  }
+
+  const network::Line* line(const std::string& name) const {
+    for (const network::Line& l : net_.lines)
+      if (l.name == to_lower(name)) return &l;
+    return nullptr;
+  }
+  static bool joins(const network::Line& l, const std::string& a, const std::string& b) {
+    return (l.from.bus == a && l.to.bus == b) || (l.from.bus == b && l.to.bus == a);
+  }
+  // A switch line of the feeder, or a problem naming `who`.
+  const network::Line* switch_line(const std::string& who, const std::string& name) {
+    const network::Line* l = line(name);
+    if (l == nullptr) {
+      problem(who + ": switch line '" + name + "' is not in the feeder");
+    } else if (!is_switch_line(*l)) {
+      problem(who + ": line." + l->name + " is not a switch line");
+      return nullptr;
+    }
+    return l;
+  }
+
+  void assign_buses() {
+    std::set<std::string> names;
+    for (const Microgrid& mg : layout_.microgrids) {
+      if (!names.insert(mg.name).second) problem("microgrid " + mg.name + ": defined twice");
+      for (const std::string& bus : mg.buses) claim(bus, mg.name);
+    }
+    for (const std::string& bus : layout_.substation_buses) claim(bus, kSubstation);
+    for (const TieSwitch& t : layout_.ties) {
+      for (const std::string& end : {t.bus_a, t.bus_b})
+        if (bus_exists(end + "_open")) claim(end + "_open", kDummy);
+    }
+    for (const network::Bus& b : net_.buses)
+      if (owner_.count(b.name) == 0) problem("bus " + b.name + ": in no microgrid");
+  }
+  void claim(const std::string& bus, const std::string& who) {
+    if (!bus_exists(bus)) problem(describe(who) + ": bus " + bus + " is not in the feeder");
+    const auto [it, fresh] = owner_.emplace(bus, who);
+    if (!fresh) problem("bus " + bus + ": in both " + describe(it->second) + " and " + describe(who));
+  }
+  static std::string describe(const std::string& owner) {
+    if (owner == kSubstation) return "the substation list";
+    if (owner == kDummy) return "a tie's dummy end";
+    return "microgrid " + owner;
+  }
+
+  void check_breakers() {
+    std::set<std::string> names;
+    for (const InterMgBreaker& b : layout_.breakers) {
+      const std::string who = "breaker " + b.name;
+      if (!names.insert(b.name).second) problem(who + ": defined twice");
+      for (const auto& [bus, mg] : {std::pair(b.bus_a, b.mg_a), std::pair(b.bus_b, b.mg_b)}) {
+        if (owner(bus) != mg) problem(who + ": bus " + bus + " is in " + describe(owner(bus)) + ", not in " + mg);
+      }
+      if (b.mg_a == b.mg_b) problem(who + ": joins microgrid " + b.mg_a + " to itself");
+      if (b.series_on_line.empty()) {
+        const network::Line* l = switch_line(who, b.switch_line);
+        if (l != nullptr && !joins(*l, b.bus_a, b.bus_b)) {
+          problem(who + ": line." + l->name + " joins " + l->from.bus + " and " + l->to.bus + ", not " + b.bus_a +
+                  " and " + b.bus_b);
+        }
+        if (l != nullptr) cut_lines_.insert(l);
+        continue;
+      }
+      const network::Line* host = line(b.series_on_line);
+      if (host == nullptr) {
+        problem(who + ": line '" + b.series_on_line + "' to put it in series with is not in the feeder");
+      } else if (!joins(*host, b.bus_a, b.bus_b)) {
+        problem(who + ": line." + host->name + " joins " + host->from.bus + " and " + host->to.bus + ", not " +
+                b.bus_a + " and " + b.bus_b);
+      } else {
+        cut_lines_.insert(host);
+      }
+      if (line(b.switch_line) != nullptr) problem(who + ": new switch line '" + b.switch_line + "' exists already");
+      if (bus_exists(to_lower(b.switch_line))) problem(who + ": its new bus '" + b.switch_line + "' exists already");
+    }
+  }
+
+  void check_ties_and_grid_switch() {
+    for (const TieSwitch& t : layout_.ties) {
+      const std::string who = "tie " + t.switch_line;
+      const network::Line* l = switch_line(who, t.switch_line);
+      if (l == nullptr) continue;
+      cut_lines_.insert(l);
+      const bool lands = joins(*l, t.bus_a, t.bus_b) || joins(*l, t.bus_a, t.bus_b + "_open") ||
+                         joins(*l, t.bus_a + "_open", t.bus_b);
+      if (!lands) problem(who + ": joins " + l->from.bus + " and " + l->to.bus + ", not " + t.bus_a + " and " + t.bus_b);
+    }
+    const std::string who = "grid switch " + layout_.grid_switch;
+    const network::Line* g = switch_line(who, layout_.grid_switch);
+    if (g == nullptr) return;
+    cut_lines_.insert(g);
+    const bool upstream = owner(g->from.bus) == kSubstation || owner(g->to.bus) == kSubstation;
+    if (!upstream) problem(who + ": touches no substation bus (" + g->from.bus + ", " + g->to.bus + ")");
+  }
+
+  void check_islands() {
+    Components islands(net_.buses.size());
+    auto link = [&](const std::string& a, const std::string& b, const std::string& element) {
+      const std::string oa = owner(a), ob = owner(b);
+      const bool unassigned = oa.empty() || ob.empty();  // reported by assign_buses already
+      if (oa != ob && oa != kDummy && ob != kDummy && !unassigned) {
+        problem(element + ": joins bus " + a + " (" + describe(oa) + ") and bus " + b + " (" + describe(ob) +
+                ") with every breaker open");
+        return;  // not a path inside either microgrid
+      }
+      islands.join(bus_index_.at(a), bus_index_.at(b));
+    };
+    for (const network::Line& l : net_.lines)
+      if (cut_lines_.count(&l) == 0) link(l.from.bus, l.to.bus, "line." + l.name);
+    for (const network::Transformer& t : net_.transformers)
+      link(t.windings[0].terminal.bus, t.windings[1].terminal.bus, "transformer." + t.name);
+    for (const Microgrid& mg : layout_.microgrids) {
+      std::map<std::size_t, std::vector<std::string>> pieces;
+      for (const std::string& bus : mg.buses)
+        if (bus_exists(bus)) pieces[islands.find(bus_index_.at(bus))].push_back(bus);
+      if (pieces.size() <= 1) continue;
+      std::vector<std::string> listed;
+      for (const auto& [root, members] : pieces) listed.push_back("{" + joined(members, " ") + "}");
+      problem("microgrid " + mg.name + ": not one island with the breakers open, it falls apart into " +
+              joined(listed, " "));
+    }
+  }
+
+  void check_breakers_connect_all() {
+    if (layout_.microgrids.empty()) {
+      problem("the layout has no microgrids");
+      return;
+    }
+    std::map<std::string, std::size_t> mg_index;
+    for (const Microgrid& mg : layout_.microgrids) mg_index.emplace(mg.name, mg_index.size());
+    Components joined_mgs(mg_index.size());
+    for (const InterMgBreaker& b : layout_.breakers)
+      if (mg_index.count(b.mg_a) > 0 && mg_index.count(b.mg_b) > 0) joined_mgs.join(mg_index[b.mg_a], mg_index[b.mg_b]);
+    for (const auto& [name, k] : mg_index)
+      if (joined_mgs.find(k) != joined_mgs.find(0)) {
+        problem("microgrid " + name + ": no chain of breakers reaches it from " + layout_.microgrids.front().name);
+      }
+  }
+
+  void check_pcc_buses() {
+    for (const Microgrid& mg : layout_.microgrids) {
+      const std::string who = "microgrid " + mg.name + ": PCC bus " + mg.pcc_bus;
+      if (owner(mg.pcc_bus) != mg.name) problem(who + " is not one of its buses");
+      const network::Bus* bus = net_.find_bus(mg.pcc_bus);
+      if (bus == nullptr) continue;
+      for (int phase : {1, 2, 3})
+        if (std::find(bus->nodes.begin(), bus->nodes.end(), phase) == bus->nodes.end()) {
+          problem(who + " has no phase " + std::to_string(phase) + " (an inverter needs all three)");
+        }
+    }
+  }
+
+  static constexpr const char* kSubstation = "\x01substation";
+  static constexpr const char* kDummy = "\x01dummy";
+
+  const network::Network& net_;
+  const NmgLayout& layout_;
+  std::map<std::string, std::size_t> bus_index_;
+  std::map<std::string, std::string> owner_;  // bus -> microgrid name or kSubstation / kDummy
+  std::set<const network::Line*> cut_lines_;  // breakers, ties, grid switch: open for the island check
+  std::vector<std::string> problems_;
+};
+
+}  // namespace
+
+LayoutError::LayoutError(std::vector<std::string> problems)
+    : std::invalid_argument("the NMG layout does not fit the feeder:\n  " + joined(problems, "\n  ")),
+      problems_(std::move(problems)) {}
+
+NmgLayout lower_cased(NmgLayout layout) {
+  auto lower = [](std::string& s) { s = to_lower(s); };
+  for (Microgrid& mg : layout.microgrids) {
+    std::for_each(mg.buses.begin(), mg.buses.end(), lower);
+    lower(mg.pcc_bus);
+  }
+  for (InterMgBreaker& b : layout.breakers) {
+    for (std::string* s : {&b.bus_a, &b.bus_b, &b.switch_line, &b.series_on_line}) lower(*s);
+  }
+  for (TieSwitch& t : layout.ties) {
+    for (std::string* s : {&t.bus_a, &t.bus_b, &t.switch_line}) lower(*s);
+  }
+  lower(layout.grid_switch);
+  std::for_each(layout.substation_buses.begin(), layout.substation_buses.end(), lower);
+  return layout;
+}
+
+std::vector<std::string> layout_problems(const network::Network& feeder, const NmgLayout& layout) {
+  const NmgLayout normalized = lower_cased(layout);
+  return Checker(feeder, normalized).run();
+}
+
+void check_nmg_layout(const network::Network& feeder, const NmgLayout& layout) {
+  std::vector<std::string> problems = layout_problems(feeder, layout);
+  if (!problems.empty()) throw LayoutError(std::move(problems));
+}
+
+}  // namespace nmg::feeder
