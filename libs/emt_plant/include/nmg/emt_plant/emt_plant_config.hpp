@@ -1,0 +1,61 @@
+#pragma once
+// What the EMT plant is built from. Every number carries its unit, default and source; the
+// scenario (the lead's YAML) fills the same struct.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "nmg/feeder/inverter_slot.hpp"
+#include "nmg/feeder/nmg_layout.hpp"
+#include "nmg/inverter/grid_forming_inverter.hpp"
+#include "nmg/inverter/inverter_params.hpp"
+#include "nmg/network/regulators.hpp"
+
+namespace nmg::emt_plant {
+
+// Regulator taps the IEEE 123 document publishes for its base case (steps from neutral):
+// creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5. The feeder's own
+// grid-connected operating point, used as the default fixed taps of the islanded NMG too
+// (a choice: the paper gives no taps; the scenario may override them).
+network::TapSteps published_regulator_taps();
+
+// Breaker ids of the breaker topic, 1..6, in the brief's order (BRIEF section 3):
+// 13-18, 13-152, 18-135, 60-160, 72-76, 97-197. Entry k - 1 is the layout name of breaker k.
+std::vector<std::string> brief_breaker_order();
+
+// Which microgrid's inverter slot an IBR occupies.
+struct IbrPlacement {
+  std::uint16_t ibr_id = 0;  // the agent's id on the topics (1..)
+  std::string microgrid;     // layout name, "mg1"
+};
+// IBR i in microgrid mg<i>, i = 1..7 (BRIEF: one inverter per MG).
+std::vector<IbrPlacement> default_ibr_placement();
+
+struct EmtPlantConfig {
+  // OpenDSS master file of the feeder; a relative path is taken from the working directory.
+  std::filesystem::path feeder_master_file = "configs/ieee123/IEEE123Master.dss";
+  network::TapSteps regulator_taps = published_regulator_taps();
+  feeder::NmgLayout layout = feeder::default_nmg_layout();  // BRIEF section 3 (an assumption)
+  // Step-up transformer of each slot (docs/feeder.md). stub_sources is ignored: the plant
+  // always puts its inverters in the slots.
+  feeder::SlotOptions slot{};
+  // EMT step, ns. Must divide control_period_ns. 20 us: the averaged bridge's default
+  // (docs/inverter.md); use 5 us (5'000) for the switching bridge (20 steps per 10 kHz carrier).
+  std::int64_t emt_step_ns = 20'000;
+  // Control period, ns: BRIEF section 2 (11.1 ms); advance() accepts any whole number of steps,
+  // this one is checked at construction because the lockstep clock uses it.
+  std::int64_t control_period_ns = 11'100'000;
+  inverter::BridgeModel bridge = inverter::BridgeModel::averaged;
+  inverter::InverterParams inverter{};  // docs/inverter.md: every field with its source
+  std::vector<IbrPlacement> ibrs = default_ibr_placement();
+  std::vector<std::string> breaker_ids = brief_breaker_order();  // breaker id k -> entry k - 1
+  // Below this KLU reciprocal condition estimate the matrix counts as singular (nmg_emt default).
+  double min_rcond = 1e-10;
+
+  // Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+}  // namespace nmg::emt_plant

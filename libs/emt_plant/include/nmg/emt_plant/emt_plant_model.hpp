@@ -1,0 +1,76 @@
+#pragma once
+// The EMT plant behind the plant process: the islanded IEEE 123 NMG with one grid-forming
+// inverter per microgrid, advanced one control period at a time with the agents' references
+// held over the period.
+//
+//   EmtPlantModel plant(config);                 // zero state: a black start
+//   plant.apply_command({.ibr_id = 1, .omega_rad_s = w, .v_peak_v = v, .delta_rad = d});
+//   plant.set_breaker(3, true);                  // 18-135, applied at the next step
+//   plant.advance(t, t + period);                // period / emt_step EMT steps, no allocation
+//   MeasurementData m = plant.measure(1);
+//
+// A numerical failure (singular matrix, NaN or infinity in the solution or a measurement)
+// throws EmtPlantError naming the simulated time; the model is unusable afterwards.
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "nmg/emt/simulation.hpp"
+#include "nmg/emt_plant/emt_plant_config.hpp"
+#include "nmg/emt_plant/plant_circuit.hpp"
+#include "nmg/sim/plant_model.h"
+
+namespace nmg::emt_plant {
+
+class EmtPlantError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class EmtPlantModel final : public sim::PlantModel {
+ public:
+  // Throws std::invalid_argument (config), EmtPlantError (the matrix does not factor).
+  explicit EmtPlantModel(const EmtPlantConfig& config);
+  ~EmtPlantModel() override;
+
+  // breaker_id 1..6 (EmtPlantConfig::breaker_ids); throws std::out_of_range otherwise.
+  void set_breaker(std::uint16_t breaker_id, bool closed) override;
+  // Throws std::out_of_range for an unknown IBR, std::invalid_argument for a non-finite value.
+  void apply_command(const sim::CommandData& command) override;
+  // t_from must be the model's time and t_to - t_from a positive multiple of the EMT step;
+  // std::invalid_argument otherwise.
+  void advance(SimTimeNs t_from, SimTimeNs t_to) override;
+  sim::MeasurementData measure(std::uint16_t ibr_id) const override;
+
+  // ibr<i>_p_w, ibr<i>_q_var, ibr<i>_v_peak_v, ibr<i>_f_hz, ibr<i>_theta_rad per IBR.
+  std::vector<std::string> record_columns() const override;
+  void record_values(std::vector<double>& out) const override;
+
+  // Inspection (tests, benchmarks).
+  SimTimeNs time_ns() const { return simulation_->step_index() * step_ns_; }
+  bool breaker_closed(std::uint16_t breaker_id) const;
+  const emt::Simulation& simulation() const { return *simulation_; }
+  const feeder::AssembledCircuit& circuit() const { return plant_.circuit; }
+  const feeder::NmgNetwork& network() const { return plant_.nmg; }
+  const inverter::GridFormingInverter& inverter(std::uint16_t ibr_id) const;
+  const feeder::InverterSlot& slot(std::uint16_t ibr_id) const;
+  const std::vector<IbrPlacement>& ibrs() const { return ibrs_; }
+
+ private:
+  std::size_t ibr_index(std::uint16_t ibr_id) const;
+  emt::Switch& breaker(std::uint16_t breaker_id) const;
+  void run_steps(std::int64_t steps);
+  void check_measurements_finite() const;
+
+  std::vector<IbrPlacement> ibrs_;
+  std::int64_t step_ns_;
+  PlantCircuit plant_;  // handles into simulation_'s components once it owns the circuit
+  std::unique_ptr<emt::Simulation> simulation_;
+  std::vector<inverter::GridFormingInverter*> inverters_;  // the loop's view of plant_.inverters
+  std::vector<int> index_of_ibr_;                         // ibr_id -> index, -1 if none
+};
+
+}  // namespace nmg::emt_plant

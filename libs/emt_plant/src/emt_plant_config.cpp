@@ -1,0 +1,43 @@
+#include "nmg/emt_plant/emt_plant_config.hpp"
+
+#include <set>
+#include <stdexcept>
+
+namespace nmg::emt_plant {
+
+network::TapSteps published_regulator_taps() {
+  return network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5");
+}
+
+std::vector<std::string> brief_breaker_order() { return {"13-18", "13-152", "18-135", "60-160", "72-76", "97-197"}; }
+
+std::vector<IbrPlacement> default_ibr_placement() {
+  std::vector<IbrPlacement> out;
+  for (std::uint16_t i = 1; i <= 7; ++i) out.push_back({i, "mg" + std::to_string(i)});
+  return out;
+}
+
+void EmtPlantConfig::validate() const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("EmtPlantConfig: " + what); };
+  if (emt_step_ns <= 0) fail("emt_step_ns must be > 0, got " + std::to_string(emt_step_ns));
+  if (control_period_ns <= 0 || control_period_ns % emt_step_ns != 0)
+    fail("emt_step_ns " + std::to_string(emt_step_ns) + " must divide control_period_ns " +
+         std::to_string(control_period_ns));
+  if (ibrs.empty()) fail("ibrs is empty");
+  std::set<std::uint16_t> ids;
+  std::set<std::string> mgs;
+  for (const IbrPlacement& p : ibrs) {
+    if (p.ibr_id == 0) fail("ibr_id 0 (ids start at 1)");
+    if (!ids.insert(p.ibr_id).second) fail("ibr_id " + std::to_string(p.ibr_id) + " listed twice");
+    if (!mgs.insert(p.microgrid).second) fail("microgrid " + p.microgrid + " has two IBRs (one slot per microgrid)");
+    layout.microgrid(p.microgrid);  // throws std::out_of_range naming it
+  }
+  std::set<std::string> names;
+  for (const std::string& b : breaker_ids) {
+    if (!names.insert(b).second) fail("breaker " + b + " listed twice in breaker_ids");
+    layout.breaker(b);
+  }
+  inverter.validate();
+}
+
+}  // namespace nmg::emt_plant

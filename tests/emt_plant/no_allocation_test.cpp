@@ -1,0 +1,30 @@
+// advance() allocates nothing: operator new is counted (allocation_counter.hpp) over whole
+// control periods of the averaged and the switching bridge (breaker event included).
+#include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
+#include "plant_test_support.hpp"
+
+namespace nmg::emt_plant::test {
+namespace {
+
+long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns) {
+  EmtPlantConfig c = test_config();
+  c.bridge = bridge;
+  c.emt_step_ns = step_ns;
+  EmtPlantModel plant(c);
+  apply_fixed_references(plant);
+  run_for(plant, 0.05);
+  plant.set_breaker(1, true);
+  start_counting_allocations();
+  for (int k = 0; k < 5; ++k) plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns);
+  return stop_counting_allocations();
+}
+
+TEST(EmtPlantModel, AdvanceDoesNotAllocate) {
+  EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::averaged, 20'000), 0);
+  EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::switching, 5'000), 0);
+}
+
+}  // namespace
+}  // namespace nmg::emt_plant::test
