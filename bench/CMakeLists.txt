@@ -2,3 +2,4 @@
 add_subdirectory(emt)
 add_subdirectory(inverter)
 add_subdirectory(feeder)
+add_subdirectory(emt_plant)

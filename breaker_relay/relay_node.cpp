@@ -45,7 +45,7 @@ void RelayNode::drain_inputs() {
 }
 
 bool RelayNode::try_handle(const sim::ClockData& clock) {
-  if (!core_.ready(clock)) return false;
+  if (scenario_.time.mode == ClockMode::Lockstep && !core_.ready(clock)) return false;
   command_msg_.close(core_.handle(clock));
   recorder_.record(clock.tick);
   command_writer_.publish(command_msg_, clock.tick);

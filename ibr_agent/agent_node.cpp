@@ -29,7 +29,8 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
       consensus_writer_(ctx_.writer<msg::ConsensusPubSubType>(dds::consensus_topic(args.id), QosClass::TickStream,
                                                                as_int(wiring_.comm_neighbours(args.id).size()))),
       recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {
-  attach_tick_input(measurement_reader_.condition());
+  // The measurement precedes the clock: waking on the clock alone saves a wake-up per tick.
+  attach_neighbour_input(measurement_reader_.condition());
   for (auto j : core_.consensus_sources()) {
     consensus_readers_.push_back(ctx_.reader<msg::ConsensusPubSubType>(dds::consensus_topic(j), QosClass::TickStream, 1));
     attach_neighbour_input(consensus_readers_.back().condition());
@@ -70,7 +71,9 @@ void AgentNode::drain_inputs() {
 
 bool AgentNode::try_handle(const sim::ClockData& clock) {
   auto m = measurements_.find(clock.tick);
-  if (m == measurements_.end() || !core_.ready(clock)) return false;
+  // Real time: no waiting for neighbours; whatever the link let through is used.
+  const bool realtime = scenario_.time.mode == ClockMode::Realtime;
+  if (m == measurements_.end() || (!realtime && !core_.ready(clock))) return false;
   const sim::AgentPublish pub = core_.handle(clock, m->second);
   measurements_.erase(measurements_.begin(), std::next(m));
   recorder_.record(clock.tick);

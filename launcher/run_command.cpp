@@ -82,6 +82,27 @@ class ProgressLine {
   SteadyClock::time_point last_{};
 };
 
+// The plant itself may stop answering (paused, deadlocked): its progress file
+// then stops moving. Given the stall timeout plus a lease, the run is stopped.
+class PlantWatch {
+ public:
+  explicit PlantWatch(const Scenario& s)
+      : limit_(std::chrono::nanoseconds(s.dds.stall_timeout_ns + s.dds.lease_ns)) {}
+  bool stalled(const std::optional<sim::Progress>& p) {
+    if (!p) return false;  // not started: the start-up timeout governs
+    if (p->tick != last_tick_) {
+      last_tick_ = p->tick;
+      last_change_ = SteadyClock::now();
+    }
+    return SteadyClock::now() - last_change_ > limit_;
+  }
+
+ private:
+  std::chrono::nanoseconds limit_;
+  std::int64_t last_tick_ = -1;
+  SteadyClock::time_point last_change_ = SteadyClock::now();
+};
+
 struct DdsRun {
   const Scenario& s;
   const RunOptions& opt;
@@ -104,7 +125,7 @@ struct DdsRun {
   int go() {
     DomainLock lock = DomainLock::acquire(opt.domain_id ? opt.domain_id : s.dds.domain_id);
     outcome.domain_id = lock.id();
-    ShmJanitor janitor;
+    ShmJanitor janitor(lock.id());
     ControlChannel channel(lock.id(), s);
     Supervisor sup;
     const ProcessId plant{Role::Plant, 0};
@@ -122,8 +143,14 @@ struct DdsRun {
     const auto t0 = SteadyClock::now();
     std::optional<ChildExit> plant_exit;
     std::string stop_reason;
+    auto last_observed = SteadyClock::now() - std::chrono::seconds(1);
+    PlantWatch plant_watch(s);
     while (!plant_exit && stop_reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
+        last_observed = SteadyClock::now();
+        janitor.observe(sup.running_pids());
+      }
       for (const auto& e : sup.reap()) {
         if (e.who == plant) {
           plant_exit = e;
@@ -139,6 +166,7 @@ struct DdsRun {
         }
       }
       if (g_interrupted) stop_reason = "interrupted by a signal";
+      if (plant_watch.stalled(sim::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
       if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
         stop_reason = "wall-clock timeout";
       }

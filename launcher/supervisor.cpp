@@ -85,6 +85,14 @@ std::vector<ProcessId> Supervisor::running() const {
   return out;
 }
 
+std::vector<pid_t> Supervisor::running_pids() const {
+  std::vector<pid_t> out;
+  for (const auto& c : children_) {
+    if (c.running) out.push_back(c.pid);
+  }
+  return out;
+}
+
 std::optional<pid_t> Supervisor::pid_of(ProcessId who) const {
   for (const auto& c : children_) {
     if (c.who == who) return c.pid;

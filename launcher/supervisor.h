@@ -34,6 +34,7 @@ class Supervisor {
   std::vector<ChildExit> reap();
   bool any_running() const;
   std::vector<ProcessId> running() const;
+  std::vector<pid_t> running_pids() const;
   std::optional<pid_t> pid_of(ProcessId who) const;
 
   // SIGTERM to all, SIGKILL to the ones still there after grace; reaps them all.

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "nmg/dds/conversions.h"
+#include "nmg/dds/duration.h"
 #include "nmg/dds/topics.h"
 #include "nmg/sim/model_factory.h"
 #include "nmg/sim/output_files.h"
@@ -16,7 +17,7 @@
 namespace nmg {
 
 using dds::QosClass;
-using Clock = std::chrono::steady_clock;
+using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 
@@ -122,6 +123,17 @@ void PlantNode::take_answers() {
   }
 }
 
+void PlantNode::drop(ProcessId who, const std::string& reason) {
+  const sim::ClockData before = core_.clock();
+  core_.drop(who, reason);
+  // Republish this tick's clock with the smaller live set: a follower still
+  // waiting for a sample the dropped process owed it stops waiting.
+  if (before.live_agents != core_.clock().live_agents || before.live_relays != core_.clock().live_relays) {
+    dds::to_msg(core_.clock(), false, clock_msg_);
+    clock_writer_.publish(clock_msg_, core_.tick());
+  }
+}
+
 bool PlantNode::handle_control_and_liveness() {
   if (dds::stop_requested()) {
     events_.log(core_.tick(), "stopped", "stop signal");
@@ -133,15 +145,15 @@ bool PlantNode::handle_control_and_liveness() {
       return false;
     }
     if (rc.verb() == msg::CONTROL_PROCESS_LOST) {
-      core_.drop(ProcessId{static_cast<Role>(rc.target_role()), rc.target_id()}, "launcher: " + rc.reason().to_string());
+      drop(ProcessId{static_cast<Role>(rc.target_role()), rc.target_id()}, "launcher: " + rc.reason().to_string());
     }
   }
-  for (const auto& p : watch_.poll_lost()) core_.drop(p, "DDS liveliness lost");
+  for (const auto& p : watch_.poll_lost()) drop(p, "DDS liveliness lost");
   return true;
 }
 
 bool PlantNode::wait_for_answers() {
-  const auto t_start = Clock::now();
+  const auto t_start = SteadyClock::now();
   const bool realtime = scenario_.time.mode == ClockMode::Realtime;
   const auto deadline = run_start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
                                          static_cast<double>(scenario_.clock().time_of(core_.tick() + 1)) /
@@ -151,15 +163,15 @@ bool PlantNode::wait_for_answers() {
     if (!handle_control_and_liveness()) return false;
     if (realtime) {
       // Real time: no barrier; use what came in by the deadline.
-      if (Clock::now() >= deadline) return true;
-      waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now()));
+      if (SteadyClock::now() >= deadline) return true;
+      waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(deadline - SteadyClock::now()));
       continue;
     }
     if (core_.tick_complete()) return true;
-    if (Clock::now() - t_start > std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns)) {
+    if (SteadyClock::now() - t_start > std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns)) {
       for (const auto& p : watched_processes(scenario_)) {
         const IdMask waiting = p.role == Role::Agent ? core_.barrier().waiting_agents() : core_.barrier().waiting_relays();
-        if (mask_has(waiting, p.id)) core_.drop(p, "no answer within the stall timeout");
+        if (mask_has(waiting, p.id)) drop(p, "no answer within the stall timeout");
       }
       continue;
     }
@@ -178,7 +190,7 @@ void PlantNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& c
 }
 
 void PlantNode::report_progress(bool force) {
-  const auto now = Clock::now();
+  const auto now = SteadyClock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(200)) return;
   last_progress_ = now;
   const double wall_s = std::chrono::duration<double>(now - run_start_).count();
@@ -198,10 +210,10 @@ int PlantNode::run() {
     status_.publish(msg::PROCESS_FAILED, "start-up failed");
     return 1;
   }
-  run_start_ = Clock::now();
+  run_start_ = SteadyClock::now();
   int code = 0;
   while (true) {
-    const auto t0 = Clock::now();
+    const auto t0 = SteadyClock::now();
     publish_tick();
     recorder_.record(core_.tick());
     if (core_.finished()) break;
@@ -211,7 +223,7 @@ int PlantNode::run() {
       code = 1;
       break;
     }
-    exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+    exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
     publish_breaker_changes(core_.advance());
     report_progress(false);
   }
@@ -220,8 +232,8 @@ int PlantNode::run() {
   write_timing();
   events_.log(core_.tick(), code == 0 ? "run_finished" : "run_incomplete", "");
   status_.publish(code == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED, "");
-  // Give late readers a moment to take the final clock before the participant goes.
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // The participant must not go before every follower has the final clock.
+  clock_writer_.raw()->wait_for_acknowledgments(dds::duration_of(scenario_.dds.lease_ns));
   return code;
 }
 

@@ -29,6 +29,7 @@ class PlantNode {
   bool wait_for_answers();
   void take_answers();
   bool handle_control_and_liveness();
+  void drop(ProcessId who, const std::string& reason);
   void publish_breaker_changes(const std::vector<sim::BreakerChange>& changes);
   void write_timing() const;
   void report_progress(bool force);

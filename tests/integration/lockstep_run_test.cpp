@@ -83,3 +83,27 @@ TEST(LockstepRun, TwoRunsAtOnceOnOneMachineDoNotInterfere) {
 
 }  // namespace
 }  // namespace nmg::test
+
+namespace nmg::test {
+namespace {
+
+// Real time: the plant paces ticks to the wall clock and does not wait.
+TEST(RealtimeRun, IsPacedToTheWallClock) {
+  const std::string out = fresh_dir("realtime");
+  const std::string scenario = scenario_variant(kStandin, "realtime_7mg.yaml", "mode: lockstep", "mode: realtime");
+  const Finished f = run_nmg({"run", scenario, "--out", out, "--quiet"});
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_EQ(summary["mode"], "realtime");
+  // The plant's own clock, from tick 0 to the last tick: 6 s simulated at
+  // scale 1 must take 6 s of wall time, within the 10 % a loaded 2-core
+  // machine may add (a lockstep run of this scenario takes about 1.5 s).
+  const auto progress = read_json(out + "/progress.json");
+  const double pace = progress["sim_time_s"].get<double>() / progress["wall_time_s"].get<double>();
+  EXPECT_GT(pace, 0.9);
+  EXPECT_LT(pace, 1.02);
+}
+
+}  // namespace
+}  // namespace nmg::test

@@ -35,7 +35,7 @@ NmgProcess::NmgProcess(const std::vector<std::string>& args) {
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
-    setpgid(0, 0);  // its own group, so a timeout can end everything it started
+    setpgid(0, 0);  // its own group; its children die with it (PR_SET_PDEATHSIG)
     const int fd = open(stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, STDERR_FILENO);
     dup2(fd, STDOUT_FILENO);
@@ -165,14 +165,9 @@ std::vector<std::string> left_behind(const std::set<std::string>& files, int dom
   for (const auto& name : files) {
     if (fs::exists("/dev/shm/" + name)) left.push_back(name);
   }
-  // RTPS ports of domain d are 7400 + 250 d + [0, 250).
-  const int first_port = 7400 + 250 * domain_id;
   for (const auto& e : fs::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
-    const auto at = name.find("fastrtps_port");
-    if (at == std::string::npos || used.count(name)) continue;
-    const int port = std::atoi(name.c_str() + at + 13);
-    if (port >= first_port && port < first_port + 250) left.push_back(name);
+    if (launcher::is_domain_port_file(name, domain_id) && !used.count(name)) left.push_back(name);
   }
   return left;
 }

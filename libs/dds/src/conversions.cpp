@@ -3,7 +3,8 @@
 namespace nmg::dds {
 
 sim::ClockData from_msg(const msg::Clock& m) {
-  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick()};
+  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick(),
+                        m.state() == msg::RUN_ABORTED};
 }
 
 void to_msg(const sim::ClockData& d, bool aborted, msg::Clock& m) {

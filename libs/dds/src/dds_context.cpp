@@ -35,8 +35,9 @@ void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int par
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
   q.wire_protocol().builtin.initialPeersList.push_back(peer);
   q.wire_protocol().builtin.avoid_builtin_multicast = true;
-  q.wire_protocol().builtin.discovery_config.leaseDuration = duration_of(cfg.lease_ns);
-  q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = duration_of(cfg.lease_ns / 4);
+  q.wire_protocol().builtin.discovery_config.leaseDuration = duration_of(cfg.participant_lease_ns);
+  q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      duration_of(cfg.participant_lease_ns / 4);
 }
 
 }  // namespace
@@ -53,7 +54,9 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
     if (factory->load_XML_profiles_file(cfg.profiles_xml) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot load Fast DDS profiles " + cfg.profiles_xml);
     }
-    factory->get_participant_qos_from_profile("nmg_participant", q);
+    if (factory->get_participant_qos_from_profile("nmg_participant", q) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(cfg.profiles_xml + " has no participant profile named 'nmg_participant'");
+    }
   } else {
     set_transports(q, cfg, spec.participant_count);
   }

@@ -70,9 +70,18 @@ int FollowerNode::run() {
       finish();
       return 1;
     }
+    bool aborted = false;
+    // A clock for a tick not yet handled replaces an earlier one of the same
+    // tick: the plant republishes it when it drops a process mid-tick.
     clock_reader_.take_all([&](const msg::Clock& c, const fdds::SampleInfo&) {
+      aborted = aborted || c.state() == msg::RUN_ABORTED;
       if (c.header().tick() >= next_tick_) clocks_[c.header().tick()] = from_msg(c);
     });
+    if (aborted) {
+      events_.log(next_tick_, "stopped", "the plant aborted the run");
+      finish();
+      return 1;
+    }
     drain_inputs();
     for (auto it = clocks_.find(next_tick_); it != clocks_.end(); it = clocks_.find(next_tick_)) {
       const sim::ClockData clock = it->second;

@@ -45,9 +45,7 @@ void LivenessWatch::on_liveliness_changed(fdds::DataReader*, const fdds::Livelin
   }
 }
 
-bool LivenessWatch::seen(ProcessId p) const {
-  return std::any_of(writer_of_.begin(), writer_of_.end(), [&](const auto& kv) { return kv.second == p; });
-}
+LivenessWatch::~LivenessWatch() { reader_.raw()->set_listener(nullptr); }
 
 std::vector<ProcessId> LivenessWatch::poll_lost() {
   reader_.take_all([&](const msg::Heartbeat& hb, const fdds::SampleInfo& info) {

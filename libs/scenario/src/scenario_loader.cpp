@@ -87,8 +87,8 @@ void read_communication(const YamlField& f, const Scenario& s, CommunicationConf
 }
 
 void read_dds(const YamlField& f, DdsConfig& d) {
-  f.allow_keys({"domain_id", "transport", "data_sharing", "lease_ms", "heartbeat_ms", "stall_timeout_ms",
-                "startup_timeout_ms", "profiles_xml"});
+  f.allow_keys({"domain_id", "transport", "data_sharing", "lease_ms", "heartbeat_ms", "participant_lease_ms",
+                "stall_timeout_ms", "startup_timeout_ms", "profiles_xml"});
   if (f["domain_id"].present() && f["domain_id"].as_string() != "auto") {
     d.domain_id = static_cast<int>(f["domain_id"].as_int_in(0, 232));
   }
@@ -101,6 +101,7 @@ void read_dds(const YamlField& f, DdsConfig& d) {
   d.data_sharing = f["data_sharing"].as_bool_or(d.data_sharing);
   if (f["lease_ms"].present()) d.lease_ns = f["lease_ms"].as_duration_ns(kMs, 10.0);
   if (f["heartbeat_ms"].present()) d.heartbeat_ns = f["heartbeat_ms"].as_duration_ns(kMs, 1.0);
+  if (f["participant_lease_ms"].present()) d.participant_lease_ns = f["participant_lease_ms"].as_duration_ns(kMs, 100.0);
   if (f["stall_timeout_ms"].present()) d.stall_timeout_ns = f["stall_timeout_ms"].as_duration_ns(kMs, 10.0);
   if (f["startup_timeout_ms"].present()) d.startup_timeout_ns = f["startup_timeout_ms"].as_duration_ns(kMs, 10.0);
   d.profiles_xml = f["profiles_xml"].as_string_or("");

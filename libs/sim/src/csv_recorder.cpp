@@ -23,7 +23,7 @@ void CsvRecorder::record(Tick k) {
   std::snprintf(buf, sizeof buf, "%lld,%.6f", static_cast<long long>(k), clock_.seconds_of(k));
   line_ = buf;
   for (double v : row_) {
-    std::snprintf(buf, sizeof buf, ",%.10g", v);
+    std::snprintf(buf, sizeof buf, ",%.17g", v);  // round-trip precision
     line_ += buf;
   }
   line_ += '\n';

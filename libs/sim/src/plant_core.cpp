@@ -26,14 +26,20 @@ void PlantCore::open_tick() {
   else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
 }
 
+bool PlantCore::accepts(Tick t) const {
+  // Lockstep: only this tick's answers. Real time: the newest answer that
+  // came, even if it was computed for an earlier tick.
+  return scenario_.time.mode == ClockMode::Realtime ? t <= clock_.tick : t == clock_.tick;
+}
+
 void PlantCore::on_command(Tick t, const CommandData& c) {
-  if (t != clock_.tick || !mask_has(clock_.live_agents, c.ibr_id)) return;
+  if (!accepts(t) || !mask_has(clock_.live_agents, c.ibr_id)) return;
   model_->apply_command(c);
   barrier_.answered({Role::Agent, c.ibr_id}, t);
 }
 
 void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close) {
-  if (t != clock_.tick || !mask_has(clock_.live_relays, breaker_id)) return;
+  if (!accepts(t) || !mask_has(clock_.live_relays, breaker_id)) return;
   if (close) desired_closed_ |= id_bit(breaker_id);
   else desired_closed_ &= ~id_bit(breaker_id);
   barrier_.answered({Role::Relay, breaker_id}, t);

@@ -37,12 +37,16 @@ class HeartbeatPublisher {
 class LivenessWatch : public fdds::DataReaderListener {
  public:
   LivenessWatch(DdsContext& ctx, std::vector<ProcessId> watched);
+  // Detaches the listener: the participant (deleted later) must never call
+  // into a destroyed watch.
+  ~LivenessWatch() override;
+  LivenessWatch(const LivenessWatch&) = delete;
+  LivenessWatch& operator=(const LivenessWatch&) = delete;
 
   // Learns writers from heartbeats and returns the watched processes that
   // lost liveliness since the last call. Main-loop thread only.
   std::vector<ProcessId> poll_lost();
   fdds::ReadCondition* condition() const { return reader_.condition(); }
-  bool seen(ProcessId p) const;
 
   void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override;
 

@@ -44,6 +44,9 @@ struct DdsConfig {
   bool data_sharing = true;              // for the unkeyed per-sender topics
   std::int64_t lease_ns = 2 * kNsPerSecond;
   std::int64_t heartbeat_ns = 250 * kNsPerMilli;
+  // Discovery's own participant lease: long, so that a starved announcement
+  // never unmatches healthy endpoints; deaths are caught by the heartbeats.
+  std::int64_t participant_lease_ns = 10 * kNsPerSecond;
   std::int64_t stall_timeout_ns = 20 * kNsPerSecond;
   std::int64_t startup_timeout_ns = 60 * kNsPerSecond;
   std::string profiles_xml;              // optional Fast DDS XML profiles file

@@ -1,6 +1,6 @@
 #pragma once
 // Time series of one process: a row per recorded tick, values printed with a
-// fixed format so that equal runs give byte-identical files.
+// fixed, round-trip format (%.17g): equal files mean equal doubles.
 #include <cstdio>
 #include <string>
 #include <vector>

@@ -47,6 +47,7 @@ class PlantCore : public Recordable {
 
  private:
   void open_tick();
+  bool accepts(Tick answer_tick) const;
 
   const Scenario& scenario_;
   std::unique_ptr<PlantModel> model_;

@@ -14,6 +14,7 @@ struct ClockData {
   IdMask live_relays = 0;
   IdMask breakers_closed = 0;
   Tick last_tick = 0;
+  bool aborted = false;  // the plant stopped the run before its end
   bool finished() const { return tick >= last_tick; }
 };
 
