@@ -213,9 +213,9 @@ int PlantNode::run() {
   run_start_ = SteadyClock::now();
   int code = 0;
   while (true) {
+    recorder_.record(core_.tick());  // outside the timed exchange
     const auto t0 = SteadyClock::now();
     publish_tick();
-    recorder_.record(core_.tick());
     if (core_.finished()) break;
     if (!wait_for_answers()) {
       stop_ = true;
