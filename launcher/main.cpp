@@ -8,6 +8,7 @@
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "bench_command.h"
+#include "network_commands.h"
 #include "run_command.h"
 
 namespace {
@@ -58,6 +59,23 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("scenario", bench.scenario_path, "scenario (default: configs/standin_7mg.yaml)");
   bench_cmd->add_option("--work-dir", bench.work_dir, "output folder of the DDS run");
 
+  nmg::launcher::FeederOptions pf;
+  auto* pf_cmd = app.add_subcommand("powerflow", "Solve the feeder in phasor steady state (grid-connected, regulators "
+                                                 "at fixed taps) and write every node-phase voltage as CSV: "
+                                                 "bus,phase,v_pu,angle_deg");
+  pf_cmd->add_option("feeder", pf.feeder, "OpenDSS master file")->required()->check(CLI::ExistingFile);
+  pf_cmd->add_option("--taps", pf.taps, "fixed regulator taps, e.g. creg1a=7,creg2a=-1 (default: the file's)");
+  pf_cmd->add_flag("--constant-impedance", pf.constant_impedance, "every load as constant impedance");
+  pf_cmd->add_option("--out", pf.out, "CSV file to write")->required();
+
+  nmg::launcher::FeederOptions ex;
+  auto* ex_cmd = app.add_subcommand("export-network", "Write the assembled network (nodes; branches with R, L, C; "
+                                                      "switch states; sources; loads) as JSON (docs/network_json.md)");
+  ex_cmd->add_option("feeder", ex.feeder, "OpenDSS master file")->required()->check(CLI::ExistingFile);
+  ex_cmd->add_option("--taps", ex.taps, "fixed regulator taps (default: the file's)");
+  ex_cmd->add_flag("--nmg", ex.nmg, "the islanded 7-MG layout with its breakers and inverter slots");
+  ex_cmd->add_option("--out", ex.out, "JSON file to write")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +86,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return nmg::launcher::run_scenario(run);
     if (*validate_cmd) return validate(validate_path);
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
+    if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
+    if (*ex_cmd) return nmg::launcher::export_network_command(ex);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

@@ -2,7 +2,11 @@
 // and the problem, with nothing started.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 #include "nmg_process.h"
 
@@ -35,6 +39,68 @@ TEST(BadInput, UnknownSubcommandOrOptionExitsWith2) {
 TEST(BadInput, ValidAcceptsTheShippedScenario) {
   const Finished f = run_nmg({"validate", source_path("configs/standin_7mg.yaml")});
   EXPECT_EQ(f.exit_code, 0) << f.stderr_text;
+}
+
+}  // namespace
+}  // namespace nmg::test
+
+namespace nmg::test {
+namespace {
+
+// `nmg powerflow` as a user runs it reproduces the published IEEE 123 node
+// voltages (issue 3 acceptance: 0.002 pu and 0.2 degrees on every node-phase).
+TEST(PowerflowCommand, WritesVoltagesThatMatchThePublishedIeee123Table) {
+  const std::string out = fresh_dir("powerflow") + "/v.csv";
+  const Finished f = run_nmg({"powerflow", source_path("configs/ieee123/IEEE123Master_IEEElengths.dss"), "--taps",
+                              "creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5", "--out", out});
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  std::map<std::pair<std::string, int>, std::pair<double, double>> ours;
+  for (const auto& row : csv_rows(out)) {
+    char bus[64];
+    int phase = 0;
+    double v = 0, a = 0;
+    if (std::sscanf(row.c_str(), "%63[^,],%d,%lf,%lf", bus, &phase, &v, &a) == 4) ours[{bus, phase}] = {v, a};
+  }
+  int compared = 0;
+  for (const auto& row : csv_rows(source_path("tests/data/ieee123_published_voltages.csv"))) {
+    char name[64], bus[64];
+    int phase = 0;
+    double v = 0, a = 0;
+    if (row.empty() || row[0] == '#' ||
+        std::sscanf(row.c_str(), "%63[^,],%63[^,],%d,%lf,%lf", name, bus, &phase, &v, &a) != 5) {
+      continue;
+    }
+    const auto it = ours.find({bus, phase});
+    ASSERT_NE(it, ours.end()) << bus << "." << phase;
+    EXPECT_NEAR(it->second.first, v, 0.002) << bus << "." << phase;
+    EXPECT_NEAR(std::remainder(it->second.second - a, 360.0), 0.0, 0.2) << bus << "." << phase;
+    ++compared;
+  }
+  EXPECT_GE(compared, 260);
+}
+
+// The islanded NMG export: the six inter-MG breakers of the brief plus the
+// feeder's own switches are switches, and there is a 480 V slot per MG.
+TEST(ExportNetworkCommand, WritesTheIslandedNmgWithItsBreakersAndSlots) {
+  const std::string out = fresh_dir("export") + "/nmg.json";
+  const Finished f =
+      run_nmg({"export-network", source_path("configs/ieee123/IEEE123Master.dss"), "--nmg", "--out", out});
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto j = read_json(out);
+  EXPECT_GE(j["switches"].size(), 8u);     // Sw1..Sw8 of the feeder plus 13-18 and 72-76
+  EXPECT_GE(j["transformers"].size(), 7u + 4u);  // one slot per MG plus the regulators
+  EXPECT_GT(j["nodes"].size(), 300u);      // every phase node explicit
+}
+
+TEST(PowerflowCommand, ATruncatedFeederFileIsBadInputNamingTheFile) {
+  const std::string dir = fresh_dir("truncated_feeder");
+  std::filesystem::copy(source_path("configs/ieee123"), dir, std::filesystem::copy_options::recursive);
+  const std::string broken = dir + "/IEEE123Loads.DSS";
+  const std::string text = read_text(broken);
+  std::ofstream(broken) << text.substr(0, text.size() / 2) << "\nNew Load.cut Bus1=";
+  const Finished f = run_nmg({"powerflow", dir + "/IEEE123Master.dss", "--out", dir + "/v.csv"});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find(broken), std::string::npos) << f.stderr_text;
 }
 
 }  // namespace

@@ -1,0 +1,19 @@
+#pragma once
+// `nmg powerflow` and `nmg export-network`: the feeder on its own, without a run.
+#include <string>
+
+namespace nmg::launcher {
+
+struct FeederOptions {
+  std::string feeder;        // OpenDSS master file
+  std::string taps;          // e.g. "creg1a=7,creg2a=-1"; empty: the file's own taps
+  std::string out;           // output file
+  bool constant_impedance = false;  // powerflow: every load as constant Z (what the EMT solves)
+  bool nmg = false;                 // export: the islanded 7-MG layout with its inverter slots
+};
+
+// Exit code: 0 written, 2 bad input (file, line or field named), 1 failed.
+int powerflow_command(const FeederOptions& opt);
+int export_network_command(const FeederOptions& opt);
+
+}  // namespace nmg::launcher
