@@ -9,6 +9,7 @@
 
 #include "nmg/dds/conversions.h"
 #include "nmg/dds/duration.h"
+#include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
 #include "nmg/sim/model_factory.h"
 #include "nmg/sim/output_files.h"
@@ -66,8 +67,8 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
         ctx_.reader<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(b.id), QosClass::TickStream, 1));
     waiter_.attach(breaker_command_readers_.back().condition());
   }
-  waiter_.attach(control_.condition());
-  // Heartbeats are polled each iteration rather than waking the plant.
+  // Run control and heartbeats are polled every kHousekeepingPeriod rather
+  // than waking the plant.
   exchange_ns_.reserve(static_cast<std::size_t>(s.last_tick()) + 1);
 }
 
@@ -160,7 +161,7 @@ bool PlantNode::wait_for_answers() {
                                          scenario_.time.realtime_scale));
   while (true) {
     take_answers();
-    if (!handle_control_and_liveness()) return false;
+    if (housekeeping_.due() && !handle_control_and_liveness()) return false;
     if (realtime) {
       // Real time: no barrier; use what came in by the deadline.
       if (SteadyClock::now() >= deadline) return true;
@@ -175,7 +176,7 @@ bool PlantNode::wait_for_answers() {
       }
       continue;
     }
-    waiter_.wait(std::chrono::milliseconds(20));
+    waiter_.wait(dds::kHousekeepingPeriod);
   }
 }
 

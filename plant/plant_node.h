@@ -7,6 +7,7 @@
 #include <chrono>
 #include <vector>
 
+#include "nmg/dds/every.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
 #include "nmg/sim/csv_recorder.h"
@@ -44,6 +45,7 @@ class PlantNode {
   dds::RunControlReader control_;
   dds::LivenessWatch watch_;
   dds::Waiter waiter_;
+  dds::Every housekeeping_{dds::kHousekeepingPeriod};
   sim::PlantCore core_;
   dds::Writer<msg::Clock> clock_writer_;
   dds::Writer<msg::BreakerStatus> breaker_status_writer_;

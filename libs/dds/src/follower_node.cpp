@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "nmg/dds/conversions.h"
+#include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
 #include "nmg/sim/output_files.h"
 
@@ -21,9 +22,8 @@ FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId se
       plant_watch_(ctx_, {ProcessId{Role::Plant, 0}}),
       clock_reader_(ctx_.reader<msg::ClockPubSubType>(kClockTopic, QosClass::TickStream, 1)) {
   attach_tick_input(clock_reader_.condition());
-  attach_tick_input(control_.condition());
-  // Heartbeats are not attached: they would wake every follower for every
-  // process's heartbeat; the plant's liveliness is polled each iteration.
+  // Run control and heartbeats are polled (kHousekeepingPeriod), not waited
+  // on: heartbeats would wake every follower for every process's heartbeat.
 }
 
 void FollowerNode::attach_tick_input(fdds::Condition* c) {
@@ -49,26 +49,29 @@ int FollowerNode::run() {
   auto last_progress = std::chrono::steady_clock::now();
   const auto stall = std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns);
   const auto startup = std::chrono::nanoseconds(scenario_.dds.startup_timeout_ns);
+  Every housekeeping(kHousekeepingPeriod);
   while (true) {
     // Blocked on the inputs of a tick whose clock is in: wake on anything.
     Waiter& waiter = clocks_.count(next_tick_) ? any_waiter_ : tick_waiter_;
-    waiter.wait(std::chrono::milliseconds(20));
-    if (stop_requested()) {
-      events_.log(next_tick_, "stopped", "stop signal");
-      finish();
-      return 1;
-    }
-    for (const auto& rc : control_.poll()) {
-      if (rc.verb() == msg::CONTROL_STOP) {
-        events_.log(next_tick_, "stopped", "stop command: " + rc.reason().to_string());
+    waiter.wait(kHousekeepingPeriod);
+    if (housekeeping.due()) {
+      if (stop_requested()) {
+        events_.log(next_tick_, "stopped", "stop signal");
         finish();
-        return 0;
+        return 1;
       }
-    }
-    if (!plant_watch_.poll_lost().empty()) {
-      events_.log(next_tick_, "plant_lost", "plant liveliness lost");
-      finish();
-      return 1;
+      for (const auto& rc : control_.poll()) {
+        if (rc.verb() == msg::CONTROL_STOP) {
+          events_.log(next_tick_, "stopped", "stop command: " + rc.reason().to_string());
+          finish();
+          return 0;
+        }
+      }
+      if (!plant_watch_.poll_lost().empty()) {
+        events_.log(next_tick_, "plant_lost", "plant liveliness lost");
+        finish();
+        return 1;
+      }
     }
     bool aborted = false;
     // A clock for a tick not yet handled replaces an earlier one of the same
