@@ -47,13 +47,35 @@ TEST(Failures, SigkillOfOneAgentMidRunCompletesTheRunAndLogsTheLoss) {
   EXPECT_GT(summary["processes_lost"][0]["sim_time_s"].get<double>(), 1.0);
   const std::string events = read_text(out + "/events.csv");
   EXPECT_NE(events.find("launcher,process_lost,agent3 killed by signal 9"), std::string::npos) << events;
-  EXPECT_NE(events.find("plant,process_dropped,agent3"), std::string::npos) << events;
+  // The launcher saw the exit at once (waitpid) and told the plant: the drop
+  // is its word, not the slower liveliness lease or the stall timeout.
+  EXPECT_NE(events.find("plant,process_dropped,agent3: launcher:"), std::string::npos) << events;
   // The plant kept recording to the end, and agent 3 is out of the clock's live set.
   const auto plant = csv_rows(out + "/plant.csv");
   EXPECT_EQ(static_cast<long>(plant.size()), summary["last_tick"].get<long>() + 2);
   EXPECT_TRUE(all_gone(child_pids(out), 100ms));
   // The killed agent could not delete its files; the launcher did.
   EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
+}
+
+// A paused process does not exit, so the launcher's waitpid sees nothing:
+// only its DDS liveliness (MANUAL_BY_TOPIC heartbeats, lease 2 s) can tell.
+TEST(Failures, APausedAgentIsDroppedWhenItsLivelinessLeaseRunsOut) {
+  const std::string out = fresh_dir("pause_agent");
+  const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "pause_7mg.yaml",
+                                                "duration_s: 6.0", "duration_s: 8.0");
+  NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 150, 60s));
+  const pid_t agent = pid_of(out, "agent4");
+  ASSERT_EQ(kill(agent, SIGSTOP), 0);
+  const Finished f = nmg.wait(120s);
+  kill(agent, SIGCONT);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const std::string events = read_text(out + "/events.csv");
+  EXPECT_NE(events.find("plant,process_dropped,agent4: DDS liveliness lost"), std::string::npos) << events;
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_TRUE(all_gone(child_pids(out), 3s));
 }
 
 TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsIncomplete) {

@@ -42,7 +42,12 @@ TEST(LockstepRun, FifteenProcessesRunEveryTickToTheEnd) {
   }
   for (const auto& f2 : kRecorded) {
     if (f2 == "plant") continue;
-    EXPECT_EQ(static_cast<long>(csv_rows(out + "/" + f2 + ".csv").size()), last + 1) << f2;
+    const auto rows = csv_rows(out + "/" + f2 + ".csv");
+    ASSERT_EQ(static_cast<long>(rows.size()), last + 1) << f2;
+    for (long k = 0; k < last; ++k) {
+      const auto& row = rows[static_cast<std::size_t>(k + 1)];
+      ASSERT_EQ(row.substr(0, row.find(',')), std::to_string(k)) << f2;
+    }
   }
   EXPECT_FALSE(shm_files.empty());  // the run did use shared memory...
   EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});  // ...and left none
