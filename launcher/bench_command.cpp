@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/core/percentile.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/sim/in_process_run.h"
 #include "run_command.h"
@@ -15,12 +16,7 @@ namespace nmg::launcher {
 
 namespace {
 
-double percentile_us(std::vector<std::int64_t> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return static_cast<double>(v[k]) * 1e-3;
-}
+double percentile_us(const std::vector<std::int64_t>& v, double q) { return static_cast<double>(percentile(v, q)) * 1e-3; }
 
 }  // namespace
 

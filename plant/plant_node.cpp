@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "nmg/core/percentile.h"
 #include "nmg/dds/conversions.h"
 #include "nmg/dds/duration.h"
 #include "nmg/dds/every.h"
@@ -30,13 +31,6 @@ std::vector<ProcessId> watched_processes(const Scenario& s) {
 }
 
 int follower_count(const Scenario& s) { return static_cast<int>(s.ibrs.size() + s.breakers.size()); }
-
-std::int64_t percentile(std::vector<std::int64_t> v, double q) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 }  // namespace
 

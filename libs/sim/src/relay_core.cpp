@@ -1,6 +1,5 @@
 #include "nmg/sim/relay_core.h"
 
-#include <algorithm>
 
 namespace nmg::sim {
 
@@ -9,33 +8,19 @@ RelayCore::RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, 
     : id_(breaker_id), source_ids_(w.relay_inputs(breaker_id)), logic_(std::move(logic)) {
   const PeriodicSchedule every_tick(s.clock(), s.time.control_period_ns);
   for (auto j : source_ids_) {
-    sync_in_.emplace_back(ProcessId{Role::Agent, j}, ProcessId{Role::Relay, id_}, Stream::Sync, every_tick, link);
+    sync_in_.add(PeerInbox<SyncData>({Role::Agent, j}, {Role::Relay, id_}, Stream::Sync, every_tick, link));
   }
+  input_.breaker_id = id_;
 }
 
-void RelayCore::on_sync(Tick send_tick, const SyncData& s) {
-  for (auto& b : sync_in_) {
-    if (b.sender().id == s.ibr_id) b.receive(send_tick, s);
-  }
-}
+void RelayCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.ibr_id, send_tick, s); }
 
-bool RelayCore::ready(const ClockData& clock) const {
-  return std::all_of(sync_in_.begin(), sync_in_.end(), [&](const PeerInbox<SyncData>& b) {
-    return !mask_has(clock.live_agents, b.sender().id) || b.complete_for(clock.tick);
-  });
-}
+bool RelayCore::ready(const ClockData& clock) const { return sync_in_.complete_for(clock.tick, clock.live_agents); }
 
 bool RelayCore::handle(const ClockData& clock) {
-  RelayTickInput in;
-  in.clock = clock;
-  in.breaker_id = id_;
-  for (auto& b : sync_in_) {
-    const bool live = mask_has(clock.live_agents, b.sender().id);
-    if (live) b.release(clock.tick);
-    else b.clear();
-    in.sides.push_back(NeighbourView<SyncData>{b.sender().id, live, b.latest()});
-  }
-  return logic_->step(in);
+  input_.clock = clock;
+  sync_in_.release(clock.tick, clock.live_agents, input_.sides);
+  return logic_->step(input_);
 }
 
 }  // namespace nmg::sim

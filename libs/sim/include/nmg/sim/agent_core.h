@@ -10,6 +10,7 @@
 #include "nmg/core/periodic_schedule.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/sim/agent_logic.h"
+#include "nmg/sim/peer_inbox_set.h"
 
 namespace nmg::sim {
 
@@ -38,14 +39,12 @@ class AgentCore {
   const AgentLogic& logic() const { return *logic_; }
 
  private:
-  template <class T>
-  static std::vector<NeighbourView<T>> release(std::vector<PeerInbox<T>>& boxes, const ClockData& clock);
-
   std::uint16_t id_;
   PeriodicSchedule consensus_schedule_;
   std::vector<std::uint16_t> consensus_ids_, sync_ids_;
-  std::vector<PeerInbox<ConsensusData>> consensus_in_;
-  std::vector<PeerInbox<SyncData>> sync_in_;
+  PeerInboxSet<ConsensusData> consensus_in_;
+  PeerInboxSet<SyncData> sync_in_;
+  AgentTickInput input_;  // reused every tick
   std::unique_ptr<AgentLogic> logic_;
 };
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "nmg/scenario/wiring.h"
+#include "nmg/sim/peer_inbox_set.h"
 #include "nmg/sim/relay_logic.h"
 
 namespace nmg::sim {
@@ -26,7 +27,8 @@ class RelayCore {
  private:
   std::uint16_t id_;
   std::vector<std::uint16_t> source_ids_;
-  std::vector<PeerInbox<SyncData>> sync_in_;
+  PeerInboxSet<SyncData> sync_in_;
+  RelayTickInput input_;  // reused every tick
   std::unique_ptr<RelayLogic> logic_;
 };
 
