@@ -97,6 +97,8 @@ void PlantNode::publish_tick() {
   const Tick k = core_.tick();
   const auto& ms = core_.measurements();
   for (std::size_t i = 0; i < ms.size(); ++i) {
+    // Nothing to a dropped agent: a dead reader must not slow the writer.
+    if (!mask_has(core_.clock().live_agents, ms[i].ibr_id)) continue;
     dds::to_msg(ms[i], measurement_msg_);
     measurement_writers_[i].publish(measurement_msg_, k);
   }

@@ -41,7 +41,10 @@ struct CommunicationConfig {
 struct DdsConfig {
   std::optional<int> domain_id;          // unset: the launcher picks a free one per run
   std::string transport = "shm+udp";     // shm+udp | udp
-  bool data_sharing = true;              // for the unkeyed per-sender topics
+  // Off by default: a killed reader never releases its data-sharing slots,
+  // and the writer then blocks on every write (measured: a killed agent
+  // stalled the plant and its heartbeats); it was no faster here either.
+  bool data_sharing = false;
   std::int64_t lease_ns = 2 * kNsPerSecond;
   std::int64_t heartbeat_ns = 250 * kNsPerMilli;
   // Discovery's own participant lease: long, so that a starved announcement
