@@ -83,8 +83,7 @@ bool PlantNode::start() {
     const std::string missing = "agents ready mask " + std::to_string(ready_agents_) + " of " +
                                 std::to_string(wiring_.all_agents) + ", relays " + std::to_string(ready_relays_) +
                                 " of " + std::to_string(wiring_.all_relays) + ", clock readers " +
-                                std::to_string(clock_writer_.matched()) + ", participants discovered " +
-                                std::to_string(ctx_.discovered_participants());
+                                std::to_string(clock_writer_.matched());
     events_.log(0, "startup_failed", missing);
     spdlog::error("start-up failed: {}", missing);
     return false;

@@ -77,12 +77,6 @@ DdsContext::~DdsContext() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-std::size_t DdsContext::discovered_participants() const {
-  std::vector<fdds::InstanceHandle_t> handles;
-  participant_->get_discovered_participants(handles);
-  return handles.size();
-}
-
 void DdsContext::check(const void* entity, const char* what, const std::string& topic) const {
   if (!entity) throw std::runtime_error(std::string("cannot create DDS ") + what + " on " + topic);
 }

@@ -64,12 +64,6 @@ class PeerInbox {
     latest_.reset();
   }
 
-  // Restart bookkeeping from a given tick (a sender that rejoins).
-  void restart_from(Tick first_send_tick) {
-    clear();
-    highest_received_ = first_send_tick - 1;
-  }
-
   const std::optional<HeldSample<T>>& latest() const { return latest_; }
 
  private:

@@ -56,9 +56,6 @@ class DdsContext {
 
   ProcessId self() const { return self_; }
   const DdsConfig& config() const { return cfg_; }
-  int domain_id() const { return domain_id_; }
-  // How many other participants discovery has found (diagnostics).
-  std::size_t discovered_participants() const;
 
  private:
   template <class PubSubType>
