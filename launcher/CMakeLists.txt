@@ -4,12 +4,13 @@ add_library(nmg_launcher STATIC
   shm_cleanup.cpp
   control_channel.cpp
   results.cpp
+  report_command.cpp
   run_command.cpp
   bench_command.cpp
   network_commands.cpp)
 target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_scenario
-  PRIVATE nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
+target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_models nmg_scenario
+  PRIVATE nmg_results nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
 nmg_set_warnings(nmg_launcher)
 
 add_executable(nmg main.cpp)

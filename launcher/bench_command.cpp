@@ -9,7 +9,7 @@
 
 #include "nmg/core/percentile.h"
 #include "nmg/scenario/scenario_loader.h"
-#include "nmg/sim/in_process_run.h"
+#include "nmg/models/in_process_run.h"
 #include "run_command.h"
 
 namespace nmg::launcher {
@@ -36,7 +36,7 @@ int bench_lockstep(const BenchOptions& opt) {
   const double dds_median = timing["exchange_median_us"], dds_p99 = timing["exchange_p99_us"];
 
   // The same cores and models without DDS (no files written).
-  const sim::InProcessStats in_process = sim::run_in_process(s, "", 0);
+  const models::InProcessStats in_process = models::run_in_process(s, "", 0);
   const double ip_median = percentile_us(in_process.tick_ns, 0.5), ip_p99 = percentile_us(in_process.tick_ns, 0.99);
 
   std::printf("lockstep exchange per tick: %zu agents, %zu relays, %lld ticks, scenario %s\n", s.ibrs.size(),

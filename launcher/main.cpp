@@ -6,9 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include "nmg/core/input_error.h"
+#include "nmg/models/model_checks.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "bench_command.h"
 #include "network_commands.h"
+#include "report_command.h"
 #include "run_command.h"
 
 namespace {
@@ -17,6 +19,7 @@ std::string own_dir() { return std::filesystem::canonical("/proc/self/exe").pare
 
 int validate(const std::string& path) {
   const nmg::Scenario s = nmg::load_scenario(path);
+  nmg::models::check_models(s);
   std::printf("%s: valid: '%s', %zu microgrids, %zu IBRs, %zu breakers, %lld control ticks of %.3f ms\n",
               path.c_str(), s.name.c_str(), s.microgrids.size(), s.ibrs.size(), s.breakers.size(),
               static_cast<long long>(s.last_tick()), static_cast<double>(s.time.control_period_ns) * 1e-6);
@@ -76,6 +79,12 @@ int main(int argc, char** argv) {
   ex_cmd->add_flag("--nmg", ex.nmg, "the islanded 7-MG layout with its breakers and inverter slots");
   ex_cmd->add_option("--out", ex.out, "JSON file to write")->required();
 
+  nmg::launcher::ReportOptions report;
+  auto* report_cmd = app.add_subcommand("report", "Recompute an earlier run's results in its folder: timeseries.csv, "
+                                                  "the metrics in summary.json, fig6.png and comtrade/ "
+                                                  "(docs/outputs.md), and print a short summary");
+  report_cmd->add_option("dir", report.dir, "the run's output folder (what --out named)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -88,6 +97,7 @@ int main(int argc, char** argv) {
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
+    if (*report_cmd) return nmg::launcher::report_command(report);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

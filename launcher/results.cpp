@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/results/metrics_json.h"
+#include "nmg/results/run_results.h"
+
 namespace nmg::launcher {
 
 namespace {
@@ -50,7 +53,9 @@ void merge_events(const std::string& out_dir) {
   }
 }
 
-void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
+namespace {
+
+nlohmann::json run_facts(const Scenario& s, const RunOutcome& r) {
   const double sim_time_s = s.clock().seconds_of(r.ticks_run);
   nlohmann::json j;
   j["scenario"] = s.source_file;
@@ -70,7 +75,28 @@ void write_summary(const std::string& out_dir, const Scenario& s, const RunOutco
     j["processes_lost"].push_back({{"process", l.process}, {"sim_time_s", l.sim_time_s}, {"detail", l.detail}});
   }
   j["shm_files_removed"] = r.shm_files_removed.size();
-  std::ofstream(out_dir + "/summary.json") << j.dump(2) << "\n";
+  return j;
 }
+
+void add_results(const std::string& out_dir, const Scenario& s, bool completed, nlohmann::json& summary) {
+  try {
+    const results::RunResults res = results::write_run_results(out_dir, s, completed);
+    results::replace_results_fields(summary, res.summary_fields);
+    for (const auto& w : res.warnings) std::fprintf(stderr, "nmg: warning: %s\n", w.c_str());
+  } catch (const std::exception& e) {
+    summary["results_error"] = e.what();
+    std::fprintf(stderr, "nmg: warning: results not computed: %s\n", e.what());
+  }
+}
+
+}  // namespace
+
+void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
+  nlohmann::json j = run_facts(s, r);
+  add_results(out_dir, s, r.completed, j);
+  write_json_file(out_dir + "/summary.json", j);
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& j) { std::ofstream(path) << j.dump(2) << "\n"; }
 
 }  // namespace nmg::launcher

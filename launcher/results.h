@@ -1,8 +1,11 @@
 #pragma once
 // What a run leaves in its output folder besides each process's own files:
-// the merged events table and summary.json.
+// the merged events table, summary.json (run facts and physical metrics) and
+// the results stage of libs/results (timeseries.csv, fig6.png, COMTRADE).
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "nmg/scenario/scenario.h"
 
@@ -27,6 +30,10 @@ struct RunOutcome {
 
 // Merges every events_*.jsonl into events.csv, ordered by simulated time.
 void merge_events(const std::string& out_dir);
+// summary.json with the run facts, after the results stage (metrics,
+// timeseries.csv, fig6.gp/png, comtrade/). A failing results stage never
+// fails the run: it is a warning on stderr and plot_error / results_error.
 void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r);
+void write_json_file(const std::string& path, const nlohmann::json& j);
 
 }  // namespace nmg::launcher

@@ -15,7 +15,8 @@
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/sim/event_log.h"
-#include "nmg/sim/in_process_run.h"
+#include "nmg/models/in_process_run.h"
+#include "nmg/models/model_checks.h"
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/progress_file.h"
 #include "results.h"
@@ -215,6 +216,7 @@ struct DdsRun {
 
 int run_scenario(const RunOptions& opt) {
   const Scenario s = load_scenario(opt.scenario_path);
+  models::check_models(s);
   prepare_out_dir(opt.out_dir);
   fs::copy_file(opt.scenario_path, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
   install_interrupt_handlers();
@@ -226,7 +228,7 @@ int run_scenario(const RunOptions& opt) {
     if (opt.in_process) {
       outcome.in_process = true;
       const auto t0 = SteadyClock::now();
-      const sim::InProcessStats stats = sim::run_in_process(s, opt.out_dir, epoch);
+      const models::InProcessStats stats = models::run_in_process(s, opt.out_dir, epoch);
       outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
       outcome.ticks_run = stats.ticks;
       outcome.completed = true;

@@ -12,7 +12,7 @@
 #include "nmg/dds/duration.h"
 #include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
-#include "nmg/sim/model_factory.h"
+#include "nmg/models/model_factory.h"
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/progress_file.h"
 
@@ -44,7 +44,7 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       status_(ctx_),
       control_(ctx_),
       watch_(ctx_, watched_processes(s)),
-      core_(s, wiring_, sim::make_plant_model(s),
+      core_(s, wiring_, models::make_plant_model(s),
             [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); }),
       clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, follower_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),

@@ -3,8 +3,8 @@
 # default scenario, results in results/<scenario name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scenario="${1:-configs/standin_7mg.yaml}"
+scenario="${1:-configs/ieee123_nmg7.yaml}"
 bash scripts/build.sh default
 out="results/$(basename "$scenario" .yaml)"
 ./build/default/bin/nmg run "$scenario" --out "$out"
-echo "results: $out (summary.json, events.csv, <process>.csv)"
+echo "results: $out (summary.json, fig6.png, events.csv, timeseries.csv, comtrade/)"

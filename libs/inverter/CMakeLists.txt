@@ -8,6 +8,7 @@ add_library(nmg_inverter STATIC
   src/inverter_params.cpp
   src/inverter_with_transformer.cpp
   src/pcc_meter.cpp
+  src/notch_filter.cpp
   src/reference_angle.cpp)
 target_include_directories(nmg_inverter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nmg_inverter PUBLIC nmg_emt)

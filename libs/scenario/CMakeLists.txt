@@ -6,5 +6,5 @@ add_library(nmg_scenario STATIC
   src/scenario_checks.cpp
   src/wiring.cpp)
 target_include_directories(nmg_scenario PUBLIC include)
-target_link_libraries(nmg_scenario PUBLIC nmg_core PRIVATE yaml-cpp)
+target_link_libraries(nmg_scenario PUBLIC nmg_core yaml-cpp)
 nmg_set_warnings(nmg_scenario)

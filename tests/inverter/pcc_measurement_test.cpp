@@ -36,7 +36,8 @@ TEST(PccMeasurement, PowerOfKnownSinusoidalSteadyStateMatchesDqDefinition) {
 }
 
 TEST(PccMeasurement, PowerFilterStepResponseIsOneMinusExponential) {
-  const InverterParams p;
+  InverterParams p;
+  p.measurement.unbalance_notch_hz = 0.0;  // the low-pass alone (the notch: notch_filter_test)
   const double ts = 50e-6, w = p.rating.omega_rad_s(), wc = p.measurement.pq_filter_rad_s;
   const double v_peak = 391.9, i_peak = 1000.0;
   const double p_final = 1.5 * v_peak * i_peak;  // in phase

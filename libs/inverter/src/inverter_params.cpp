@@ -52,6 +52,8 @@ void InverterParams::validate() const {
   require_positive(measurement.pll_natural_rad_s, "measurement.pll_natural_rad_s");
   require_positive(measurement.pll_damping, "measurement.pll_damping");
   require_positive(measurement.pll_min_v_pu, "measurement.pll_min_v_pu");
+  require_positive(measurement.unbalance_notch_quality, "measurement.unbalance_notch_quality");
+  require(measurement.unbalance_notch_hz >= 0.0, "measurement.unbalance_notch_hz", "must be >= 0 (0: off)");
 }
 
 }  // namespace nmg::inverter

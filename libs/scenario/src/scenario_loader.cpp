@@ -114,13 +114,15 @@ void read_topology(const YamlField& root, Scenario& s) {
     s.microgrids.push_back({as_id(m.required("id")), m["name"].as_string_or("")});
   });
   root.required("ibrs").for_each([&](const YamlField& i) {
-    i.allow_keys({"id", "name", "mg", "bus", "rating_kva"});
+    i.allow_keys({"id", "name", "mg", "bus", "rating_kva", "p_star_kw", "q_star_kvar"});
     IbrConfig c;
     c.id = as_id(i.required("id"));
     c.name = i["name"].as_string_or("IBR" + std::to_string(c.id));
     c.mg = as_id(i.required("mg"));
     c.bus = i["bus"].as_string_or("");
     if (i["rating_kva"].present()) c.rating_va = 1.0e3 * i["rating_kva"].as_double_in(1.0e-3, 1.0e6);
+    if (i["p_star_kw"].present()) c.p_star_w = 1.0e3 * i["p_star_kw"].as_double_in(-1.0e6, 1.0e6);
+    if (i["q_star_kvar"].present()) c.q_star_var = 1.0e3 * i["q_star_kvar"].as_double_in(-1.0e6, 1.0e6);
     s.ibrs.push_back(c);
   });
   root["breakers"].for_each([&](const YamlField& b) {
@@ -135,28 +137,49 @@ void read_topology(const YamlField& root, Scenario& s) {
   });
 }
 
+std::optional<YamlField> section(const YamlField& f) {
+  if (!f.present()) return std::nullopt;
+  return f;
+}
+
+// Reads "model: <name>" of a section; the first choice is the default.
+template <class Kind>
+Kind read_model_kind(const YamlField& section, std::initializer_list<std::pair<const char*, Kind>> choices) {
+  const YamlField f = section["model"];
+  const std::string name = f.as_string_or(choices.begin()->first);
+  std::string names;
+  for (const auto& [choice, kind] : choices) {
+    if (name == choice) return kind;
+    names += names.empty() ? choice : std::string(" or ") + choice;
+  }
+  f.fail("must be " + names + ", not '" + name + "'");
+}
+
+void read_standin(const YamlField& st, StandinConfig& c) {
+  st.allow_keys({"coupling_w_per_rad", "load_w_base", "droop_rad_s_per_w", "consensus_gain", "sync_tolerance_hz"});
+  c.coupling_w_per_rad = st["coupling_w_per_rad"].as_double_or(c.coupling_w_per_rad);
+  c.load_w_base = st["load_w_base"].as_double_or(c.load_w_base);
+  c.droop_rad_s_per_w = st["droop_rad_s_per_w"].as_double_or(c.droop_rad_s_per_w);
+  c.consensus_gain = st["consensus_gain"].as_double_or(c.consensus_gain);
+  if (st["sync_tolerance_hz"].present()) {
+    c.sync_tolerance_rad_s = 2.0 * 3.141592653589793 * st["sync_tolerance_hz"].as_double_in(0.0, 10.0);
+  }
+}
+
 void read_models(const YamlField& root, Scenario& s) {
   const YamlField plant = root["plant"];
-  plant.allow_keys({"model", "standin"});
-  const std::string pm = plant["model"].as_string_or("standin");
-  if (pm == "standin") s.plant_model = PlantModelKind::Standin;
-  else if (pm == "emt") s.plant_model = PlantModelKind::Emt;
-  else plant["model"].fail("must be standin or emt, not '" + pm + "'");
-  const YamlField st = plant["standin"];
-  st.allow_keys({"coupling_w_per_rad", "load_w_base", "droop_rad_s_per_w", "consensus_gain", "sync_tolerance_hz"});
-  s.standin.coupling_w_per_rad = st["coupling_w_per_rad"].as_double_or(s.standin.coupling_w_per_rad);
-  s.standin.load_w_base = st["load_w_base"].as_double_or(s.standin.load_w_base);
-  s.standin.droop_rad_s_per_w = st["droop_rad_s_per_w"].as_double_or(s.standin.droop_rad_s_per_w);
-  s.standin.consensus_gain = st["consensus_gain"].as_double_or(s.standin.consensus_gain);
-  if (st["sync_tolerance_hz"].present()) {
-    s.standin.sync_tolerance_rad_s = 2.0 * 3.141592653589793 * st["sync_tolerance_hz"].as_double_in(0.0, 10.0);
-  }
+  plant.allow_keys({"model", "standin", "emt"});
+  s.plant_model = read_model_kind<PlantModelKind>(plant, {{"standin", PlantModelKind::Standin}, {"emt", PlantModelKind::Emt}});
+  read_standin(plant["standin"], s.standin);
+  s.plant_emt = section(plant["emt"]);
   const YamlField agents = root["agents"];
-  agents.allow_keys({"model"});
-  const std::string am = agents["model"].as_string_or("standin");
-  if (am == "standin") s.agent_model = AgentModelKind::Standin;
-  else if (am == "paper") s.agent_model = AgentModelKind::Paper;
-  else agents["model"].fail("must be standin or paper, not '" + am + "'");
+  agents.allow_keys({"model", "paper"});
+  s.agent_model = read_model_kind<AgentModelKind>(agents, {{"standin", AgentModelKind::Standin}, {"paper", AgentModelKind::Paper}});
+  s.agents_paper = section(agents["paper"]);
+  const YamlField relays = root["relays"];
+  relays.allow_keys({"model", "paper"});
+  s.relay_model = read_model_kind<RelayModelKind>(relays, {{"standin", RelayModelKind::Standin}, {"paper", RelayModelKind::Paper}});
+  s.relays_paper = section(relays["paper"]);
   const YamlField out = root["output"];
   out.allow_keys({"decimation"});
   if (out["decimation"].present()) s.record_decimation = static_cast<int>(out["decimation"].as_int_in(1, 1000000));
@@ -167,7 +190,7 @@ void read_models(const YamlField& root, Scenario& s) {
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
   root.allow_keys({"name", "seed", "time", "communication", "dds", "microgrids", "ibrs", "breakers", "plant",
-                   "agents", "output"});
+                   "agents", "relays", "output"});
   Scenario s;
   s.source_file = path;
   s.name = root.required("name").as_string();

@@ -71,6 +71,12 @@ struct MeasurementParams {
   /// Below this share of the rated voltage the PLL error is normalized by it, so that
   /// the loop gain stays bounded from a black start (chosen).
   double pll_min_v_pu = 0.05;
+  /// Notch at twice the fundamental on p, q, |v| and the PLL error: rejects the ripple of
+  /// the negative sequence of an unbalanced feeder (notch_filter.hpp). 0: off (chosen).
+  double unbalance_notch_hz = 120.0;
+  /// Its quality factor: 1 gives 35 dB at 1 Hz off the notch and 7 deg of lag at the
+  /// PLL's 15 Hz (chosen).
+  double unbalance_notch_quality = 1.0;
 };
 
 /// Where V, theta, f, P and Q are measured: at the filter capacitor (Pogaku's output

@@ -5,6 +5,8 @@
 //         (= 3/2 (v_d i_d + v_q i_q), 3/2 (v_q i_d - v_d i_q) in any frame), low-pass
 //         filtered at omega_c (Pogaku et al. 2007);
 //   V     |v_alpha-beta| (peak phase for a balanced set), low-pass filtered;
+//   (p, q, |v| and the PLL error first pass a notch at 2 f_nom: the negative-sequence
+//   ripple of an unbalanced feeder, see notch_filter.hpp)
 //   f     from a synchronous-reference-frame PLL: error v_q / max(|v|, v_min) (so the
 //         loop gain does not depend on the amplitude, and stays bounded from a black
 //         start), PI to omega, omega integrated to the PLL angle; omega low-pass filtered;
@@ -17,6 +19,7 @@
 #include "nmg/emt/types.hpp"
 #include "nmg/inverter/first_order_filter.hpp"
 #include "nmg/inverter/inverter_params.hpp"
+#include "nmg/inverter/notch_filter.hpp"
 
 namespace nmg::inverter {
 
@@ -43,6 +46,7 @@ class PccMeter {
  private:
   double sample_s_, omega_nom_rad_s_, kp_, ki_, v_min_v_;
   FirstOrderFilter p_filter_, q_filter_, v_filter_, omega_filter_;
+  NotchFilter p_notch_, q_notch_, v_notch_, pll_error_notch_;
   double pll_offset_rad_ = 0.0;     // theta_pll - omega_nom t
   double pll_integral_rad_s_ = 0.0; // PI integrator: omega - omega_nom without the P part
   Measurements m_{};

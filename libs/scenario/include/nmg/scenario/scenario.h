@@ -8,12 +8,14 @@
 
 #include "nmg/core/link_model.h"
 #include "nmg/core/sim_time.h"
+#include "nmg/scenario/yaml_field.h"
 
 namespace nmg {
 
 enum class ClockMode { Lockstep, Realtime };
 enum class PlantModelKind { Standin, Emt };
 enum class AgentModelKind { Standin, Paper };
+enum class RelayModelKind { Standin, Paper };
 
 struct TimeConfig {
   ClockMode mode = ClockMode::Lockstep;
@@ -66,6 +68,10 @@ struct IbrConfig {
   std::uint16_t mg = 0;
   std::string bus;
   double rating_va = 1.0e6;
+  // Islanded setpoints P_i*, Q_i* (paper Sec. IV: the MG's served load).
+  // Unset: the paper agent takes its MG's nominal load from the feeder.
+  std::optional<double> p_star_w;
+  std::optional<double> q_star_var;
 };
 
 struct BreakerConfig {
@@ -98,7 +104,14 @@ struct Scenario {
   std::vector<BreakerConfig> breakers;
   PlantModelKind plant_model = PlantModelKind::Standin;
   AgentModelKind agent_model = AgentModelKind::Standin;
+  RelayModelKind relay_model = RelayModelKind::Standin;
   StandinConfig standin;
+  // The model-specific sections (plant.emt, agents.paper, relays.paper) are
+  // read by the models library (libs/models), next to the models and their
+  // defaults, so each parameter is defined once. Unset: the section is absent.
+  std::optional<YamlField> plant_emt;
+  std::optional<YamlField> agents_paper;
+  std::optional<YamlField> relays_paper;
   int record_decimation = 1;  // record every n-th control tick
 
   ControlClock clock() const { return ControlClock{time.control_period_ns}; }

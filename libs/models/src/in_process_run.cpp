@@ -1,18 +1,20 @@
-#include "nmg/sim/in_process_run.h"
+#include "nmg/models/in_process_run.h"
 
 #include <chrono>
 #include <memory>
 #include <stdexcept>
 
+#include "nmg/models/model_factory.h"
 #include "nmg/sim/agent_core.h"
 #include "nmg/sim/csv_recorder.h"
 #include "nmg/sim/event_log.h"
-#include "nmg/sim/model_factory.h"
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/plant_core.h"
 #include "nmg/sim/relay_core.h"
 
-namespace nmg::sim {
+namespace nmg::models {
+
+using namespace nmg::sim;  // the cores this runner drives
 
 InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns) {
   const Wiring wiring = make_wiring(s);
@@ -77,4 +79,4 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
   return stats;
 }
 
-}  // namespace nmg::sim
+}  // namespace nmg::models

@@ -8,7 +8,7 @@
 
 #include "nmg/scenario/scenario.h"
 
-namespace nmg::sim {
+namespace nmg::models {
 
 struct InProcessStats {
   Tick ticks = 0;
@@ -18,4 +18,4 @@ struct InProcessStats {
 // out_dir empty: nothing is written (benchmarks).
 InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns);
 
-}  // namespace nmg::sim
+}  // namespace nmg::models

@@ -1,0 +1,44 @@
+#pragma once
+// The paper's IBR agent behind the agent core: converts what the link model
+// delivered into the control library's inputs (IBR ids to MG ids, sample
+// ages, the breaker mask to electrical clusters) and the controller's outputs
+// into the command, consensus and sync samples. No control law here.
+#include <cstdint>
+#include <vector>
+
+#include "nmg/control/ibr_controller.h"
+#include "nmg/scenario/scenario.h"
+#include "nmg/sim/agent_logic.h"
+
+namespace nmg::models {
+
+class PaperAgent final : public sim::AgentLogic {
+ public:
+  // Throws InputError for a bad agents.paper section or a missing setpoint.
+  PaperAgent(const Scenario& s, std::uint16_t ibr_id);
+
+  sim::AgentTickOutput step(const sim::AgentTickInput& in) override;
+
+  // omega_secondary_rad_s, e_v, delta_ref_rad, omega_ref_rad_s, v_ref_v, p_star_w, q_star_var,
+  // sync_local, sync, soft_start_active, freq_error_hz, voltage_error_fraction, phase_sum_rad.
+  std::vector<std::string> record_columns() const override;
+  void record_values(std::vector<double>& out) const override;
+
+  const control::IbrControllerOutputs& last_outputs() const { return last_; }
+
+ private:
+  void convert_inputs(const sim::AgentTickInput& in);
+  std::uint64_t cluster_mask(IdMask breakers_closed) const;
+
+  ControlClock clock_;
+  std::vector<control::MgId> mg_of_ibr_;  // indexed by IBR id
+  std::vector<std::uint16_t> breaker_ids_;  // breaker id of each ClusterMap link, in order
+  control::ClusterMap clusters_;
+  control::IbrController controller_;
+  // Per-tick inputs, sized once.
+  std::vector<control::NeighbourConsensus> consensus_;
+  std::vector<control::AdjacentSync> adjacent_;
+  control::IbrControllerOutputs last_;
+};
+
+}  // namespace nmg::models

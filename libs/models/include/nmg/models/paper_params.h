@@ -1,0 +1,22 @@
+#pragma once
+// The paper's controller and relay parameters from the scenario sections
+// agents.paper and relays.paper (docs/scenario.md). Every field defaults to
+// the control library's value (paper Table II or the brief), so the scenario
+// names only what it changes. Errors are InputError naming file and field.
+#include <cstdint>
+
+#include "nmg/control/ibr_controller.h"
+#include "nmg/control/relay_logic.h"
+#include "nmg/scenario/scenario.h"
+
+namespace nmg::models {
+
+// Parameters of IBR ibr_id's controller; its MG id is the IBR's microgrid.
+control::IbrControllerParams paper_controller_params(const Scenario& s, std::uint16_t ibr_id);
+
+control::RelayLogicParams paper_relay_params(const Scenario& s);
+
+// Microgrid ids run 1..mg_count() in the control library's tables.
+std::size_t mg_count(const Scenario& s);
+
+}  // namespace nmg::models

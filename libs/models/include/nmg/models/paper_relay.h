@@ -1,0 +1,31 @@
+#pragma once
+// The paper's breaker relay behind the relay core: the sync flags of the
+// breaker's sides, with their ages, into the Fig. 4 latch (relay_logic.h).
+#include <cstdint>
+#include <vector>
+
+#include "nmg/control/relay_logic.h"
+#include "nmg/scenario/scenario.h"
+#include "nmg/sim/relay_logic.h"
+
+namespace nmg::models {
+
+class PaperRelay final : public sim::RelayLogic {
+ public:
+  PaperRelay(const Scenario& s, std::uint16_t breaker_id);
+
+  bool step(const sim::RelayTickInput& in) override;
+
+  // close, all_sides_synced, armed.
+  std::vector<std::string> record_columns() const override;
+  void record_values(std::vector<double>& out) const override;
+
+ private:
+  ControlClock clock_;
+  control::RelayLogicParams params_;
+  control::BreakerLatchState latch_;
+  std::vector<control::RelaySideSync> sides_;  // sized once
+  control::RelayLogicOutputs last_;
+};
+
+}  // namespace nmg::models

@@ -1,0 +1,105 @@
+#include "nmg/models/paper_agent.h"
+
+#include <numbers>
+
+#include "nmg/models/paper_params.h"
+#include "nmg/models/sample_age.h"
+
+namespace nmg::models {
+
+namespace {
+
+std::vector<control::MgId> mg_of_ibr(const Scenario& s) {
+  std::vector<control::MgId> mg(kMaxIds + 1, 0);
+  for (const IbrConfig& i : s.ibrs) mg[i.id] = i.mg;
+  return mg;
+}
+
+std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
+  std::vector<control::BreakerLink> links;
+  for (const BreakerConfig& b : s.breakers) links.push_back({b.mg_a, b.mg_b});
+  return links;
+}
+
+std::vector<std::uint16_t> breaker_ids(const Scenario& s) {
+  std::vector<std::uint16_t> ids;
+  for (const BreakerConfig& b : s.breakers) ids.push_back(b.id);
+  return ids;
+}
+
+control::ConsensusSample to_control(const sim::ConsensusData& c, control::MgId mg) {
+  return {mg, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w, c.q_star_islanded_var,
+          c.s_rated_va};
+}
+
+}  // namespace
+
+PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
+    : clock_(s.clock()),
+      mg_of_ibr_(mg_of_ibr(s)),
+      breaker_ids_(breaker_ids(s)),
+      clusters_(mg_count(s), breaker_links(s)),
+      controller_(paper_controller_params(s, ibr_id), mg_count(s)) {}
+
+std::uint64_t PaperAgent::cluster_mask(IdMask breakers_closed) const {
+  std::uint64_t mask = 0;
+  for (std::size_t k = 0; k < breaker_ids_.size(); ++k) {
+    if (mask_has(breakers_closed, breaker_ids_[k])) mask |= std::uint64_t{1} << k;
+  }
+  return mask;
+}
+
+void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
+  const Tick now = in.clock.tick;
+  consensus_.resize(in.consensus.size());
+  for (std::size_t j = 0; j < in.consensus.size(); ++j) {
+    const auto& view = in.consensus[j];
+    const control::MgId mg = mg_of_ibr_[view.ibr_id];
+    consensus_[j] = {mg, sample_age(view, now, clock_),
+                     view.latest ? to_control(view.latest->value, mg) : control::ConsensusSample{}};
+  }
+  adjacent_.resize(in.sync.size());
+  for (std::size_t j = 0; j < in.sync.size(); ++j) {
+    const auto& view = in.sync[j];
+    adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_),
+                    view.latest && view.latest->value.sync_local};
+  }
+}
+
+sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
+  clusters_.update(cluster_mask(in.clock.breakers_closed));
+  convert_inputs(in);
+  const sim::MeasurementData& m = in.measurement;
+  const control::IbrControllerInputs inputs{
+      .time_ns = clock_.time_of(in.clock.tick),
+      .measured = {m.p_w, m.q_var, m.v_peak_v, m.omega_rad_s, m.theta_rad},
+      .consensus = consensus_,
+      .adjacent = adjacent_};
+  last_ = controller_.step(inputs, clusters_);
+
+  const control::ConsensusSample& c = last_.consensus;
+  sim::AgentTickOutput out;
+  out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad};
+  out.consensus = {m.ibr_id, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w,
+                   c.q_star_islanded_var, c.s_rated_va};
+  out.sync = {m.ibr_id, last_.sync_local, last_.sync};
+  return out;
+}
+
+std::vector<std::string> PaperAgent::record_columns() const {
+  return {"omega_secondary_rad_s", "e_v", "delta_ref_rad", "omega_ref_rad_s", "v_ref_v",
+          "p_star_w", "q_star_var", "sync_local", "sync", "soft_start_active",
+          "freq_error_hz", "voltage_error_fraction", "phase_sum_rad"};
+}
+
+void PaperAgent::record_values(std::vector<double>& out) const {
+  // The state after this tick's step: what the next tick's references use.
+  const control::IbrControllerState& st = controller_.state();
+  const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
+  out.insert(out.end(), {st.dapi.omega_secondary_rad_s, st.dapi.e_v, last_.delta_ref_rad, last_.omega_ref_rad_s,
+                         last_.v_ref_v, last_.share.p_star_w, last_.share.q_star_var, flag(last_.sync_local),
+                         flag(last_.sync), flag(last_.soft_start_active), last_.local_check.frequency_error_hz,
+                         last_.local_check.voltage_error_fraction, last_.local_check.phase_sum_rad});
+}
+
+}  // namespace nmg::models

@@ -1,0 +1,41 @@
+#pragma once
+// fig6.gp: a gnuplot script drawing the paper's Fig. 6 for one run, five
+// stacked panels over a shared time axis (P in kW, f in Hz, Q in kvar, V in
+// V peak with V* +-5 %, the phase theta in deg), one line per IBR, a dashed
+// vertical line at each breaker closing. It reads plant.csv by column name,
+// so a user can edit it and re-run it in the run folder (`gnuplot fig6.gp`).
+// A quantity the plant does not record leaves its panel empty, marked so.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nmg/results/channels.h"
+#include "nmg/results/first_times.h"
+#include "nmg/scenario/scenario.h"
+
+namespace nmg::results {
+
+struct Fig6Plot {
+  struct Line {
+    std::string label;
+    std::array<std::optional<Channel>, kQuantities.size()> channels;  // by panel, kQuantities order
+  };
+  struct Mark {
+    std::string label;
+    double time_s = 0;
+  };
+  std::string title;
+  std::string data_file = "plant.csv";
+  std::string png_file = "fig6.png";
+  double t_begin_s = 0, t_end_s = 0;
+  double v_star_v = 0;
+  std::vector<Line> ibrs;
+  std::vector<Mark> closings;  // grouped: closings too close to tell apart share one label
+};
+
+// What to draw for this run; throws std::runtime_error if plant.csv has no rows.
+Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breaker_close_time_s, double v_star_v);
+std::string fig6_script(const Fig6Plot& plot);
+
+}  // namespace nmg::results

@@ -1,0 +1,31 @@
+#pragma once
+// The results stage of a run (and of `nmg report`): from the time series in
+// a run folder, compute the metrics and write timeseries.csv,
+// comtrade/nmg.cfg + nmg.dat, fig6.gp and fig6.png into the folder.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "nmg/results/metrics.h"
+
+namespace nmg::results {
+
+struct ResultsOptions {
+  MetricParams metrics;
+  std::string gnuplot = "/usr/bin/gnuplot";  // Debian's gnuplot-nox (scripts/install_deps.sh)
+};
+
+struct RunResults {
+  Metrics metrics;
+  nlohmann::json summary_fields;      // the metrics, metric_parameters and plot_error if the plot failed
+  std::vector<std::string> written;   // files written, relative to the run folder
+  std::vector<std::string> warnings;  // e.g. the plot's failure
+};
+
+// InputError if a time series is malformed or plant.csv is missing; a plot
+// that fails (no gnuplot, a gnuplot error) is only a warning and plot_error.
+RunResults write_run_results(const std::string& dir, const Scenario& s, bool completed,
+                             const ResultsOptions& options = {});
+
+}  // namespace nmg::results
