@@ -1,4 +1,5 @@
 # Benchmarks: Google Benchmark executables; `nmg bench-lockstep` is the protocol one.
+add_subdirectory(common)
 add_subdirectory(emt)
 add_subdirectory(inverter)
 add_subdirectory(feeder)

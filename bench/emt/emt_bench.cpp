@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "nmg/emt/klu_solver.hpp"
 #include "synthetic_feeder.hpp"
+#include "bench_times.h"
 
 namespace nmg::emt::bench {
 namespace {
@@ -68,43 +68,17 @@ BENCHMARK(BM_BareKluSolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareKluRefactor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BreakerEventAndStep)->Unit(benchmark::kMicrosecond);
 
-// Console output plus the real time of each benchmark, for the ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    // The median over repetitions if there are any, else the single run.
-    for (const Run& r : runs) {
-      const std::string& name = r.run_name.function_name;
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
-        time_us_[name] = r.GetAdjustedRealTime();
-        has_median_[name] = true;
-      } else if (r.run_type == Run::RT_Iteration && !has_median_[name]) {
-        time_us_[name] = r.GetAdjustedRealTime();
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  double us(const std::string& name) const {
-    auto it = time_us_.find(name);
-    return it == time_us_.end() ? 0.0 : it->second;
-  }
-
- private:
-  std::map<std::string, double> time_us_;
-  std::map<std::string, bool> has_median_;
-};
-
 }  // namespace
 }  // namespace nmg::emt::bench
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  nmg::emt::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double step = reporter.us("BM_EmtStep");
-  const double solve = reporter.us("BM_BareKluSolve");
-  const double refactor = reporter.us("BM_BareKluRefactor");
-  const double event = reporter.us("BM_BreakerEventAndStep");
+  nmg::bench::BenchTimes times;
+  benchmark::RunSpecifiedBenchmarks(&times);
+  const double step = times.time("BM_EmtStep");
+  const double solve = times.time("BM_BareKluSolve");
+  const double refactor = times.time("BM_BareKluRefactor");
+  const double event = times.time("BM_BreakerEventAndStep");
   if (step > 0 && solve > 0) std::printf("EMT step / bare klu_solve = %.2f (goal <= 2)\n", step / solve);
   if (event > 0 && step > 0) {
     std::printf("breaker event cost (event+step - step) = %.2f us, bare klu_refactor = %.2f us\n", event - step,

@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
 #include "nmg/powerflow/powerflow.hpp"
+#include "bench_times.h"
 
 namespace nmg::feeder::bench {
 namespace {
@@ -94,35 +94,15 @@ BENCHMARK(BM_BareKluSolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareKluRefactor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BreakerEventAndStep)->Unit(benchmark::kMicrosecond);
 
-// Console output, keeping each benchmark's real time (the median when repeated) for the ratios.
-class TimeKeeper : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
-      if (median || (r.run_type == Run::RT_Iteration && !median_seen_[r.run_name.function_name])) {
-        us_[r.run_name.function_name] = r.GetAdjustedRealTime();
-      }
-      if (median) median_seen_[r.run_name.function_name] = true;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  double us(const std::string& name) { return us_[name]; }
-
- private:
-  std::map<std::string, double> us_;
-  std::map<std::string, bool> median_seen_;
-};
-
 }  // namespace
 }  // namespace nmg::feeder::bench
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  nmg::feeder::bench::TimeKeeper times;
+  nmg::bench::BenchTimes times;
   benchmark::RunSpecifiedBenchmarks(&times);
-  const double step = times.us("BM_NmgEmtStep"), solve = times.us("BM_BareKluSolve");
-  const double refactor = times.us("BM_BareKluRefactor"), event = times.us("BM_BreakerEventAndStep");
+  const double step = times.time("BM_NmgEmtStep"), solve = times.time("BM_BareKluSolve");
+  const double refactor = times.time("BM_BareKluRefactor"), event = times.time("BM_BreakerEventAndStep");
   if (step > 0 && solve > 0) std::printf("7-MG NMG: EMT step / bare klu_solve = %.2f (goal <= 2)\n", step / solve);
   if (event > 0 && step > 0) {
     std::printf("breaker event cost (event+step - step) = %.2f us, bare klu_refactor = %.2f us\n", event - step, refactor);

@@ -6,13 +6,13 @@
 
 #include <cstdio>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "nmg/emt/impedance_load.hpp"
 #include "nmg/inverter/inverter_with_transformer.hpp"
+#include "bench_times.h"
 
 namespace {
 
@@ -67,40 +67,25 @@ void BM_InverterStep(benchmark::State& state) {
 BENCHMARK(BM_BareCircuitStep)->Arg(20)->Arg(5);
 BENCHMARK(BM_InverterStep)->Args({20, 0})->Args({5, 0})->Args({5, 1})->Args({20, 1});
 
-// Collects the real time per iteration of each run and prints the ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration || run.aggregate_name == "median")
-        times_[run.run_name.str()] = run.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void print_ratios() const {
-    auto t = [&](const std::string& k) {
-      auto it = times_.find(k);
-      return it == times_.end() ? 0.0 : it->second;
-    };
-    const double bare20 = t("BM_BareCircuitStep/20"), bare5 = t("BM_BareCircuitStep/5");
-    std::printf("\nper EMT step (ns): bare circuit %.0f (20 us), %.0f (5 us)\n", bare20, bare5);
-    std::printf("averaged  at 20 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/20/0"), t("BM_InverterStep/20/0") / bare20);
-    std::printf("averaged  at  5 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/5/0"), t("BM_InverterStep/5/0") / bare5);
-    std::printf("switching at  5 us: %.0f ns, ratio to bare step %.2f; 1 s simulated = %.0f ms of stepping\n",
-                t("BM_InverterStep/5/1"), t("BM_InverterStep/5/1") / bare5, t("BM_InverterStep/5/1") * 2e5 * 1e-6);
-    std::printf("switching at 20 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/20/1"), t("BM_InverterStep/20/1") / bare20);
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
+// The ratios, from the times of one run.
+void print_ratios(const nmg::bench::BenchTimes& times) {
+  auto t = [&](const std::string& k) { return times.time(k); };
+  const double bare20 = t("BM_BareCircuitStep/20"), bare5 = t("BM_BareCircuitStep/5");
+  std::printf("\nper EMT step (ns): bare circuit %.0f (20 us), %.0f (5 us)\n", bare20, bare5);
+  std::printf("averaged  at 20 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/20/0"), t("BM_InverterStep/20/0") / bare20);
+  std::printf("averaged  at  5 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/5/0"), t("BM_InverterStep/5/0") / bare5);
+  std::printf("switching at  5 us: %.0f ns, ratio to bare step %.2f; 1 s simulated = %.0f ms of stepping\n",
+              t("BM_InverterStep/5/1"), t("BM_InverterStep/5/1") / bare5, t("BM_InverterStep/5/1") * 2e5 * 1e-6);
+  std::printf("switching at 20 us: %.0f ns, ratio to bare step %.2f\n", t("BM_InverterStep/20/1"), t("BM_InverterStep/20/1") / bare20);
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_ratios();
+  nmg::bench::BenchTimes times;
+  benchmark::RunSpecifiedBenchmarks(&times);
+  print_ratios(times);
   benchmark::Shutdown();
   return 0;
 }

@@ -1,6 +1,7 @@
 # nmg_scenario: the scenario file (YAML) as plain structs, validated, and the
 # wiring every process derives from it (who talks to whom).
 add_library(nmg_scenario STATIC
+  src/scenario.cpp
   src/yaml_field.cpp
   src/scenario_loader.cpp
   src/scenario_checks.cpp

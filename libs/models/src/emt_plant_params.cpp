@@ -1,21 +1,16 @@
 #include "nmg/models/emt_plant_params.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "nmg/core/input_error.h"
+#include "nmg/network/network.hpp"
 
 namespace nmg::models {
 
 namespace {
 
 using inverter::InnerControlParams;
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
-}
 
 // A relative feeder path is taken from the scenario file's folder, so that a
 // scenario runs from any working directory.
@@ -66,7 +61,7 @@ void place_ibrs(const Scenario& s, emt_plant::EmtPlantConfig& c) {
     if (slot == c.layout.microgrids.end()) {
       throw InputError(s.source_file, at + ".mg", "the EMT plant's NMG layout has no microgrid " + mg);
     }
-    if (!i.bus.empty()) slot->pcc_bus = lower(i.bus);
+    if (!i.bus.empty()) slot->pcc_bus = network::to_lower(i.bus);
     if (i.rating_va != rating) {
       throw InputError(s.source_file, at + ".rating_kva", "the EMT plant builds every inverter alike: all "
                                                           "ratings must be equal");

@@ -1,6 +1,5 @@
 #include "nmg/models/paper_agent.h"
 
-#include <numbers>
 
 #include "nmg/models/paper_params.h"
 #include "nmg/models/sample_age.h"
@@ -21,12 +20,6 @@ std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
   return links;
 }
 
-std::vector<std::uint16_t> breaker_ids(const Scenario& s) {
-  std::vector<std::uint16_t> ids;
-  for (const BreakerConfig& b : s.breakers) ids.push_back(b.id);
-  return ids;
-}
-
 control::ConsensusSample to_control(const sim::ConsensusData& c, control::MgId mg) {
   return {mg, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w, c.q_star_islanded_var,
           c.s_rated_va};
@@ -37,7 +30,7 @@ control::ConsensusSample to_control(const sim::ConsensusData& c, control::MgId m
 PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
     : clock_(s.clock()),
       mg_of_ibr_(mg_of_ibr(s)),
-      breaker_ids_(breaker_ids(s)),
+      breaker_ids_(s.breaker_ids()),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {}
 

@@ -1,6 +1,7 @@
 #include "nmg/models/paper_params.h"
 
 #include <algorithm>
+#include <numbers>
 
 #include "nmg/core/input_error.h"
 
@@ -11,15 +12,11 @@ namespace {
 constexpr double kNsPerMs = 1.0e6;
 constexpr double kNsPerS = 1.0e9;
 
-const IbrConfig& ibr_config(const Scenario& s, std::uint16_t ibr_id) {
-  for (const IbrConfig& i : s.ibrs) {
-    if (i.id == ibr_id) return i;
+std::size_t ibr_index(const Scenario& s, std::uint16_t ibr_id) {
+  for (std::size_t k = 0; k < s.ibrs.size(); ++k) {
+    if (s.ibrs[k].id == ibr_id) return k;
   }
   throw InputError(s.source_file, "ibrs", "no IBR with id " + std::to_string(ibr_id));
-}
-
-std::size_t ibr_index(const Scenario& s, std::uint16_t ibr_id) {
-  return static_cast<std::size_t>(&ibr_config(s, ibr_id) - s.ibrs.data());
 }
 
 void read_droop(const YamlField& f, control::DroopParams& d) {
@@ -31,9 +28,9 @@ void read_droop(const YamlField& f, control::DroopParams& d) {
 
 void read_dapi(const YamlField& f, control::DapiParams& d) {
   f.allow_keys({"enabled", "k_s", "eta", "kappa_s", "xi", "a_gain", "b_gain_v"});
-  d.k_s = f["k_s"].present() ? f["k_s"].as_double_in(1.0e-6, 1.0e6) : d.k_s;
+  if (f["k_s"].present()) d.k_s = f["k_s"].as_double_in(1.0e-6, 1.0e6);
   d.eta = f["eta"].as_double_or(d.eta);
-  d.kappa_s = f["kappa_s"].present() ? f["kappa_s"].as_double_in(1.0e-6, 1.0e6) : d.kappa_s;
+  if (f["kappa_s"].present()) d.kappa_s = f["kappa_s"].as_double_in(1.0e-6, 1.0e6);
   d.xi = f["xi"].as_double_or(d.xi);
   d.a_gain = f["a_gain"].as_double_or(d.a_gain);
   d.b_gain_v = f["b_gain_v"].as_double_or(d.b_gain_v);
@@ -68,8 +65,9 @@ std::size_t mg_count(const Scenario& s) {
 }
 
 control::IbrControllerParams paper_controller_params(const Scenario& s, std::uint16_t ibr_id) {
-  const IbrConfig& ibr = ibr_config(s, ibr_id);
-  const std::string at = "ibrs[" + std::to_string(ibr_index(s, ibr_id)) + "]";
+  const std::size_t index = ibr_index(s, ibr_id);
+  const IbrConfig& ibr = s.ibrs[index];
+  const std::string at = "ibrs[" + std::to_string(index) + "]";
   if (!ibr.p_star_w || !ibr.q_star_var) {
     throw InputError(s.source_file, at, "needs p_star_kw and q_star_kvar with agents.model: paper "
                                         "(the islanded setpoints: the MG's served load, paper Sec. IV)");

@@ -32,6 +32,46 @@ const Spec& find_like(const std::vector<Spec>& specs, std::string_view value, co
   ctx.fail("like= names '" + name + "', which is not defined before this point");
 }
 
+// like=: this element becomes a copy of an earlier one of its class, keeping its own name
+// and place of definition.
+template <class Spec>
+void copy_like(Spec& e, const std::vector<Spec>& specs, std::string_view value, const ValueContext& ctx) {
+  const Spec& other = find_like(specs, value, ctx);
+  const ElementSpec self = e;
+  e = other;
+  static_cast<ElementSpec&>(e) = self;
+}
+
+int parse_phases_1_or_3(std::string_view value, const ValueContext& ctx, const std::string& what) {
+  const int phases = parse_int(value, ctx);
+  if (phases != 1 && phases != 3) ctx.fail("only 1- and 3-phase " + what + " are supported");
+  return phases;
+}
+
+double parse_positive_kv(std::string_view value, const ValueContext& ctx) {
+  const double kv = parse_number(value, ctx);
+  if (kv <= 0.0) ctx.fail("kV must be positive");
+  return kv;
+}
+
+// bus1, phases, conn and kv of loads and capacitors. Returns false when `key` is not one of them.
+bool apply_shunt(ShuntElementSpec& e, const std::string& key, std::string_view value, const ValueContext& ctx,
+                 const std::string& what) {
+  if (key == "bus1") {
+    e.bus = parse_bus(value, ctx);
+    e.has_bus = true;
+  } else if (key == "phases") {
+    e.phases = parse_phases_1_or_3(value, ctx, what);
+  } else if (key == "conn") {
+    e.delta = parse_connection(value, ctx);
+  } else if (key == "kv") {
+    e.kv = parse_positive_kv(value, ctx);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // Sequence (r1..c0) or matrix impedance properties shared by LineCode and Line. Returns false
 // when `key` is not one of them.
 bool apply_impedance(ImpedanceSpec& z, const std::string& key, std::string_view value, const ValueContext& ctx) {
@@ -124,10 +164,7 @@ void apply_line(LineSpec& e, const FeederSpec& f, const std::string& key, std::s
       e.linecode.clear();
     }
   } else if (key == "like") {
-    const LineSpec& other = find_like(f.lines, value, ctx);
-    const ElementSpec self = e;
-    e = other;
-    static_cast<ElementSpec&>(e) = self;
+    copy_like(e, f.lines, value, ctx);
   } else {
     ctx.fail("Line property not supported");
   }
@@ -135,21 +172,11 @@ void apply_line(LineSpec& e, const FeederSpec& f, const std::string& key, std::s
 
 void apply_load(LoadSpec& e, const FeederSpec& f, const std::string& key, std::string_view value,
                 const ValueContext& ctx) {
-  if (key == "bus1") {
-    e.bus = parse_bus(value, ctx);
-    e.has_bus = true;
-  } else if (key == "phases") {
-    e.phases = parse_int(value, ctx);
-    if (e.phases != 1 && e.phases != 3) ctx.fail("only 1- and 3-phase loads are supported");
-  } else if (key == "conn") {
-    e.delta = parse_connection(value, ctx);
-  } else if (key == "model") {
+  if (apply_shunt(e, key, value, ctx, "loads")) return;
+  if (key == "model") {
     e.model = parse_int(value, ctx);
     if (e.model != 1 && e.model != 2 && e.model != 5)
       ctx.fail("load model " + std::to_string(e.model) + " not supported (1 constant PQ, 2 constant Z, 5 constant I)");
-  } else if (key == "kv") {
-    e.kv = parse_number(value, ctx);
-    if (e.kv <= 0.0) ctx.fail("kV must be positive");
   } else if (key == "kw") {
     e.kw = parse_number(value, ctx);
   } else if (key == "kvar") {
@@ -160,10 +187,7 @@ void apply_load(LoadSpec& e, const FeederSpec& f, const std::string& key, std::s
     if (e.pf == 0.0 || e.pf < -1.0 || e.pf > 1.0) ctx.fail("pf must be in [-1, 0) or (0, 1]");
     e.kvar_from_pf = true;
   } else if (key == "like") {
-    const LoadSpec& other = find_like(f.loads, value, ctx);
-    const ElementSpec self = e;
-    e = other;
-    static_cast<ElementSpec&>(e) = self;
+    copy_like(e, f.loads, value, ctx);
   } else {
     ctx.fail("Load property not supported");
   }
@@ -171,26 +195,13 @@ void apply_load(LoadSpec& e, const FeederSpec& f, const std::string& key, std::s
 
 void apply_capacitor(CapacitorSpec& e, const FeederSpec& f, const std::string& key, std::string_view value,
                      const ValueContext& ctx) {
-  if (key == "bus1") {
-    e.bus = parse_bus(value, ctx);
-    e.has_bus = true;
-  } else if (key == "phases") {
-    e.phases = parse_int(value, ctx);
-    if (e.phases != 1 && e.phases != 3) ctx.fail("only 1- and 3-phase capacitors are supported");
-  } else if (key == "conn") {
-    e.delta = parse_connection(value, ctx);
-  } else if (key == "kvar") {
+  if (apply_shunt(e, key, value, ctx, "capacitors")) return;
+  if (key == "kvar") {
     const std::vector<double> steps = parse_number_list(value, ctx);
     if (steps.size() != 1) ctx.fail("capacitors with several steps are not supported");
     e.kvar = steps.front();
-  } else if (key == "kv") {
-    e.kv = parse_number(value, ctx);
-    if (e.kv <= 0.0) ctx.fail("kV must be positive");
   } else if (key == "like") {
-    const CapacitorSpec& other = find_like(f.capacitors, value, ctx);
-    const ElementSpec self = e;
-    e = other;
-    static_cast<ElementSpec&>(e) = self;
+    copy_like(e, f.capacitors, value, ctx);
   } else {
     ctx.fail("Capacitor property not supported");
   }
@@ -210,8 +221,7 @@ void apply_transformer(TransformerSpec& e, const FeederSpec& f, const std::strin
                        const ValueContext& ctx) {
   WindingSpec& active = e.windings[static_cast<std::size_t>(e.active_winding)];
   if (key == "phases") {
-    e.phases = parse_int(value, ctx);
-    if (e.phases != 1 && e.phases != 3) ctx.fail("only 1- and 3-phase transformers are supported");
+    e.phases = parse_phases_1_or_3(value, ctx, "transformers");
   } else if (key == "windings") {
     if (parse_int(value, ctx) != 2) ctx.fail("only 2-winding transformers are supported");
   } else if (key == "wdg") {
@@ -265,10 +275,7 @@ void apply_transformer(TransformerSpec& e, const FeederSpec& f, const std::strin
     e.num_taps = parse_int(value, ctx);
     if (e.num_taps < 1) ctx.fail("numtaps must be at least 1");
   } else if (key == "like") {
-    const TransformerSpec& other = find_like(f.transformers, value, ctx);
-    const ElementSpec self = e;
-    e = other;
-    static_cast<ElementSpec&>(e) = self;
+    copy_like(e, f.transformers, value, ctx);
   } else {
     ctx.fail("Transformer property not supported");
   }
@@ -285,10 +292,7 @@ void apply_regcontrol(RegControlSpec& e, const FeederSpec& f, const std::string&
   else if (key == "r") e.r = parse_number(value, ctx);
   else if (key == "x") e.x = parse_number(value, ctx);
   else if (key == "like") {
-    const RegControlSpec& other = find_like(f.regcontrols, value, ctx);
-    const ElementSpec self = e;
-    e = other;
-    static_cast<ElementSpec&>(e) = self;
+    copy_like(e, f.regcontrols, value, ctx);
   } else ctx.fail("RegControl property not supported");
 }
 
@@ -303,8 +307,7 @@ void apply_vsource(VsourceSpec& e, const std::string& key, std::string_view valu
   } else if (key == "angle") {
     e.angle_deg = parse_number(value, ctx);
   } else if (key == "phases") {
-    e.phases = parse_int(value, ctx);
-    if (e.phases != 1 && e.phases != 3) ctx.fail("only 1- and 3-phase sources are supported");
+    e.phases = parse_phases_1_or_3(value, ctx, "sources");
   } else if (key == "r1" || key == "x1" || key == "r0" || key == "x0") {
     double& target = key == "r1" ? e.r1 : key == "x1" ? e.x1 : key == "r0" ? e.r0 : e.x0;
     target = parse_number(value, ctx);

@@ -50,26 +50,25 @@ struct LineSpec : ElementSpec {
   bool closed = true;
 };
 
-struct LoadSpec : ElementSpec {
+// What loads and capacitors share: one bus, 1 or 3 phases, wye or delta, a rated kV.
+struct ShuntElementSpec : ElementSpec {
   BusSpec bus;
   bool has_bus = false;
   int phases = 3;
   bool delta = false;
-  int model = 1;
   double kv = 12.47;
+};
+
+struct LoadSpec : ShuntElementSpec {
+  int model = 1;
   double kw = 10.0;
   double kvar = 0.0;
   double pf = 0.88;
   bool kvar_from_pf = true;  // OpenDSS default: kvar follows pf until kvar is given
 };
 
-struct CapacitorSpec : ElementSpec {
-  BusSpec bus;
-  bool has_bus = false;
-  int phases = 3;
-  bool delta = false;
+struct CapacitorSpec : ShuntElementSpec {
   double kvar = 1200.0;
-  double kv = 12.47;
 };
 
 struct WindingSpec {

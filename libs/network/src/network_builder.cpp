@@ -157,11 +157,35 @@ class Builder {
     net_.lines.push_back(std::move(l));
   }
 
-  void add_load(const LoadSpec& s) {
-    const ValueContext ctx = context(s, "load", "bus1");
+  // The conductors a load or capacitor spans, phase by phase: line to neutral (wye, or
+  // any single-phase element: its second node), or line to line (three-phase delta).
+  struct ShuntLayout {
+    std::string bus;
+    std::vector<std::pair<int, int>> pieces;  // from node, to node
+    double piece_v_rated_v = 0.0;             // voltage across one piece at the rated kV
+  };
+
+  ShuntLayout shunt_layout(const ShuntElementSpec& s, const ValueContext& ctx) {
     if (!s.has_bus) ctx.fail("bus1 not given");
+    const int n = s.phases;
+    const bool line_to_line = s.delta && n == 3;
+    const Terminal t = terminal(s.bus, line_to_line ? 3 : n + 1, n, ctx);
+    ShuntLayout layout{t.bus, {}, (s.delta || n == 1) ? s.kv * 1e3 : s.kv * 1e3 / kSqrt3};
+    for (int k = 0; k < n; ++k) {
+      const int from = t.nodes[static_cast<std::size_t>(k)];
+      const int to = line_to_line ? t.nodes[static_cast<std::size_t>((k + 1) % 3)]
+                                  : t.nodes[static_cast<std::size_t>(n == 1 ? 1 : n)];
+      if (from == to) ctx.fail("phase " + std::to_string(k + 1) + " connects a node to itself");
+      layout.pieces.emplace_back(from, to);
+    }
+    return layout;
+  }
+
+  void add_load(const LoadSpec& s) {
+    const ShuntLayout layout = shunt_layout(s, context(s, "load", "bus1"));
     Load l;
     l.name = s.name;
+    l.bus = layout.bus;
     l.phases = s.phases;
     l.connection = s.delta ? Connection::delta : Connection::wye;
     l.model = static_cast<LoadModel>(s.model);
@@ -169,48 +193,23 @@ class Builder {
     l.p_w = s.kw * 1e3;
     const double kvar = s.kvar_from_pf ? s.kw * std::sqrt(1.0 / (s.pf * s.pf) - 1.0) * (s.pf < 0.0 ? -1.0 : 1.0) : s.kvar;
     l.q_var = kvar * 1e3;
-    const int n = s.phases;
-    const int conductors = (s.delta && n == 3) ? 3 : n + 1;
-    const Terminal t = terminal(s.bus, conductors, n, ctx);
-    l.bus = t.bus;
-    const double v_rated = (s.delta || n == 1) ? s.kv * 1e3 : s.kv * 1e3 / kSqrt3;
-    for (int k = 0; k < n; ++k) {
-      LoadPhase piece;
-      piece.from_node = t.nodes[static_cast<std::size_t>(k)];
-      piece.to_node = (s.delta && n == 3) ? t.nodes[static_cast<std::size_t>((k + 1) % 3)]
-                                          : t.nodes[static_cast<std::size_t>(n == 1 ? 1 : n)];
-      if (piece.from_node == piece.to_node) ctx.fail("phase " + std::to_string(k + 1) + " connects a node to itself");
-      piece.p_w = l.p_w / n;
-      piece.q_var = l.q_var / n;
-      piece.v_rated_v = v_rated;
-      l.pieces.push_back(piece);
+    for (const auto& [from, to] : layout.pieces) {
+      l.pieces.push_back({from, to, l.p_w / s.phases, l.q_var / s.phases, layout.piece_v_rated_v});
     }
     net_.loads.push_back(std::move(l));
   }
 
   void add_capacitor(const CapacitorSpec& s) {
-    const ValueContext ctx = context(s, "capacitor", "bus1");
-    if (!s.has_bus) ctx.fail("bus1 not given");
+    const ShuntLayout layout = shunt_layout(s, context(s, "capacitor", "bus1"));
     Capacitor c;
     c.name = s.name;
+    c.bus = layout.bus;
     c.phases = s.phases;
     c.connection = s.delta ? Connection::delta : Connection::wye;
     c.kvar_rated = s.kvar;
     c.kv_rated = s.kv;
-    const int n = s.phases;
-    const int conductors = (s.delta && n == 3) ? 3 : n + 1;
-    const Terminal t = terminal(s.bus, conductors, n, ctx);
-    c.bus = t.bus;
-    const double v = (s.delta || n == 1) ? s.kv * 1e3 : s.kv * 1e3 / kSqrt3;
-    for (int k = 0; k < n; ++k) {
-      ShuntPhase piece;
-      piece.from_node = t.nodes[static_cast<std::size_t>(k)];
-      piece.to_node = (s.delta && n == 3) ? t.nodes[static_cast<std::size_t>((k + 1) % 3)]
-                                          : t.nodes[static_cast<std::size_t>(n == 1 ? 1 : n)];
-      if (piece.from_node == piece.to_node) ctx.fail("phase " + std::to_string(k + 1) + " connects a node to itself");
-      piece.b_siemens = s.kvar * 1e3 / n / (v * v);
-      c.pieces.push_back(piece);
-    }
+    const double v = layout.piece_v_rated_v;
+    for (const auto& [from, to] : layout.pieces) c.pieces.push_back({from, to, s.kvar * 1e3 / s.phases / (v * v)});
     net_.capacitors.push_back(std::move(c));
   }
 

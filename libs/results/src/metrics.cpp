@@ -18,8 +18,8 @@ std::optional<double> v_dev_after_connection(const Table& plant, const std::vect
 }  // namespace
 
 Metrics compute_metrics(const RunTables& t, const Scenario& s, const MetricParams& p, bool completed) {
-  const std::vector<std::uint16_t> ibrs = ibr_ids(s);
-  const std::vector<std::uint16_t> breakers = breaker_ids(s);
+  const std::vector<std::uint16_t> ibrs = s.ibr_ids();
+  const std::vector<std::uint16_t> breakers = s.breaker_ids();
   const RowRange final_window = final_rows(t.plant, p.final_window_s);
   Metrics m;
   m.sync_time_s = first_agent_flag_times(t, ibrs, "sync");

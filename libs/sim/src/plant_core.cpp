@@ -3,14 +3,13 @@
 namespace nmg::sim {
 
 PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events)
-    : scenario_(s), model_(std::move(model)), events_(std::move(events)) {
+    : scenario_(s), model_(std::move(model)), events_(std::move(events)), ibr_ids_(s.ibr_ids()),
+      breaker_ids_(s.breaker_ids()) {
   clock_.tick = 0;
   clock_.last_tick = s.last_tick();
   clock_.live_agents = w.all_agents;
   clock_.live_relays = w.all_relays;
-  for (const auto& i : s.ibrs) ibr_ids_.push_back(i.id);
   for (const auto& b : s.breakers) {
-    breaker_ids_.push_back(b.id);
     if (b.initially_closed) clock_.breakers_closed |= id_bit(b.id);
     model_->set_breaker(b.id, b.initially_closed);
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario's IBRs and breakers as the results name them.
+// How the results name the scenario's IBRs and breakers (their ids: Scenario::ibr_ids()).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -8,8 +8,6 @@
 
 namespace nmg::results {
 
-std::vector<std::uint16_t> ibr_ids(const Scenario& s);
-std::vector<std::uint16_t> breaker_ids(const Scenario& s);
 // Their names, else IBR<id> and BRK<id> (the scenario loader's defaults).
 std::string ibr_label(const IbrConfig& i);
 std::string breaker_label(const BreakerConfig& b);

@@ -115,6 +115,9 @@ struct Scenario {
   int record_decimation = 1;  // record every n-th control tick
 
   ControlClock clock() const { return ControlClock{time.control_period_ns}; }
+  // Ids in scenario order.
+  std::vector<std::uint16_t> ibr_ids() const;
+  std::vector<std::uint16_t> breaker_ids() const;
   Tick last_tick() const { return time.duration_ns / time.control_period_ns; }
 };
 
