@@ -48,9 +48,10 @@ plant:
     feeder: ieee123/IEEE123Master.dss   # relative to this file
     bridge: averaged                    # or averaged (20 us step)
     # regulator_taps: the IEEE document's published base-case taps (default)
-    # v_dc, carrier: BRIEF section 3. grid_current_feedforward: 0.9, not Pogaku's 0.75: measured
-    # here, 0.75 leaves the droop swing mode of two joined MGs (2.6 Hz) growing (docs/results.md).
-    inverter: {v_dc_v: 850, carrier_hz: 10000, grid_current_feedforward: 0.9}
+    # v_dc, carrier: BRIEF section 3. grid_current_feedforward: 0.97, not Pogaku's 0.75: measured
+    # here, 0.75 and 0.9 leave the swing mode of joined MGs (2.6-4 Hz) growing, 1.0 keeps the
+    # islands from passing the sync check; 0.95-0.97 close every breaker stably (docs/results.md).
+    inverter: {v_dc_v: 850, carrier_hz: 10000, grid_current_feedforward: 0.97}
 agents:
   model: paper
   paper:
@@ -63,6 +64,8 @@ agents:
     consensus_max_age_ms: 2500             # chosen: one lost T_com sample plus 0.5 s
     sync_flag_max_age_ms: 500              # chosen, as the relay's
     hand_over_setpoints: true              # Sec. IV participation factors
+    setpoints_from: scenario               # Sec. IV: "determined by the operator at the tertiary level
+                                           # beforehand"; consensus reaches one hop only (docs/control.md)
 relays:
   model: paper
   paper: {sync_max_age_ms: 500}            # chosen: 45 ticks; refuses a silent agent in 0.5 s

@@ -40,6 +40,7 @@ void check_models(const Scenario& s) {
   if (s.agent_model == AgentModelKind::Paper) {
     check_one_ibr_per_mg(s);
     for (const IbrConfig& i : s.ibrs) (void)paper_controller_params(s, i.id);
+    (void)paper_setpoint_source(s);
   }
   if (s.relay_model == RelayModelKind::Paper) (void)paper_relay_params(s);
   if (s.plant_model == PlantModelKind::Emt) check_emt_plant(s);

@@ -32,7 +32,10 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
       mg_of_ibr_(mg_of_ibr(s)),
       breaker_ids_(s.breaker_ids()),
       clusters_(mg_count(s), breaker_links(s)),
-      controller_(paper_controller_params(s, ibr_id), mg_count(s)) {}
+      controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
+  if (paper_setpoint_source(s) != SetpointSource::scenario) return;
+  for (const IbrConfig& i : s.ibrs) controller_.ledger().record(i.mg, paper_controller_params(s, i.id).islanded);
+}
 
 std::uint64_t PaperAgent::cluster_mask(IdMask breakers_closed) const {
   std::uint64_t mask = 0;

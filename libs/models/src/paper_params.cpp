@@ -80,7 +80,7 @@ control::IbrControllerParams paper_controller_params(const Scenario& s, std::uin
 
   const YamlField f = agents_section(s);
   f.allow_keys({"droop", "dapi", "phase_consensus", "soft_start_s", "v_star_v", "sync_check",
-                "consensus_max_age_ms", "sync_flag_max_age_ms", "hand_over_setpoints"});
+                "consensus_max_age_ms", "sync_flag_max_age_ms", "hand_over_setpoints", "setpoints_from"});
   read_droop(f["droop"], p.droop);
   read_dapi(f["dapi"], p.dapi);
   f["phase_consensus"].allow_keys({"d_gain_per_s"});
@@ -92,6 +92,14 @@ control::IbrControllerParams paper_controller_params(const Scenario& s, std::uin
   if (f["sync_flag_max_age_ms"].present()) p.sync_flag_max_age_ns = f["sync_flag_max_age_ms"].as_duration_ns(kNsPerMs);
   p.hand_over_setpoints = f["hand_over_setpoints"].as_bool_or(p.hand_over_setpoints);
   return p;
+}
+
+SetpointSource paper_setpoint_source(const Scenario& s) {
+  const YamlField f = agents_section(s)["setpoints_from"];
+  const std::string source = f.as_string_or("consensus");
+  if (source == "consensus") return SetpointSource::consensus;
+  if (source == "scenario") return SetpointSource::scenario;
+  f.fail("must be consensus or scenario, not '" + source + "'");
 }
 
 control::RelayLogicParams paper_relay_params(const Scenario& s) {

@@ -14,6 +14,14 @@ namespace nmg::models {
 // Parameters of IBR ibr_id's controller; its MG id is the IBR's microgrid.
 control::IbrControllerParams paper_controller_params(const Scenario& s, std::uint16_t ibr_id);
 
+// Where an agent learns the islanded setpoints and ratings of the MGs of its cluster for the
+// hand-over at connection (paper Sec. IV allows both): `consensus`, only from the consensus
+// samples it receives (its communication neighbours); or `scenario`, every MG's values
+// preloaded from the scenario ("determined by the operator at the tertiary level
+// beforehand"), as a cluster can reach beyond one communication hop.
+enum class SetpointSource { consensus, scenario };
+SetpointSource paper_setpoint_source(const Scenario& s);
+
 control::RelayLogicParams paper_relay_params(const Scenario& s);
 
 // Microgrid ids run 1..mg_count() in the control library's tables.
