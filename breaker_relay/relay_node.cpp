@@ -16,7 +16,7 @@ RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
     : FollowerNode(args, s, ProcessId{Role::Relay, args.id}),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
-      core_(s, wiring_, link_, args.id, models::make_relay_logic(s, args.id)),
+      core_(s, wiring_, link_, args.id, models::make_relay_logic(s, args.id), event_sink()),
       command_writer_(ctx_.writer<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(args.id),
                                                                   QosClass::TickStream, 1)),
       recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {

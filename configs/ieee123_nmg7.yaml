@@ -25,16 +25,19 @@ microgrids:
   - {id: 6, name: MG6}
   - {id: 7, name: MG7}
 # One inverter per MG at its load centre (docs/feeder.md, "PCC buses"). p_star/q_star:
-# the MG's served load (paper Sec. IV), the nominal spot-load sums of BRIEF.md section 3
-# (tests/models checks them against the feeder file).
+# "the respective islanded MG served load" (paper Sec. IV), as the operator's tertiary
+# level determines it beforehand: `nmg served-load` of this file (phasor power flow of
+# this plant's circuit, each MG islanded at V*, f*; docs/control.md, "Setpoints"). The
+# nominal spot-load sums of BRIEF section 3 differ by up to 9 % (voltage-dependent loads,
+# losses, capacitors) and leave Omega disagreeing at connection. tests/models checks both.
 ibrs:
-  - {id: 1, mg: 1, bus: "8",   rating_kva: 1000, p_star_kw: 400, q_star_kvar: 200}
-  - {id: 2, mg: 2, bus: "25",  rating_kva: 1000, p_star_kw: 360, q_star_kvar: 180}
-  - {id: 3, mg: 3, bus: "47",  rating_kva: 1000, p_star_kw: 755, q_star_kvar: 470}
-  - {id: 4, mg: 4, bus: "64",  rating_kva: 1000, p_star_kw: 550, q_star_kvar: 300}
-  - {id: 5, mg: 5, bus: "67",  rating_kva: 1000, p_star_kw: 360, q_star_kvar: 180}
-  - {id: 6, mg: 6, bus: "76",  rating_kva: 1000, p_star_kw: 745, q_star_kvar: 430}
-  - {id: 7, mg: 7, bus: "105", rating_kva: 1000, p_star_kw: 320, q_star_kvar: 160}
+  - {id: 1, mg: 1, bus: "8",   rating_kva: 1000, p_star_kw: 380.4, q_star_kvar: 210.4}
+  - {id: 2, mg: 2, bus: "25",  rating_kva: 1000, p_star_kw: 344.1, q_star_kvar: 188.8}
+  - {id: 3, mg: 3, bus: "47",  rating_kva: 1000, p_star_kw: 689.0, q_star_kvar: 492.1}
+  - {id: 4, mg: 4, bus: "64",  rating_kva: 1000, p_star_kw: 517.4, q_star_kvar: 314.3}
+  - {id: 5, mg: 5, bus: "67",  rating_kva: 1000, p_star_kw: 344.7, q_star_kvar: 188.5}
+  - {id: 6, mg: 6, bus: "76",  rating_kva: 1000, p_star_kw: 783.6, q_star_kvar: -272.5}
+  - {id: 7, mg: 7, bus: "105", rating_kva: 1000, p_star_kw: 308.3, q_star_kvar: 166.0}
 breakers:
   - {id: 1, name: "13-18",  mg_a: 1, mg_b: 2}
   - {id: 2, name: "13-152", mg_a: 1, mg_b: 4}

@@ -20,7 +20,7 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
     : FollowerNode(args, s, ProcessId{Role::Agent, args.id}),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
-      core_(s, wiring_, link_, args.id, models::make_agent_logic(s, args.id)),
+      core_(s, wiring_, link_, args.id, models::make_agent_logic(s, args.id), event_sink()),
       measurement_reader_(ctx_.reader<msg::MeasurementPubSubType>(dds::measurement_topic(args.id), QosClass::TickStream, 1)),
       command_writer_(ctx_.writer<msg::CommandPubSubType>(dds::command_topic(args.id), QosClass::TickStream, 1)),
       sync_writer_(ctx_.writer<msg::SyncStatusPubSubType>(

@@ -7,10 +7,11 @@ add_library(nmg_launcher STATIC
   report_command.cpp
   run_command.cpp
   bench_command.cpp
-  network_commands.cpp)
+  network_commands.cpp
+  served_load_command.cpp)
 target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_models nmg_scenario
-  PRIVATE nmg_results nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
+  PRIVATE nmg_results nmg_emt_plant nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
 nmg_set_warnings(nmg_launcher)
 
 add_executable(nmg main.cpp)

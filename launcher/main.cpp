@@ -12,6 +12,7 @@
 #include "network_commands.h"
 #include "report_command.h"
 #include "run_command.h"
+#include "served_load_command.h"
 
 namespace {
 
@@ -79,6 +80,12 @@ int main(int argc, char** argv) {
   ex_cmd->add_flag("--nmg", ex.nmg, "the islanded 7-MG layout with its breakers and inverter slots");
   ex_cmd->add_option("--out", ex.out, "JSON file to write")->required();
 
+  nmg::launcher::ServedLoadOptions served;
+  auto* served_cmd = app.add_subcommand("served-load", "Print each islanded microgrid's served load at V* and f* "
+                                                       "(the paper's P*, Q*) from the phasor power flow of the "
+                                                       "scenario's plant circuit");
+  served_cmd->add_option("scenario", served.scenario, "scenario YAML file with an EMT plant")->required();
+
   nmg::launcher::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "Recompute an earlier run's results in its folder: timeseries.csv, "
                                                   "the metrics in summary.json, fig6.png and comtrade/ "
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
+    if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());

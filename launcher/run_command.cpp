@@ -14,6 +14,7 @@
 #include "domain_lock.h"
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
+#include "nmg/scenario/yaml_extends.h"
 #include "nmg/sim/event_log.h"
 #include "nmg/models/in_process_run.h"
 #include "nmg/models/model_checks.h"
@@ -218,7 +219,7 @@ int run_scenario(const RunOptions& opt) {
   const Scenario s = load_scenario(opt.scenario_path);
   models::check_models(s);
   prepare_out_dir(opt.out_dir);
-  fs::copy_file(opt.scenario_path, opt.out_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  std::ofstream(opt.out_dir + "/scenario.yaml") << resolved_yaml_text(opt.scenario_path);
   install_interrupt_handlers();
   const std::int64_t epoch = sim::wall_clock_ns();
   RunOutcome outcome;

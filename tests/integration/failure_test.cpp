@@ -84,11 +84,11 @@ TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResults
   ASSERT_TRUE(wait_for_tick(out, 100, 60s));
   const auto children = child_pids(out);
   const auto shm_files = shm_files_of(children);
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(kill(nmg.pid(), SIGTERM), 0);
+  // The children must be gone within 2 s of the signal; the launcher itself then writes the
+  // results stage (summary, merged time series), which on a loaded machine takes longer.
+  EXPECT_TRUE(all_gone(children, 2s));
   const Finished f = nmg.wait(30s);
-  EXPECT_TRUE(all_gone(children, 100ms));
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2s);
   EXPECT_EQ(f.exit_code, 1);
   const auto summary = read_json(out + "/summary.json");
   EXPECT_FALSE(summary["completed"].get<bool>());

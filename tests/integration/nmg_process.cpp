@@ -118,6 +118,13 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
   return out;
 }
 
+std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides) {
+  fs::create_directories(test_root());
+  const std::string out = test_root() + "/" + name;
+  std::ofstream(out) << "extends: " << fs::absolute(base).string() << "\n" << overrides << "\n";
+  return out;
+}
+
 bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {

@@ -42,6 +42,9 @@ std::vector<std::string> csv_rows(const std::string& path);
 // Writes the scenario at `path` with `from` replaced by `to` (first match).
 std::string scenario_variant(const std::string& path, const std::string& name, const std::string& from,
                              const std::string& to);
+// A scenario in the test folder that extends `base` (docs/scenario.md) with the YAML text
+// `overrides` laid over it.
+std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides);
 
 // Waits until the run's progress file reports at least `tick`.
 bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds timeout);

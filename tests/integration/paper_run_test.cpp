@@ -2,20 +2,24 @@
 // paper relays as 15 processes, on a shortened horizon (averaged inverters).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "nmg_process.h"
 
 namespace nmg::test {
 namespace {
 
-// The averaged variant, copied to the test folder with its feeder path made absolute.
+// The averaged variant, extended in the test folder with its horizon and an absolute feeder path.
 std::string averaged_paper_scenario(const std::string& name, const std::string& duration) {
-  const std::string averaged = source_path("configs/ieee123_nmg7_averaged.yaml");
-  const std::string timed = scenario_variant(averaged, name + "_a.yaml", "duration_s: 10.0", "duration_s: " + duration);
-  return scenario_variant(timed, name + ".yaml", "feeder: ieee123/", "feeder: " + source_path("configs/ieee123") + "/");
+  return scenario_extending(source_path("configs/ieee123_nmg7_averaged.yaml"), name + ".yaml",
+                            "time: {duration_s: " + duration + "}\nplant: {emt: {feeder: " +
+                                source_path("configs/ieee123/IEEE123Master.dss") + "}}");
 }
 
 // Column `name` of the last row of a CSV file.
@@ -40,14 +44,20 @@ TEST(PaperRun, FifteenProcessesOnTheEmtPlantEqualTheInProcessRunAndStartEveryMic
   for (const std::string f : {"plant", "agent1", "agent4", "agent7", "relay1", "relay6"}) {
     EXPECT_EQ(read_text(dds + "/" + f + ".csv"), read_text(ref + "/" + f + ".csv")) << f << ".csv differs";
   }
-  // Black start done: every island formed at f* = 60 Hz and near V* (paper Table II), each
-  // inverter carrying its own microgrid's load (the breakers are still open at 2.5 s).
+  // Black start done: every island formed at f* = 60 Hz and near V* (paper Table II). The
+  // breakers are still open at 2.5 s, so each inverter carries its own microgrid, and the EMT
+  // agrees with a second method: P* and Q* are the served load of the phasor power flow of
+  // the same circuit at V* (nmg served-load), so P = P* and Q = Q* up to the EMT's small
+  // remaining voltage error (0.1-0.4 % below V* at 2.5 s).
   const double v_star = 480.0 * std::numbers::sqrt2 / std::numbers::sqrt3;
+  const double s_rated_va = 1e6;
   for (int i = 1; i <= 7; ++i) {
-    const std::string p = "ibr" + std::to_string(i) + "_";
-    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "f_hz"), 60.0, 0.02) << "IBR" << i;
-    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "v_peak_v") / v_star, 1.0, 0.05) << "IBR" << i;
-    EXPECT_GT(last_value(dds + "/plant.csv", p + "p_w"), 0.7 * last_value(dds + "/agent" + std::to_string(i) + ".csv", "p_star_w"));
+    const std::string p = "ibr" + std::to_string(i) + "_", agent = dds + "/agent" + std::to_string(i) + ".csv";
+    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "f_hz"), 60.0, 0.01) << "IBR" << i;
+    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "v_peak_v") / v_star, 1.0, 0.01) << "IBR" << i;
+    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "p_w") / last_value(agent, "p_star_w"), 1.0, 0.015) << "IBR" << i;
+    EXPECT_NEAR(last_value(dds + "/plant.csv", p + "q_var") - last_value(agent, "q_star_var"), 0.0, 0.01 * s_rated_va)
+        << "IBR" << i;
   }
   const auto summary = read_json(dds + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
@@ -66,13 +76,39 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
   ASSERT_TRUE(s["completed"].get<bool>());
   for (const auto& [id, t] : s["breaker_close_time_s"].items()) EXPECT_FALSE(t.is_null()) << "breaker " << id;
   ASSERT_FALSE(s["all_breakers_closed_time_s"].is_null());
+  double first_close_s = 1e9;
+  for (const auto& [id, t] : s["breaker_close_time_s"].items()) first_close_s = std::min(first_close_s, t.get<double>());
+  EXPECT_LE(first_close_s, 4.0);                                   // issue 5: the first by 4 s
   EXPECT_LE(s["all_breakers_closed_time_s"].get<double>(), 9.0);  // a second of steady state after it
   EXPECT_LE(s["freq_dev_hz_final"].get<double>(), 0.01);
   EXPECT_LE(s["v_dev_pu_max_after_connection"].get<double>(), 0.05);
-  // The paper's 0.02 is not reached yet (docs/results.md): the DAPI consensus of Omega is
-  // still converging at 10 s. This bound catches a regression to unequal islanded setpoints.
-  EXPECT_LE(s["p_share_error"].get<double>(), 0.1);
+  EXPECT_LE(s["p_share_error"].get<double>(), 0.02);
   EXPECT_TRUE(s["stable"].get<bool>());
+
+  // The events say when each stage happened: every soft start done on the first tick at or
+  // after 0.5 s (paper Sec. IV), and every closing commanded by its relay on the tick the
+  // plant closed it, after the sync flags of the IBRs on its sides rose.
+  std::map<std::string, double> soft_start_done, close_commanded, closed;
+  std::set<std::string> sync_rose;
+  for (const std::string& row : csv_rows(out + "/events.csv")) {
+    std::vector<std::string> f;
+    std::stringstream line(row);
+    for (std::string cell; std::getline(line, cell, ',');) f.push_back(cell);
+    if (f.size() < 6 || f[0] == "sim_time_s") continue;
+    const double t = std::stod(f[0]);
+    if (f[4] == "soft_start_done") soft_start_done[f[3]] = t;
+    if (f[4] == "sync_rose") sync_rose.insert(f[5]);
+    if (f[4] == "close_commanded") close_commanded[f[5]] = t;
+    if (f[4] == "breaker_closed") closed[f[5]] = t;
+  }
+  EXPECT_EQ(soft_start_done.size(), 7u);
+  for (const auto& [agent, t] : soft_start_done) {
+    EXPECT_GE(t, 0.5) << agent;
+    EXPECT_LT(t, 0.5 + 0.0111) << agent;
+  }
+  EXPECT_EQ(closed.size(), 6u);
+  for (const auto& [breaker, t] : closed) EXPECT_EQ(close_commanded[breaker], t) << breaker;
+  EXPECT_EQ(sync_rose.size(), 7u);  // every IBR's second-stage flag rose at least once
 }
 
 }  // namespace

@@ -3,5 +3,5 @@
 # model sections' error messages.
 nmg_add_test(nmg_models_tests
   SOURCES paper_scenario_test.cpp paper_relay_test.cpp paper_agent_test.cpp
-  LIBS nmg_models nmg_network nmg_feeder
+  LIBS nmg_models nmg_emt_plant nmg_network nmg_feeder
   LABELS unit)

@@ -4,8 +4,8 @@
 // consensus alone, it keeps its islanded setpoints until it knows every member.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "nmg/models/paper_agent.h"
 #include "nmg/scenario/scenario_loader.h"
@@ -29,32 +29,36 @@ sim::AgentTickInput joined_input() {
   return in;
 }
 
+// The scenario's islanded setpoint of IBR `id`.
+const IbrConfig& ibr(const Scenario& s, std::uint16_t id) {
+  for (const IbrConfig& i : s.ibrs) if (i.id == id) return i;
+  throw std::out_of_range("no IBR " + std::to_string(id));
+}
+
 TEST(PaperAgent, SetpointsFromTheScenarioGiveTheWholeClustersShareAtConnection) {
-  PaperAgent agent(load_scenario(kScenario), 1);  // the shipped file: setpoints_from: scenario
+  const Scenario s = load_scenario(kScenario);  // the shipped file: setpoints_from: scenario
+  PaperAgent agent(s, 1);
   agent.step(joined_input());
   const control::ClusterShare& share = agent.last_outputs().share;
   EXPECT_TRUE(share.complete);
   EXPECT_EQ(share.cluster_size, 3u);
-  // Equal 1 MVA ratings: alpha = 1/3 of (400 + 360 + 755) kW and (200 + 180 + 470) kvar.
+  // Equal 1 MVA ratings: alpha = 1/3 of the three MGs' islanded P* and Q*.
   EXPECT_NEAR(share.alpha, 1.0 / 3.0, 1e-12);
-  EXPECT_NEAR(share.p_star_w, 1515.0e3 / 3.0, 1e-6);
-  EXPECT_NEAR(share.q_star_var, 850.0e3 / 3.0, 1e-6);
+  EXPECT_NEAR(share.p_star_w, (*ibr(s, 1).p_star_w + *ibr(s, 2).p_star_w + *ibr(s, 3).p_star_w) / 3.0, 1e-6);
+  EXPECT_NEAR(share.q_star_var, (*ibr(s, 1).q_star_var + *ibr(s, 2).q_star_var + *ibr(s, 3).q_star_var) / 3.0, 1e-6);
 }
 
 TEST(PaperAgent, SetpointsFromConsensusAloneKeepTheIslandedOnesUntilEveryMemberIsKnown) {
-  std::ifstream in(kScenario);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string from = "setpoints_from: scenario";
-  text.replace(text.find(from), from.size(), "setpoints_from: consensus");
-  const std::string path = std::string(NMG_SOURCE_DIR) + "/configs/.test_consensus_setpoints.yaml";
-  std::ofstream(path) << text;
-  PaperAgent agent(load_scenario(path), 1);
-  std::filesystem::remove(path);
+  const std::string path = ::testing::TempDir() + "/consensus_setpoints.yaml";
+  std::ofstream(path) << "extends: " << kScenario << "\nagents: {paper: {setpoints_from: consensus}}\n"
+                      << "plant: {emt: {feeder: " << NMG_SOURCE_DIR << "/configs/ieee123/IEEE123Master.dss}}\n";
+  const Scenario s = load_scenario(path);
+  PaperAgent agent(s, 1);
   agent.step(joined_input());
   const control::ClusterShare& share = agent.last_outputs().share;
   EXPECT_FALSE(share.complete);
-  EXPECT_NEAR(share.p_star_w, 400.0e3, 1e-6);
-  EXPECT_NEAR(share.q_star_var, 200.0e3, 1e-6);
+  EXPECT_NEAR(share.p_star_w, *ibr(s, 1).p_star_w, 1e-6);
+  EXPECT_NEAR(share.q_star_var, *ibr(s, 1).q_star_var, 1e-6);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The shipped paper scenario: its islanded setpoints are the microgrids' loads in the
-// feeder file (paper Sec. IV: "the respective islanded MG served load"), and a bad model
-// section is an InputError naming the file and the field.
+// The shipped paper scenarios: their islanded setpoints are each microgrid's served load
+// (paper Sec. IV) from the phasor power flow of the plant's own circuit, that load is the
+// feeder file's nominal load corrected by at most 10 %, and a bad model section is an
+// InputError naming the file and the field.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <map>
 
 #include "nmg/core/input_error.h"
+#include "nmg/emt_plant/served_load.hpp"
 #include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/models/emt_plant_params.h"
 #include "nmg/models/model_checks.h"
@@ -19,24 +21,50 @@ namespace nmg::models {
 namespace {
 
 const std::string kScenario = std::string(NMG_SOURCE_DIR) + "/configs/ieee123_nmg7.yaml";
+const std::string kAveraged = std::string(NMG_SOURCE_DIR) + "/configs/ieee123_nmg7_averaged.yaml";
 
-TEST(PaperScenario, IslandedSetpointsAreEachMicrogridsNominalLoadInTheFeeder) {
-  const Scenario s = load_scenario(kScenario);
-  const emt_plant::EmtPlantConfig plant = emt_plant_config(s);
+struct MicrogridLoad {
+  double p_w = 0.0, q_var = 0.0;
+};
+
+// Each microgrid's spot loads at their rated voltage, summed straight from the feeder file.
+std::map<std::string, MicrogridLoad> nominal_loads(const emt_plant::EmtPlantConfig& plant) {
   const network::Network feeder = network::read_opendss(plant.feeder_master_file);
-  const feeder::NmgLayout layout = feeder::default_nmg_layout();
-  std::map<std::string, double> p_w, q_var;
+  std::map<std::string, MicrogridLoad> sums;
   for (const network::Load& load : feeder.loads) {
-    const feeder::Microgrid* mg = layout.microgrid_of_bus(load.bus);
-    ASSERT_NE(mg, nullptr) << load.name << " at " << load.bus << " is in no microgrid";
-    p_w[mg->name] += load.p_w;
-    q_var[mg->name] += load.q_var;
+    const feeder::Microgrid* mg = plant.layout.microgrid_of_bus(load.bus);
+    if (mg == nullptr) throw std::runtime_error(load.name + " at " + load.bus + " is in no microgrid");
+    sums[mg->name].p_w += load.p_w;
+    sums[mg->name].q_var += load.q_var;
   }
-  for (const IbrConfig& ibr : s.ibrs) {
-    const control::IbrControllerParams params = paper_controller_params(s, ibr.id);
-    const std::string mg = "mg" + std::to_string(ibr.mg);
-    EXPECT_NEAR(params.islanded.p_star_w, p_w.at(mg), 1.0) << mg;
-    EXPECT_NEAR(params.islanded.q_star_var, q_var.at(mg), 1.0) << mg;
+  return sums;
+}
+
+class ShippedPaperScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedPaperScenario, IslandedSetpointsAreEachMicrogridsServedLoad) {
+  const Scenario s = load_scenario(GetParam());
+  const std::vector<emt_plant::ServedLoad> served = emt_plant::islanded_served_load(emt_plant_config(s));
+  ASSERT_EQ(served.size(), s.ibrs.size());
+  for (const emt_plant::ServedLoad& load : served) {
+    const control::IbrControllerParams params = paper_controller_params(s, load.ibr_id);
+    // The file holds the values `nmg served-load` prints, rounded to 0.1 kW and 0.1 kvar.
+    EXPECT_NEAR(params.islanded.p_star_w, load.p_w, 50.0) << load.microgrid;
+    EXPECT_NEAR(params.islanded.q_star_var, load.q_var, 50.0) << load.microgrid;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothCases, ShippedPaperScenario, ::testing::Values(kScenario, kAveraged));
+
+TEST(PaperScenario, ServedLoadIsTheFeedersNominalLoadWithinTenPercent) {
+  const emt_plant::EmtPlantConfig plant = emt_plant_config(load_scenario(kScenario));
+  const std::map<std::string, MicrogridLoad> nominal = nominal_loads(plant);
+  for (const emt_plant::ServedLoad& load : emt_plant::islanded_served_load(plant)) {
+    // Constant-impedance loads at a PCC held at 1 pu see 0.94-1.01 pu (MG6's capacitors
+    // raise it), and the lines add their losses: P within 10 % of the nominal sum.
+    EXPECT_NEAR(load.p_w / nominal.at(load.microgrid).p_w, 1.0, 0.10) << load.microgrid;
+    EXPECT_GT(load.v_pcc_pu, 0.9) << load.microgrid;
+    EXPECT_LT(load.v_pcc_pu, 1.05) << load.microgrid;
   }
 }
 
@@ -73,7 +101,7 @@ void expect_input_error(const std::string& path, const std::string& field, const
 TEST(PaperScenario, BadModelSectionsNameTheFieldAndTheProblem) {
   expect_input_error(variant("bridge: switching", "bridge: swiching"), "plant.emt.bridge", "averaged or switching");
   expect_input_error(variant("ieee123/IEEE123Master.dss", "ieee123/missing.dss"), "plant.emt.feeder", "does not exist");
-  expect_input_error(variant("{id: 1, mg: 1, bus: \"8\",   rating_kva: 1000, p_star_kw: 400, q_star_kvar: 200}",
+  expect_input_error(variant("{id: 1, mg: 1, bus: \"8\",   rating_kva: 1000, p_star_kw: 380.4, q_star_kvar: 210.4}",
                              "{id: 1, mg: 1, bus: \"8\",   rating_kva: 1000}"),
                      "ibrs[0]", "p_star_kw");
   expect_input_error(variant("kappa_s: 0.1", "kapa_s: 0.1"), "agents.paper.dapi.kapa_s", "unknown field");

@@ -36,7 +36,7 @@ void add_inverter_slot(network::Network& net, const std::string& microgrid, cons
   s.base_kv_ll = o.lv_kv;
   s.pu = o.stub_pu;
   s.angle_deg = o.stub_angle_deg;
-  s.z_ohm = std::complex<double>(0.0, o.stub_x_ohm) * Eigen::MatrixXcd::Identity(3, 3);
+  s.z_ohm = std::complex<double>(o.stub_r_ohm, o.stub_x_ohm) * Eigen::MatrixXcd::Identity(3, 3);
   net.sources.push_back(std::move(s));
 }
 

@@ -27,10 +27,22 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     if (plant_events) plant_events->log(k, kind, detail);
   });
 
+  // One event log per process, as the DDS run writes them.
+  std::vector<std::unique_ptr<EventLog>> logs;
+  const auto sink_of = [&](ProcessId who) -> EventSink {
+    if (!write) return {};
+    logs.push_back(std::make_unique<EventLog>(events_path(out_dir, who), to_string(who), run_epoch_ns, s.clock()));
+    EventLog* log = logs.back().get();
+    return [log](Tick k, const std::string& kind, const std::string& detail) { log->log(k, kind, detail); };
+  };
   std::vector<AgentCore> agents;
   std::vector<RelayCore> relays;
-  for (const auto& i : s.ibrs) agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id));
-  for (const auto& b : s.breakers) relays.emplace_back(s, wiring, link, b.id, make_relay_logic(s, b.id));
+  for (const auto& i : s.ibrs) {
+    agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id), sink_of({Role::Agent, i.id}));
+  }
+  for (const auto& b : s.breakers) {
+    relays.emplace_back(s, wiring, link, b.id, make_relay_logic(s, b.id), sink_of({Role::Relay, b.id}));
+  }
 
   std::vector<std::unique_ptr<CsvRecorder>> recorders;
   std::unique_ptr<CsvRecorder> plant_rec;

@@ -79,6 +79,8 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   out.consensus = {m.ibr_id, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w,
                    c.q_star_islanded_var, c.s_rated_va};
   out.sync = {m.ibr_id, last_.sync_local, last_.sync};
+  if (was_ramping_ && !last_.soft_start_active) out.events.push_back({"soft_start_done", "V* at nominal"});
+  was_ramping_ = last_.soft_start_active;
   return out;
 }
 

@@ -106,7 +106,13 @@ PowerFlowResult solve(const network::Network& network, const SolveOptions& optio
     for (Eigen::Index k = 0; k < vt.size(); ++k)
       e(k) = std::polar(e_volt, (s.angle_deg - 360.0 / static_cast<double>(vt.size()) * static_cast<double>(k)) * std::numbers::pi / 180.0);
     const Eigen::VectorXcd current = ys * (e - vt);
-    for (Eigen::Index k = 0; k < vt.size(); ++k) result.source_power_va += vt(k) * std::conj(current(k));
+    SourcePower sp{s.name, {}, {}};
+    for (Eigen::Index k = 0; k < vt.size(); ++k) {
+      sp.terminal_va += vt(k) * std::conj(current(k));
+      sp.emf_va += e(k) * std::conj(current(k));
+    }
+    result.source_power_va += sp.terminal_va;
+    result.sources.push_back(std::move(sp));
   }
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

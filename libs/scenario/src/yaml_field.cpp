@@ -1,5 +1,7 @@
 #include "nmg/scenario/yaml_field.h"
 
+#include "nmg/scenario/yaml_extends.h"
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -10,16 +12,8 @@ YamlField::YamlField(std::string file, std::string path, YAML::Node node)
     : file_(std::move(file)), path_(std::move(path)), node_(std::move(node)) {}
 
 YamlField YamlField::load_file(const std::string& file) {
-  std::ifstream probe(file);
-  if (!probe) throw InputError(file, "(file)", "cannot be opened");
-  try {
-    YAML::Node root = YAML::LoadFile(file);
-    YamlField f(file, "", root);
-    if (!root.IsMap()) throw InputError(file, "(top level)", "must be a mapping of fields");
-    return f;
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "line " + std::to_string(e.mark.line + 1), "YAML syntax: " + e.msg);
-  }
+  ExtendedYaml loaded = load_yaml_with_extends(file);
+  return YamlField(loaded.chain, "", loaded.root);
 }
 
 std::string YamlField::where() const {

@@ -4,12 +4,13 @@
 namespace nmg::sim {
 
 AgentCore::AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
-                     std::unique_ptr<AgentLogic> logic)
+                     std::unique_ptr<AgentLogic> logic, EventSink events)
     : id_(ibr_id),
       consensus_schedule_(s.clock(), s.communication.t_com_ns),
       consensus_ids_(w.comm_neighbours(ibr_id)),
       sync_ids_(w.physical_neighbours(ibr_id)),
-      logic_(std::move(logic)) {
+      logic_(std::move(logic)),
+      events_(std::move(events)) {
   const ProcessId me{Role::Agent, id_};
   const PeriodicSchedule every_tick(s.clock(), s.time.control_period_ns);
   for (auto j : consensus_ids_) {
@@ -22,6 +23,17 @@ void AgentCore::on_consensus(Tick send_tick, const ConsensusData& c) { consensus
 
 void AgentCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.ibr_id, send_tick, s); }
 
+void AgentCore::report(Tick tick, const AgentTickOutput& out) {
+  if (!events_) return;
+  for (const LogicEvent& e : out.events) events_(tick, e.kind, e.detail);
+  const auto edge = [&](bool before, bool now, const char* flag) {
+    if (before != now) events_(tick, std::string(flag) + (now ? "_rose" : "_fell"), "IBR " + std::to_string(id_));
+  };
+  edge(last_sync_.sync_local, out.sync.sync_local, "sync_local");
+  edge(last_sync_.sync, out.sync.sync, "sync");
+  last_sync_ = out.sync;
+}
+
 bool AgentCore::ready(const ClockData& clock) const {
   return consensus_in_.complete_for(clock.tick, clock.live_agents) && sync_in_.complete_for(clock.tick, clock.live_agents);
 }
@@ -32,6 +44,7 @@ AgentPublish AgentCore::handle(const ClockData& clock, const MeasurementData& m)
   consensus_in_.release(clock.tick, clock.live_agents, input_.consensus);
   sync_in_.release(clock.tick, clock.live_agents, input_.sync);
   const AgentTickOutput out = logic_->step(input_);
+  report(clock.tick, out);
   AgentPublish pub{out.command, std::nullopt, out.sync};
   pub.command.ibr_id = id_;
   pub.sync.ibr_id = id_;

@@ -4,8 +4,8 @@
 namespace nmg::sim {
 
 RelayCore::RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t breaker_id,
-                     std::unique_ptr<RelayLogic> logic)
-    : id_(breaker_id), source_ids_(w.relay_inputs(breaker_id)), logic_(std::move(logic)) {
+                     std::unique_ptr<RelayLogic> logic, EventSink events)
+    : id_(breaker_id), source_ids_(w.relay_inputs(breaker_id)), logic_(std::move(logic)), events_(std::move(events)) {
   const PeriodicSchedule every_tick(s.clock(), s.time.control_period_ns);
   for (auto j : source_ids_) {
     sync_in_.add(PeerInbox<SyncData>({Role::Agent, j}, {Role::Relay, id_}, Stream::Sync, every_tick, link));
@@ -20,7 +20,12 @@ bool RelayCore::ready(const ClockData& clock) const { return sync_in_.complete_f
 bool RelayCore::handle(const ClockData& clock) {
   input_.clock = clock;
   sync_in_.release(clock.tick, clock.live_agents, input_.sides);
-  return logic_->step(input_);
+  const bool close = logic_->step(input_);
+  if (close != last_close_ && events_) {
+    events_(clock.tick, close ? "close_commanded" : "open_commanded", "breaker " + std::to_string(id_));
+  }
+  last_close_ = close;
+  return close;
 }
 
 }  // namespace nmg::sim

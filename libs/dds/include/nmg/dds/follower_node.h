@@ -10,6 +10,7 @@
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
 #include "nmg/sim/event_log.h"
+#include "nmg/sim/event_sink.h"
 #include "nmg/sim/sample_data.h"
 
 namespace nmg::dds {
@@ -38,6 +39,10 @@ class FollowerNode {
   // only while a tick is waiting for them. Fewer wake-ups per tick on 2 cores.
   void attach_tick_input(fdds::Condition* c);
   void attach_neighbour_input(fdds::Condition* c);
+  // The core's events go to this process's event log.
+  sim::EventSink event_sink() {
+    return [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); };
+  }
 
   const Scenario& scenario_;
   ProcessId self_;

@@ -31,6 +31,7 @@ struct SlotOptions {
   double stub_pu = 1.0;         // stub EMF, on lv_kv
   double stub_angle_deg = 0.0;  // of phase a on the 480 V side (the 4.16 kV side leads by 30 deg)
   double stub_x_ohm = 1e-4;     // a nearly ideal source, like the feeder's own Vsource
+  double stub_r_ohm = 0.0;      // its series resistance (served_load: the inverter's grid-side L_g, R_g)
 };
 
 // Names of a slot's elements in the network: bus, transformer and source all "ibr_<mg>".

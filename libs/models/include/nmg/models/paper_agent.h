@@ -39,6 +39,7 @@ class PaperAgent final : public sim::AgentLogic {
   std::vector<control::NeighbourConsensus> consensus_;
   std::vector<control::AdjacentSync> adjacent_;
   control::IbrControllerOutputs last_;
+  bool was_ramping_ = true;  // for the soft_start_done event
 };
 
 }  // namespace nmg::models

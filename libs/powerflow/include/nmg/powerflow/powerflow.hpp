@@ -34,12 +34,20 @@ struct NodeVoltage {
   double angle_deg() const;
 };
 
+// What one source delivers: at its terminal (after its series impedance) and at its EMF.
+struct SourcePower {
+  std::string name;
+  std::complex<double> terminal_va;
+  std::complex<double> emf_va;
+};
+
 struct PowerFlowResult {
   std::vector<NodeVoltage> voltages;  // bus order of the network, nodes ascending
   int iterations = 0;
   double last_change_pu = 0.0;        // voltage change of the last iteration
   double solve_seconds = 0.0;         // assembly, factorization and iterations
-  std::complex<double> source_power_va;  // total power delivered by the sources
+  std::complex<double> source_power_va;  // total power delivered by the sources (at their terminals)
+  std::vector<SourcePower> sources;      // per source, in the network's order
   // Voltage of one node; throws std::out_of_range when absent.
   const NodeVoltage& at(const std::string& bus, int node) const;
 };

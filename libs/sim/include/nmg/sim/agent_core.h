@@ -22,8 +22,9 @@ struct AgentPublish {
 
 class AgentCore {
  public:
+  // `events` hears the logic's milestones and every change of the two sync flags.
   AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
-            std::unique_ptr<AgentLogic> logic);
+            std::unique_ptr<AgentLogic> logic, EventSink events = {});
 
   std::uint16_t id() const { return id_; }
   const std::vector<std::uint16_t>& consensus_sources() const { return consensus_ids_; }
@@ -39,6 +40,8 @@ class AgentCore {
   const AgentLogic& logic() const { return *logic_; }
 
  private:
+  void report(Tick tick, const AgentTickOutput& out);
+
   std::uint16_t id_;
   PeriodicSchedule consensus_schedule_;
   std::vector<std::uint16_t> consensus_ids_, sync_ids_;
@@ -46,6 +49,8 @@ class AgentCore {
   PeerInboxSet<SyncData> sync_in_;
   AgentTickInput input_;  // reused every tick
   std::unique_ptr<AgentLogic> logic_;
+  EventSink events_;
+  SyncData last_sync_;  // flags of the previous tick: both start low
 };
 
 }  // namespace nmg::sim

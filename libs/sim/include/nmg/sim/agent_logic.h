@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nmg/core/peer_inbox.h"
+#include "nmg/sim/event_sink.h"
 #include "nmg/sim/recordable.h"
 #include "nmg/sim/sample_data.h"
 
@@ -30,6 +31,7 @@ struct AgentTickOutput {
   CommandData command;
   ConsensusData consensus;  // published only when the T_com schedule fires
   SyncData sync;
+  std::vector<LogicEvent> events;  // milestones of this tick (AgentCore adds the sync flags' own)
 };
 
 class AgentLogic : public Recordable {

@@ -10,6 +10,7 @@
 
 #include "nmg/core/tick_barrier.h"
 #include "nmg/scenario/wiring.h"
+#include "nmg/sim/event_sink.h"
 #include "nmg/sim/plant_model.h"
 
 namespace nmg::sim {
@@ -21,8 +22,6 @@ struct BreakerChange {
 
 class PlantCore : public Recordable {
  public:
-  using EventSink = std::function<void(Tick, const std::string& kind, const std::string& detail)>;
-
   PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events);
 
   Tick tick() const { return clock_.tick; }

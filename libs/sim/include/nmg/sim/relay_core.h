@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "nmg/scenario/wiring.h"
+#include "nmg/sim/event_sink.h"
 #include "nmg/sim/peer_inbox_set.h"
 #include "nmg/sim/relay_logic.h"
 
@@ -11,8 +12,9 @@ namespace nmg::sim {
 
 class RelayCore {
  public:
+  // `events` hears every change of the close decision.
   RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t breaker_id,
-            std::unique_ptr<RelayLogic> logic);
+            std::unique_ptr<RelayLogic> logic, EventSink events = {});
 
   std::uint16_t id() const { return id_; }
   const std::vector<std::uint16_t>& sources() const { return source_ids_; }
@@ -30,6 +32,8 @@ class RelayCore {
   PeerInboxSet<SyncData> sync_in_;
   RelayTickInput input_;  // reused every tick
   std::unique_ptr<RelayLogic> logic_;
+  EventSink events_;
+  bool last_close_ = false;
 };
 
 }  // namespace nmg::sim

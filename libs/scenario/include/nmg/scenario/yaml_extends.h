@@ -1,0 +1,24 @@
+#pragma once
+// `extends: BASE.yaml` at the top of a scenario: the file is BASE (a path
+// relative to the file) with this file's fields laid over it. Maps merge key
+// by key, recursively; any other value (a sequence, a scalar) replaces the
+// base's whole. So a variant states only what it changes.
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+namespace nmg {
+
+struct ExtendedYaml {
+  YAML::Node root;
+  std::string chain;  // "variant.yaml (extends base.yaml)", for error messages
+};
+
+// Throws InputError for a missing base, a cycle, or `extends` that is not a string.
+ExtendedYaml load_yaml_with_extends(const std::string& file);
+
+// The file with its bases merged in, as YAML text that needs no base: what a
+// run's folder keeps as scenario.yaml.
+std::string resolved_yaml_text(const std::string& file);
+
+}  // namespace nmg

@@ -1,0 +1,73 @@
+#include "nmg/scenario/yaml_extends.h"
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "nmg/core/input_error.h"
+
+namespace nmg {
+namespace {
+
+constexpr int kMaxDepth = 8;  // a longer chain is a mistake, not a design
+
+YAML::Node load_one(const std::string& file) {
+  std::ifstream probe(file);
+  if (!probe) throw InputError(file, "(file)", "cannot be opened");
+  try {
+    YAML::Node root = YAML::LoadFile(file);
+    if (!root.IsMap()) throw InputError(file, "(top level)", "must be a mapping of fields");
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "line " + std::to_string(e.mark.line + 1), "YAML syntax: " + e.msg);
+  }
+}
+
+// `over` laid on a copy of `base`.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+ExtendedYaml load(const std::string& file, std::vector<std::string>& seen) {
+  YAML::Node root = load_one(file);
+  const YAML::Node extends = root["extends"];
+  if (!extends) return {root, file};
+  if (!extends.IsScalar()) throw InputError(file, "extends", "must be the path of a base scenario file");
+  const std::filesystem::path base_path =
+      std::filesystem::path(file).parent_path() / extends.as<std::string>();
+  const std::string base_file = base_path.lexically_normal().string();
+  const std::string canonical = std::filesystem::weakly_canonical(base_path).string();
+  for (const std::string& s : seen) {
+    if (s == canonical) throw InputError(file, "extends", base_file + " extends this file again (a cycle)");
+  }
+  if (static_cast<int>(seen.size()) >= kMaxDepth) {
+    throw InputError(file, "extends", "more than " + std::to_string(kMaxDepth) + " levels of extends");
+  }
+  if (!std::filesystem::exists(base_path)) throw InputError(file, "extends", base_file + " does not exist");
+  seen.push_back(canonical);
+  const ExtendedYaml base = load(base_file, seen);
+  root.remove("extends");
+  return {merged(base.root, root), file + " (extends " + base.chain + ")"};
+}
+
+}  // namespace
+
+std::string resolved_yaml_text(const std::string& file) {
+  const ExtendedYaml loaded = load_yaml_with_extends(file);
+  YAML::Emitter out;
+  out << loaded.root;
+  return "# " + loaded.chain + ", resolved\n" + out.c_str() + "\n";
+}
+
+ExtendedYaml load_yaml_with_extends(const std::string& file) {
+  std::vector<std::string> seen{std::filesystem::weakly_canonical(file).string()};
+  return load(file, seen);
+}
+
+}  // namespace nmg

@@ -1,0 +1,72 @@
+// `extends:`: a variant states only what it changes; maps merge, anything else replaces,
+// and a missing base or a cycle is an InputError naming the variant and the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "nmg/core/input_error.h"
+#include "nmg/scenario/scenario_loader.h"
+#include "nmg/scenario/yaml_extends.h"
+
+namespace nmg {
+namespace {
+
+const std::string kBase = NMG_SOURCE_DIR "/configs/standin_7mg.yaml";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / name).lexically_normal().string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(YamlExtends, AVariantChangesOneNestedFieldAndKeepsEveryOther) {
+  const Scenario base = load_scenario(kBase);
+  const Scenario v = load_scenario(write_temp("ext_seed.yaml", "extends: " + kBase + "\nseed: 99\ntime: {duration_s: 1.5}\n"));
+  EXPECT_EQ(v.seed, 99u);
+  EXPECT_EQ(v.time.duration_ns, 1'500'000'000);
+  EXPECT_NE(base.time.duration_ns, v.time.duration_ns);
+  EXPECT_EQ(v.time.control_period_ns, base.time.control_period_ns);  // a sibling the variant left alone
+  EXPECT_EQ(v.ibrs.size(), base.ibrs.size());
+  EXPECT_EQ(v.name, base.name);
+}
+
+TEST(YamlExtends, ASequenceReplacesTheBasesWholeSequence) {
+  const ExtendedYaml y = load_yaml_with_extends(
+      write_temp("ext_seq.yaml", "extends: " + kBase + "\nmicrogrids: [{id: 1, name: only}]\n"));
+  ASSERT_TRUE(y.root["microgrids"].IsSequence());
+  EXPECT_EQ(y.root["microgrids"].size(), 1u);
+  EXPECT_FALSE(y.root["extends"]);
+}
+
+TEST(YamlExtends, TheResolvedTextLoadsAsTheSameScenarioWithoutItsBase) {
+  const std::string variant = write_temp("ext_res.yaml", "extends: " + kBase + "\nseed: 7\n");
+  const Scenario direct = load_scenario(variant);
+  const Scenario resolved = load_scenario(write_temp("ext_res_out.yaml", resolved_yaml_text(variant)));
+  EXPECT_EQ(resolved.seed, 7u);
+  EXPECT_EQ(resolved.ibrs.size(), direct.ibrs.size());
+  EXPECT_EQ(resolved.time.duration_ns, direct.time.duration_ns);
+  EXPECT_EQ(resolved.communication.t_com_ns, direct.communication.t_com_ns);
+}
+
+// Loading `path` fails at the `extends` field of `culprit` (the file whose base is wrong).
+void expect_extends_error(const std::string& path, const std::string& problem, const std::string& culprit = "") {
+  try {
+    load_scenario(path);
+    FAIL() << "no error for " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), culprit.empty() ? path : culprit);
+    EXPECT_EQ(e.field(), "extends");
+    EXPECT_NE(e.problem().find(problem), std::string::npos) << e.what();
+  }
+}
+
+TEST(YamlExtends, AMissingBaseOrACycleIsAnErrorNamingTheField) {
+  expect_extends_error(write_temp("ext_missing.yaml", "extends: no_such_base.yaml\n"), "does not exist");
+  const std::string b = write_temp("ext_cycle_b.yaml", "extends: ext_cycle_a.yaml\n");
+  expect_extends_error(write_temp("ext_cycle_a.yaml", "extends: ext_cycle_b.yaml\n"), "cycle", b);
+  expect_extends_error(write_temp("ext_list.yaml", "extends: [a, b]\n"), "path of a base");
+}
+
+}  // namespace
+}  // namespace nmg
