@@ -19,7 +19,8 @@ RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
       core_(s, wiring_, link_, args.id, models::make_relay_logic(s, args.id), event_sink()),
       command_writer_(ctx_.writer<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(args.id),
                                                                   QosClass::TickStream, 1)),
-      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {
+      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
+                args.restarted) {
   for (auto j : core_.sources()) {
     sync_readers_.push_back(ctx_.reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), QosClass::TickStream, 1));
     attach_neighbour_input(sync_readers_.back().condition());

@@ -28,7 +28,8 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
           as_int(wiring_.physical_neighbours(args.id).size() + wiring_.relays_reading(args.id).size()))),
       consensus_writer_(ctx_.writer<msg::ConsensusPubSubType>(dds::consensus_topic(args.id), QosClass::TickStream,
                                                                as_int(wiring_.comm_neighbours(args.id).size()))),
-      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation) {
+      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
+                args.restarted) {
   // The measurement precedes the clock: waking on the clock alone saves a wake-up per tick.
   attach_neighbour_input(measurement_reader_.condition());
   for (auto j : core_.consensus_sources()) {

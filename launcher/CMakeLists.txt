@@ -8,6 +8,8 @@ add_library(nmg_launcher STATIC
   run_command.cpp
   bench_command.cpp
   network_commands.cpp
+  fault_actions.cpp
+  fault_command.cpp
   served_load_command.cpp)
 target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_models nmg_scenario

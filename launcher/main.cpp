@@ -9,6 +9,7 @@
 #include "nmg/models/model_checks.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "bench_command.h"
+#include "fault_command.h"
 #include "network_commands.h"
 #include "report_command.h"
 #include "run_command.h"
@@ -80,6 +81,13 @@ int main(int argc, char** argv) {
   ex_cmd->add_flag("--nmg", ex.nmg, "the islanded 7-MG layout with its breakers and inverter slots");
   ex_cmd->add_option("--out", ex.out, "JSON file to write")->required();
 
+  nmg::launcher::FaultCommandOptions fault;
+  auto* fault_cmd = app.add_subcommand("fault", "A fault on demand against a running NMG: kill, pause or resume an "
+                                                "agent or relay, or restart a dead agent (docs/faults.md)");
+  fault_cmd->add_option("dir", fault.dir, "the running run's --out folder")->required();
+  fault_cmd->add_option("action", fault.action, "kill | pause | resume | restart")->required();
+  fault_cmd->add_option("process", fault.process, "agent<i> or relay<b>")->required();
+
   nmg::launcher::ServedLoadOptions served;
   auto* served_cmd = app.add_subcommand("served-load", "Print each islanded microgrid's served load at V* and f* "
                                                        "(the paper's P*, Q*) from the phasor power flow of the "
@@ -104,6 +112,7 @@ int main(int argc, char** argv) {
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
+    if (*fault_cmd) return nmg::launcher::fault_command(fault);
     if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
   } catch (const nmg::InputError& e) {

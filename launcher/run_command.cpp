@@ -1,5 +1,6 @@
 #include "run_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -12,6 +13,8 @@
 
 #include "control_channel.h"
 #include "domain_lock.h"
+#include "fault_actions.h"
+#include "fault_command.h"
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/yaml_extends.h"
@@ -131,10 +134,16 @@ struct DdsRun {
     ControlChannel channel(lock.id(), s);
     Supervisor sup;
     const ProcessId plant{Role::Plant, 0};
-    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id) {
-      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id),
-                opt.out_dir + "/" + to_string(who) + ".log");
+    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id, bool restarted = false) {
+      std::vector<std::string> argv = node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id);
+      if (restarted) argv.push_back("--restarted");
+      sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", restarted);
     };
+    FaultActions faults(s.faults.processes, sup, [&](ProcessId who) {
+      spawn(who, who.role == Role::Agent ? "ibr_agent" : "breaker_relay", who.id, true);
+      events.log(current_tick(), "process_restarted", to_string(who) + " (scheduled restart)");
+      write_process_table(sup);
+    });
     spawn(plant, "plant", std::nullopt);
     for (const auto& i : s.ibrs) spawn({Role::Agent, i.id}, "ibr_agent", i.id);
     for (const auto& b : s.breakers) spawn({Role::Relay, b.id}, "breaker_relay", b.id);
@@ -160,6 +169,7 @@ struct DdsRun {
           // A follower exits 0 only after the final clock or a stop command.
           note_lost(e);
           channel.process_lost(e.who, e.describe());
+          faults.on_exit(e, current_tick());
           // Before tick 0 the others are still matching against it: they
           // would wait for it until the start-up timeout. Fail at once.
           if (!sim::read_progress(opt.out_dir)) {
@@ -167,6 +177,8 @@ struct DdsRun {
           }
         }
       }
+      faults.on_progress(current_tick());
+      take_restart_requests(sup, spawn);
       if (g_interrupted) stop_reason = "interrupted by a signal";
       if (plant_watch.stalled(sim::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
       if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
@@ -202,6 +214,30 @@ struct DdsRun {
     }
     outcome.shm_files_removed = janitor.clean();
     return outcome.completed ? 0 : 1;
+  }
+
+  // `nmg fault DIR restart agent<i>` (fault_command.h): a new process for a
+  // dead agent, which rejoins on its own.
+  template <class Spawn>
+  void take_restart_requests(Supervisor& sup, Spawn& spawn) {
+    const std::string dir = restart_request_dir(opt.out_dir);
+    if (!fs::exists(dir)) return;
+    for (const auto& f : fs::directory_iterator(dir)) {
+      const std::string name = f.path().filename().string();
+      fs::remove(f.path());
+      const auto agent = std::find_if(s.ibrs.begin(), s.ibrs.end(),
+                                      [&](const IbrConfig& i) { return "agent" + std::to_string(i.id) == name; });
+      if (agent == s.ibrs.end()) continue;
+      const ProcessId who{Role::Agent, agent->id};
+      const auto running = sup.running();
+      if (std::find(running.begin(), running.end(), who) != running.end()) {
+        events.log(current_tick(), "restart_refused", name + " is still running");
+        continue;
+      }
+      spawn(who, "ibr_agent", who.id, true);
+      events.log(current_tick(), "process_restarted", name + " (on demand)");
+      write_process_table(sup);
+    }
   }
 
   void write_process_table(const Supervisor& sup) const {

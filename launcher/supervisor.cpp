@@ -21,7 +21,8 @@ Supervisor::~Supervisor() {
   if (any_running()) terminate_all(std::chrono::milliseconds(500));
 }
 
-pid_t Supervisor::spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path) {
+pid_t Supervisor::spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path,
+                        bool append_log) {
   std::vector<char*> cargv;
   for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
   cargv.push_back(nullptr);
@@ -33,7 +34,7 @@ pid_t Supervisor::spawn(ProcessId who, const std::vector<std::string>& argv, con
     setpgid(0, group_);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);
-    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
       dup2(fd, STDERR_FILENO);
@@ -94,10 +95,12 @@ std::vector<pid_t> Supervisor::running_pids() const {
 }
 
 std::optional<pid_t> Supervisor::pid_of(ProcessId who) const {
+  std::optional<pid_t> last;  // a restarted process has several: the running one, else the newest
   for (const auto& c : children_) {
-    if (c.who == who) return c.pid;
+    if (c.who == who && c.running) return c.pid;
+    if (c.who == who) last = c.pid;
   }
-  return std::nullopt;
+  return last;
 }
 
 std::vector<ChildExit> Supervisor::terminate_all(std::chrono::milliseconds grace) {

@@ -27,14 +27,17 @@ class Supervisor {
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
 
-  // Starts `argv[0]` with the arguments; stdout/stderr go to log_path.
-  pid_t spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path);
+  // Starts `argv[0]` with the arguments; stdout/stderr go to log_path
+  // (appended to: a restarted process continues its predecessor's log).
+  pid_t spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path,
+              bool append_log = false);
 
   // Reaps every child that exited since the last call.
   std::vector<ChildExit> reap();
   bool any_running() const;
   std::vector<ProcessId> running() const;
   std::vector<pid_t> running_pids() const;
+  // The running process of `who`, else its newest one.
   std::optional<pid_t> pid_of(ProcessId who) const;
 
   // SIGTERM to all, SIGKILL to the ones still there after grace; reaps them all.

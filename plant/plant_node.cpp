@@ -94,6 +94,12 @@ bool PlantNode::start() {
 
 void PlantNode::publish_tick() {
   const Tick k = core_.tick();
+  for (const auto& who : watched_processes(scenario_)) {
+    if (scenario_.faults.processes.leaves_at(who, k) == ProcessFaultKind::Kill) {
+      (void)watch_.poll_lost();  // learn its writer first, so that forget() finds it
+      watch_.forget(who);
+    }
+  }
   const auto& ms = core_.measurements();
   for (std::size_t i = 0; i < ms.size(); ++i) {
     // Nothing to a dropped agent: a dead reader must not slow the writer.
@@ -145,7 +151,29 @@ bool PlantNode::handle_control_and_liveness() {
     }
   }
   for (const auto& p : watch_.poll_lost()) drop(p, "DDS liveliness lost");
+  status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo&) {
+    if (st.state() == msg::PROCESS_READY && st.detail() == "rejoin") {
+      core_.request_rejoin(ProcessId{static_cast<Role>(st.role()), st.id()});
+    }
+  });
   return true;
+}
+
+// A process that joined at this tick may have matched after the tick's clock
+// and its measurement went out (a restarted one): send them again while it owes
+// its answer.
+void PlantNode::resend_to_joiners() {
+  const IdMask agents = core_.joined_agents() & core_.barrier().waiting_agents();
+  const IdMask relays = core_.joined_relays() & core_.barrier().waiting_relays();
+  if (agents == 0 && relays == 0) return;
+  const auto& ms = core_.measurements();
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    if (!mask_has(agents, ms[i].ibr_id)) continue;
+    dds::to_msg(ms[i], measurement_msg_);
+    measurement_writers_[i].publish(measurement_msg_, core_.tick());
+  }
+  dds::to_msg(core_.clock(), stop_, clock_msg_);
+  clock_writer_.publish(clock_msg_, core_.tick());
 }
 
 bool PlantNode::wait_for_answers() {
@@ -156,7 +184,11 @@ bool PlantNode::wait_for_answers() {
                                          scenario_.time.realtime_scale));
   while (true) {
     take_answers();
-    if (housekeeping_.due() && !handle_control_and_liveness()) return false;
+    if (housekeeping_.due()) {
+      if (!handle_control_and_liveness()) return false;
+      report_progress(false);  // the launcher resumes paused processes by the tick
+      if (resend_.due()) resend_to_joiners();
+    }
     if (realtime) {
       // Real time: no barrier; use what came in by the deadline.
       if (SteadyClock::now() >= deadline) return true;

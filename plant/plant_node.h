@@ -30,6 +30,7 @@ class PlantNode {
   bool wait_for_answers();
   void take_answers();
   bool handle_control_and_liveness();
+  void resend_to_joiners();
   void drop(ProcessId who, const std::string& reason);
   void publish_breaker_changes(const std::vector<sim::BreakerChange>& changes);
   void write_timing() const;
@@ -46,6 +47,7 @@ class PlantNode {
   dds::LivenessWatch watch_;
   dds::Waiter waiter_;
   dds::Every housekeeping_{dds::kHousekeepingPeriod};
+  dds::Every resend_{std::chrono::milliseconds(200)};  // to processes that joined this tick
   sim::PlantCore core_;
   dds::Writer<msg::Clock> clock_writer_;
   dds::Writer<msg::BreakerStatus> breaker_status_writer_;

@@ -4,6 +4,7 @@ add_library(nmg_scenario STATIC
   src/scenario.cpp
   src/yaml_field.cpp
   src/yaml_extends.cpp
+  src/fault_loader.cpp
   src/scenario_loader.cpp
   src/scenario_checks.cpp
   src/wiring.cpp)

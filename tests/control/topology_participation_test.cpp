@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "nmg/control/ibr_controller.h"
 #include "nmg/control/participation.h"
 #include "nmg/control/topology_gains.h"
@@ -135,6 +137,33 @@ TEST(ControlParticipation, ControllerHandsOverSetpointsAtConnection) {
   EXPECT_NEAR(out.droop.omega_error_rad_s,
               paper::kDroopMRadSPerW * 1155e3 / 3.0 + before.omega_secondary_rad_s, 1e-12);
   EXPECT_NEAR(out.droop.v_error_v, paper::kDroopNVPerVar * 670e3 / 3.0 + before.e_v, 1e-12);
+}
+
+}  // namespace
+}  // namespace nmg::control
+
+namespace nmg::control {
+namespace {
+
+// A controller back mid-run (restarted or resumed) starts bumpless: its first
+// references are the operating point it measures, whatever it held before.
+TEST(ControlRejoin, ResumedControllerCommandsExactlyTheMeasuredOperatingPoint) {
+  ClusterMap map(2, {{1, 2}});
+  IbrControllerParams params;
+  params.id = 1;
+  params.islanded = kMg[0];
+  IbrController controller(params, 2, IbrControllerState{{0.3, -7.0}, {1.0}, {}});  // stale, far-off states
+  // 5 s into the run, islanded, carrying 20 kW more than P* at 59.98 Hz and 1 % below V*.
+  const IbrMeasurement m{kMg[0].p_star_w + 2.0e4, kMg[0].q_star_var - 1.0e4, 0.99 * paper::kVStarPeakV,
+                         2.0 * std::numbers::pi * 59.98, 0.05};
+  const IbrControllerInputs in{5 * kNsPerSecond, m, {}, {}};
+  controller.resume_from(in, map);
+  const IbrControllerOutputs out = controller.step(in, map);
+  // Independent of the controller: the droop of eqs. (4)-(5) must give what is measured.
+  EXPECT_NEAR(out.droop.omega_rad_s, m.omega_rad_s, 1e-9);
+  EXPECT_NEAR(out.v_ref_v, m.v_v, 1e-9);
+  EXPECT_NEAR(out.delta_ref_rad, m.theta_rad, 1e-12);
+  EXPECT_FALSE(out.sync_local);  // the dwell starts over: no sync flag at once
 }
 
 }  // namespace

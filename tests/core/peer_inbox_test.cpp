@@ -24,7 +24,7 @@ TEST(PeerInbox, NotCompleteUntilTheSampleDueNowHasArrived) {
 }
 
 TEST(PeerInbox, ASampleIsNotUsableBeforeItsDueTickEvenIfItArrivedEarly) {
-  const LinkModel link(1, kClock, LinkParams{3 * kClock.period_ns, 0, 0.0, {}});
+  const LinkModel link(1, kClock, LinkParams{3 * kClock.period_ns, 0, 0.0, {}, {}});
   PeerInbox<int> box(kSender, kMe, Stream::Consensus, PeriodicSchedule(kClock, kClock.period_ns), link);
   box.receive(0, 7);
   box.release(2);
@@ -35,7 +35,7 @@ TEST(PeerInbox, ASampleIsNotUsableBeforeItsDueTickEvenIfItArrivedEarly) {
 }
 
 TEST(PeerInbox, LostSamplesAreNeverWaitedFor) {
-  const LinkModel link(1, kClock, LinkParams{0, 0, 1.0, {}});
+  const LinkModel link(1, kClock, LinkParams{0, 0, 1.0, {}, {}});
   PeerInbox<int> box(kSender, kMe, Stream::Sync, PeriodicSchedule(kClock, kClock.period_ns), link);
   EXPECT_TRUE(box.complete_for(50));
   box.receive(10, 1);
@@ -47,7 +47,7 @@ TEST(PeerInbox, LostSamplesAreNeverWaitedFor) {
 // samples physically arrive: feed the same samples in two different arrival
 // patterns and compare what is released tick by tick.
 TEST(PeerInbox, PhysicalArrivalTimingNeverChangesWhatIsUsed) {
-  const LinkModel link(3, kClock, LinkParams{5 * kNsPerMilli, 40 * kNsPerMilli, 0.3, {}});
+  const LinkModel link(3, kClock, LinkParams{5 * kNsPerMilli, 40 * kNsPerMilli, 0.3, {}, {}});
   const PeriodicSchedule sched(kClock, 2 * kClock.period_ns);
   auto run = [&](unsigned arrival_seed) {
     PeerInbox<int> box(kSender, kMe, Stream::Consensus, sched, link);

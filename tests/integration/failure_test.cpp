@@ -59,23 +59,57 @@ TEST(Failures, SigkillOfOneAgentMidRunCompletesTheRunAndLogsTheLoss) {
 }
 
 // A paused process does not exit, so the launcher's waitpid sees nothing:
-// only its DDS liveliness (MANUAL_BY_TOPIC heartbeats, lease 2 s) can tell.
-TEST(Failures, APausedAgentIsDroppedWhenItsLivelinessLeaseRunsOut) {
+// only its DDS liveliness (MANUAL_BY_TOPIC heartbeats, lease 4 s) can tell.
+// Resumed, it finds itself out of the run, asks to rejoin and is let back in.
+TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
   const std::string out = fresh_dir("pause_agent");
   const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "pause_7mg.yaml",
-                                                "duration_s: 6.0", "duration_s: 8.0");
+                                                "duration_s: 6.0", "duration_s: 20.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
   const pid_t agent = pid_of(out, "agent4");
   ASSERT_EQ(kill(agent, SIGSTOP), 0);
+  std::this_thread::sleep_for(6s);  // past the 4 s lease
+  ASSERT_EQ(kill(agent, SIGCONT), 0);
   const Finished f = nmg.wait(120s);
-  kill(agent, SIGCONT);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   const std::string events = read_text(out + "/events.csv");
   EXPECT_NE(events.find("plant,process_dropped,agent4: DDS liveliness lost"), std::string::npos) << events;
+  EXPECT_NE(events.find("plant,process_joined,agent4: rejoined"), std::string::npos) << events;
   const auto summary = read_json(out + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
+  // Back in the clock's live set at the end.
+  const auto plant = csv_rows(out + "/plant.csv");
+  const std::string last = plant.back();
+  EXPECT_NE(last.find(",127,63"), std::string::npos) << last;  // live agents 1-7, relays 1-6
   EXPECT_TRUE(all_gone(child_pids(out), 3s));
+}
+
+// `nmg fault` from another shell: a killed agent is restarted on demand and rejoins.
+TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
+  const std::string out = fresh_dir("fault_on_demand");
+  const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "on_demand_7mg.yaml",
+                                                "duration_s: 6.0", "duration_s: 20.0");
+  NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 150, 60s));
+  ASSERT_EQ(run_nmg({"fault", out, "kill", "agent3"}).exit_code, 0);
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(run_nmg({"fault", out, "restart", "agent3"}).exit_code, 0);
+  const Finished f = nmg.wait(120s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const std::string events = read_text(out + "/events.csv");
+  for (const std::string e : {"launcher,process_lost,agent3 killed by signal 9", "launcher,process_restarted,agent3 (on demand)",
+                              "plant,process_joined,agent3: rejoined", "agent3,rejoined"}) {
+    EXPECT_NE(events.find(e), std::string::npos) << e << "\n" << events;
+  }
+  EXPECT_NE(csv_rows(out + "/plant.csv").back().find(",127,63"), std::string::npos);  // every agent live at the end
+  EXPECT_TRUE(all_gone(child_pids(out), 3s));
+}
+
+TEST(Failures, FaultOnDemandWithoutARunningRunIsBadInput) {
+  const Finished f = run_nmg({"fault", fresh_dir("no_run"), "kill", "agent1"});
+  EXPECT_EQ(f.exit_code, 2);
+  EXPECT_NE(f.stderr_text.find("no run was started"), std::string::npos) << f.stderr_text;
 }
 
 TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsIncomplete) {

@@ -118,6 +118,15 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
   return out;
 }
 
+std::string first_difference(const std::string& path_a, const std::string& path_b) {
+  const auto a = csv_rows(path_a), b = csv_rows(path_b);
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i] != b[i]) return "line " + std::to_string(i + 1) + ": " + a[i].substr(0, 120) + " | " + b[i].substr(0, 120);
+  }
+  if (a.size() != b.size()) return std::to_string(a.size()) + " lines against " + std::to_string(b.size());
+  return "";
+}
+
 std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides) {
   fs::create_directories(test_root());
   const std::string out = test_root() + "/" + name;

@@ -42,6 +42,9 @@ std::vector<std::string> csv_rows(const std::string& path);
 // Writes the scenario at `path` with `from` replaced by `to` (first match).
 std::string scenario_variant(const std::string& path, const std::string& name, const std::string& from,
                              const std::string& to);
+// "" when the two files are equal, else their first differing line (numbered
+// from 1, each side cut to 120 characters) or which one is shorter.
+std::string first_difference(const std::string& path_a, const std::string& path_b);
 // A scenario in the test folder that extends `base` (docs/scenario.md) with the YAML text
 // `overrides` laid over it.
 std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides);

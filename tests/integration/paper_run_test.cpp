@@ -42,7 +42,7 @@ TEST(PaperRun, FifteenProcessesOnTheEmtPlantEqualTheInProcessRunAndStartEveryMic
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   ASSERT_EQ(run_nmg({"run", scenario, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
   for (const std::string f : {"plant", "agent1", "agent4", "agent7", "relay1", "relay6"}) {
-    EXPECT_EQ(read_text(dds + "/" + f + ".csv"), read_text(ref + "/" + f + ".csv")) << f << ".csv differs";
+    EXPECT_EQ(first_difference(dds + "/" + f + ".csv", ref + "/" + f + ".csv"), "") << f << ".csv";
   }
   // Black start done: every island formed at f* = 60 Hz and near V* (paper Table II). The
   // breakers are still open at 2.5 s, so each inverter carries its own microgrid, and the EMT

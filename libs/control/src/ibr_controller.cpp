@@ -52,6 +52,24 @@ void IbrController::build_adjacent_flags(std::span<const AdjacentSync> adjacent)
   }
 }
 
+ClusterShare IbrController::current_share(const ClusterMap& clusters) const {
+  return params_.hand_over_setpoints
+             ? cluster_share(params_.id, params_.islanded, clusters, ledger_)
+             : ClusterShare{1.0, params_.islanded.p_star_w, params_.islanded.q_star_var, 1, true};
+}
+
+void IbrController::resume_from(const IbrControllerInputs& in, const ClusterMap& clusters) {
+  learn_setpoints(in.consensus);
+  const ClusterShare share = current_share(clusters);
+  const IbrMeasurement& m = in.measured;
+  const double v_star = soft_start(params_.soft_start, in.time_ns).v_star_v;
+  state_.dapi.omega_secondary_rad_s =
+      (m.omega_rad_s - params_.droop.omega_star_rad_s) + params_.droop.m_rad_s_per_w * (m.p_w - share.p_star_w);
+  state_.dapi.e_v = (m.v_v - v_star) + params_.droop.n_v_per_var * (m.q_var - share.q_star_var);
+  state_.phase.delta_rad = m.theta_rad;
+  state_.sync_dwell = DwellState{};
+}
+
 IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
                                          const ClusterMap& clusters) {
   IbrControllerOutputs out;
@@ -62,9 +80,7 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   out.soft_start_active = ramp.ramping;
 
   learn_setpoints(in.consensus);
-  out.share = params_.hand_over_setpoints
-                  ? cluster_share(params_.id, params_.islanded, clusters, ledger_)
-                  : ClusterShare{1.0, params_.islanded.p_star_w, params_.islanded.q_star_var, 1, true};
+  out.share = current_share(clusters);
 
   out.droop = droop_step(params_.droop, DroopInputs{meas.p_w, meas.q_var, out.share.p_star_w,
                                                     out.share.q_star_var, ramp.v_star_v,

@@ -47,9 +47,18 @@ void LivenessWatch::on_liveliness_changed(fdds::DataReader*, const fdds::Livelin
 
 LivenessWatch::~LivenessWatch() { reader_.raw()->set_listener(nullptr); }
 
+void LivenessWatch::forget(ProcessId who) {
+  for (auto it = writer_of_.begin(); it != writer_of_.end();) {
+    it = it->second == who ? writer_of_.erase(it) : std::next(it);
+  }
+  newest_writer_.erase(who);
+}
+
 std::vector<ProcessId> LivenessWatch::poll_lost() {
   reader_.take_all([&](const msg::Heartbeat& hb, const fdds::SampleInfo& info) {
-    writer_of_[info.publication_handle] = ProcessId{static_cast<Role>(hb.role()), hb.id()};
+    const ProcessId who{static_cast<Role>(hb.role()), hb.id()};
+    writer_of_[info.publication_handle] = who;
+    newest_writer_[who] = info.publication_handle;
   });
   std::vector<fdds::InstanceHandle_t> handles;
   {
@@ -60,7 +69,12 @@ std::vector<ProcessId> LivenessWatch::poll_lost() {
   for (const auto& h : handles) {
     auto it = writer_of_.find(h);
     if (it == writer_of_.end()) continue;
-    if (std::find(watched_.begin(), watched_.end(), it->second) != watched_.end()) lost.push_back(it->second);
+    // A restarted process has a new writer: the lease of its killed
+    // predecessor running out says nothing about it.
+    const bool current = newest_writer_[it->second] == h;
+    if (current && std::find(watched_.begin(), watched_.end(), it->second) != watched_.end()) {
+      lost.push_back(it->second);
+    }
     writer_of_.erase(it);
   }
   return lost;

@@ -64,6 +64,8 @@ int node_main(int argc, char** argv, Role role,
   }
   app.add_option("--run-epoch-ns", args.run_epoch_ns, "wall-clock start of the run (ns since epoch)");
   app.add_option("--parent-pid", args.parent_pid, "exit when this process exits");
+  app.add_flag("--restarted", args.restarted,
+               "replaces a killed process mid-run: appends to its outputs, joins at the first clock it sees");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

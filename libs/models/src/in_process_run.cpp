@@ -37,26 +37,28 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
   };
   std::vector<AgentCore> agents;
   std::vector<RelayCore> relays;
+  std::vector<EventSink> agent_sinks;  // kept: a restarted agent continues its predecessor's log
   for (const auto& i : s.ibrs) {
-    agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id), sink_of({Role::Agent, i.id}));
+    agent_sinks.push_back(sink_of({Role::Agent, i.id}));
+    agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id), agent_sinks.back());
   }
   for (const auto& b : s.breakers) {
     relays.emplace_back(s, wiring, link, b.id, make_relay_logic(s, b.id), sink_of({Role::Relay, b.id}));
   }
 
+  // One recorder per agent and per relay; a restarted agent's replaces its
+  // predecessor's and appends to the same file, as the restarted process does.
   std::vector<std::unique_ptr<CsvRecorder>> recorders;
   std::unique_ptr<CsvRecorder> plant_rec;
-  if (write) {
-    plant_rec = std::make_unique<CsvRecorder>(timeseries_path(out_dir, plant_id), plant, s.clock(), s.record_decimation);
-    for (const auto& a : agents) {
-      recorders.push_back(std::make_unique<CsvRecorder>(timeseries_path(out_dir, {Role::Agent, a.id()}), a.logic(),
-                                                        s.clock(), s.record_decimation));
-    }
-    for (const auto& r : relays) {
-      recorders.push_back(std::make_unique<CsvRecorder>(timeseries_path(out_dir, {Role::Relay, r.id()}), r.logic(),
-                                                        s.clock(), s.record_decimation));
-    }
-  }
+  const auto recorder_of = [&](ProcessId who, const Recordable& source, bool append) {
+    return write ? std::make_unique<CsvRecorder>(timeseries_path(out_dir, who), source, s.clock(),
+                                                 s.record_decimation, append)
+                 : nullptr;
+  };
+  if (write) plant_rec = std::make_unique<CsvRecorder>(timeseries_path(out_dir, plant_id), plant, s.clock(), s.record_decimation);
+  for (const auto& a : agents) recorders.push_back(recorder_of({Role::Agent, a.id()}, a.logic(), false));
+  for (const auto& r : relays) recorders.push_back(recorder_of({Role::Relay, r.id()}, r.logic(), false));
+  const FaultSchedule& faults = s.faults.processes;
 
   InProcessStats stats;
   stats.tick_ns.reserve(static_cast<std::size_t>(s.last_tick()));
@@ -66,9 +68,16 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     if (clock.finished()) break;
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t a = 0; a < agents.size(); ++a) {
+      const ProcessId who{Role::Agent, agents[a].id()};
+      if (!mask_has(clock.live_agents, who.id)) continue;  // killed or paused: it sends nothing
+      if (faults.restarts_at(who, clock.tick)) {
+        recorders[a].reset();  // flushes the predecessor's rows first
+        agents[a] = AgentCore(s, wiring, link, who.id, make_agent_logic(s, who.id), agent_sinks[a]);
+        recorders[a] = recorder_of(who, agents[a].logic(), true);
+      }
       if (!agents[a].ready(clock)) throw std::logic_error("in-process agent not ready: protocol error");
       const AgentPublish pub = agents[a].handle(clock, plant.measurements()[a]);
-      if (write) recorders[a]->record(clock.tick);
+      if (recorders[a]) recorders[a]->record(clock.tick);
       plant.on_command(clock.tick, pub.command);
       for (auto& other : agents) {
         other.on_sync(clock.tick, pub.sync);
@@ -77,9 +86,10 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
       for (auto& r : relays) r.on_sync(clock.tick, pub.sync);
     }
     for (std::size_t r = 0; r < relays.size(); ++r) {
+      if (!mask_has(clock.live_relays, relays[r].id())) continue;
       if (!relays[r].ready(clock)) throw std::logic_error("in-process relay not ready: protocol error");
       const bool close = relays[r].handle(clock);
-      if (write) recorders[agents.size() + r]->record(clock.tick);
+      if (recorders[agents.size() + r]) recorders[agents.size() + r]->record(clock.tick);
       plant.on_breaker_command(clock.tick, relays[r].id(), close);
     }
     if (!plant.tick_complete()) throw std::logic_error("in-process tick incomplete: protocol error");

@@ -62,16 +62,26 @@ void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
   }
 }
 
+control::IbrControllerInputs PaperAgent::controller_inputs(const sim::AgentTickInput& in) const {
+  const sim::MeasurementData& m = in.measurement;
+  return {.time_ns = clock_.time_of(in.clock.tick),
+          .measured = {m.p_w, m.q_var, m.v_peak_v, m.omega_rad_s, m.theta_rad},
+          .consensus = consensus_,
+          .adjacent = adjacent_};
+}
+
+void PaperAgent::rejoin(const sim::AgentTickInput& in) {
+  clusters_.update(cluster_mask(in.clock.breakers_closed));
+  convert_inputs(in);
+  controller_.resume_from(controller_inputs(in), clusters_);
+  was_ramping_ = false;  // a soft start done before it left is not reported again
+}
+
 sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   clusters_.update(cluster_mask(in.clock.breakers_closed));
   convert_inputs(in);
   const sim::MeasurementData& m = in.measurement;
-  const control::IbrControllerInputs inputs{
-      .time_ns = clock_.time_of(in.clock.tick),
-      .measured = {m.p_w, m.q_var, m.v_peak_v, m.omega_rad_s, m.theta_rad},
-      .consensus = consensus_,
-      .adjacent = adjacent_};
-  last_ = controller_.step(inputs, clusters_);
+  last_ = controller_.step(controller_inputs(in), clusters_);
 
   const control::ConsensusSample& c = last_.consensus;
   sim::AgentTickOutput out;

@@ -1,5 +1,6 @@
 #include "nmg/scenario/scenario_loader.h"
 
+#include "nmg/scenario/fault_loader.h"
 #include "nmg/scenario/scenario_checks.h"
 #include "nmg/scenario/yaml_field.h"
 
@@ -190,7 +191,7 @@ void read_models(const YamlField& root, Scenario& s) {
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
   root.allow_keys({"name", "seed", "time", "communication", "dds", "microgrids", "ibrs", "breakers", "plant",
-                   "agents", "relays", "output"});
+                   "agents", "relays", "output", "faults", "policies"});
   Scenario s;
   s.source_file = path;
   s.name = root.required("name").as_string();
@@ -201,6 +202,8 @@ Scenario load_scenario(const std::string& path) {
   read_dds(root["dds"], s.dds);
   read_models(root, s);
   check_scenario(s);
+  read_faults(root["faults"], s);  // refers to the checked topology and graph
+  read_policies(root["policies"], s);
   return s;
 }
 

@@ -103,6 +103,22 @@ LinkModel make_link_model(const Scenario& s) {
     const ProcessId to = l.to_ibr ? ProcessId{Role::Agent, l.to_ibr} : ProcessId{Role::Relay, l.to_relay};
     m.set_link({Role::Agent, l.from_ibr}, to, l.params);
   }
+  // Scheduled link faults on top: each one's window on every link it names.
+  for (const LinkFaultConfig& f : s.faults.links) {
+    const ProcessId from{Role::Agent, f.from_ibr};
+    std::vector<ProcessId> targets;
+    if (f.to) targets.push_back(*f.to);
+    else {
+      for (auto j : w.comm_neighbours(f.from_ibr)) targets.push_back({Role::Agent, j});
+      for (auto b : w.relays_reading(f.from_ibr)) targets.push_back({Role::Relay, b});
+    }
+    for (const ProcessId& to : targets) {
+      LinkParams p = m.params(from, to);
+      if (f.cut) p.outages.push_back(f.change.window);
+      else p.changes.push_back(f.change);
+      m.set_link(from, to, std::move(p));
+    }
+  }
   return m;
 }
 

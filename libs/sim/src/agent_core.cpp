@@ -43,6 +43,11 @@ AgentPublish AgentCore::handle(const ClockData& clock, const MeasurementData& m)
   input_.measurement = m;
   consensus_in_.release(clock.tick, clock.live_agents, input_.consensus);
   sync_in_.release(clock.tick, clock.live_agents, input_.sync);
+  if (clock.tick != last_handled_ + 1) {
+    logic_->rejoin(input_);
+    if (events_) events_(clock.tick, "rejoined", "after tick " + std::to_string(last_handled_));
+  }
+  last_handled_ = clock.tick;
   const AgentTickOutput out = logic_->step(input_);
   report(clock.tick, out);
   AgentPublish pub{out.command, std::nullopt, out.sync};

@@ -4,12 +4,16 @@
 
 namespace nmg::sim {
 
-CsvRecorder::CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation)
-    : file_(std::fopen(path.c_str(), "w")), source_(source), clock_(clock), decimation_(decimation) {
+CsvRecorder::CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation,
+                         bool append)
+    : file_(std::fopen(path.c_str(), append ? "a" : "w")), source_(source), clock_(clock), decimation_(decimation) {
   if (!file_) throw std::runtime_error("cannot write time series " + path);
-  std::string header = "tick,time_s";
-  for (const auto& c : source_.record_columns()) header += "," + c;
-  std::fputs((header + "\n").c_str(), file_);
+  std::fseek(file_, 0, SEEK_END);
+  if (std::ftell(file_) == 0) {
+    std::string header = "tick,time_s";
+    for (const auto& c : source_.record_columns()) header += "," + c;
+    std::fputs((header + "\n").c_str(), file_);
+  }
   row_.reserve(source_.record_columns().size());
 }
 

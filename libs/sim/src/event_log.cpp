@@ -12,8 +12,9 @@ std::int64_t wall_clock_ns() {
       .count();
 }
 
-EventLog::EventLog(const std::string& path, std::string source, std::int64_t run_epoch_ns, ControlClock clock)
-    : file_(std::fopen(path.c_str(), "w")), source_(std::move(source)), run_epoch_ns_(run_epoch_ns), clock_(clock) {
+EventLog::EventLog(const std::string& path, std::string source, std::int64_t run_epoch_ns, ControlClock clock,
+                   bool append)
+    : file_(std::fopen(path.c_str(), append ? "a" : "w")), source_(std::move(source)), run_epoch_ns_(run_epoch_ns), clock_(clock) {
   if (!file_) throw std::runtime_error("cannot write events file " + path);
 }
 

@@ -1,10 +1,22 @@
 #include "nmg/sim/plant_core.h"
 
+#include <algorithm>
+
 namespace nmg::sim {
+
+namespace {
+
+std::size_t index_of(const std::vector<std::uint16_t>& ids, std::uint16_t id) {
+  return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+}
+
+const char* why_out(ProcessFaultKind k) { return k == ProcessFaultKind::Kill ? "scheduled kill" : "scheduled pause"; }
+
+}  // namespace
 
 PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events)
     : scenario_(s), model_(std::move(model)), events_(std::move(events)), ibr_ids_(s.ibr_ids()),
-      breaker_ids_(s.breaker_ids()) {
+      breaker_ids_(s.breaker_ids()), applied_send_tick_(ibr_ids_.size(), -1) {
   clock_.tick = 0;
   clock_.last_tick = s.last_tick();
   clock_.live_agents = w.all_agents;
@@ -18,11 +30,49 @@ PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantMo
 }
 
 void PlantCore::open_tick() {
+  joined_agents_ = joined_relays_ = 0;
+  apply_schedule();
   measurements_.clear();
   for (auto id : ibr_ids_) measurements_.push_back(model_->measure(id));
   // The last tick is recorded but not answered: the run ends there.
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
   else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
+}
+
+// Membership at this tick: the fault schedule first (the same in every
+// process), then the rejoin requests granted since the last tick.
+void PlantCore::apply_schedule() {
+  const FaultSchedule& f = scenario_.faults.processes;
+  const Tick k = clock_.tick;
+  const auto follow = [&](ProcessId who) {
+    if (const auto kind = f.leaves_at(who, k)) drop(who, why_out(*kind));
+    else if (k > 0 && f.out_at(who, k - 1) && !f.out_at(who, k)) admit(who, "back by the fault schedule");
+  };
+  for (auto id : ibr_ids_) follow({Role::Agent, id});
+  for (auto id : breaker_ids_) follow({Role::Relay, id});
+  for (auto id : ibr_ids_) {
+    if (mask_has(rejoin_agents_, id) && !f.out_at({Role::Agent, id}, k)) admit({Role::Agent, id}, "rejoined");
+  }
+  for (auto id : breaker_ids_) {
+    if (mask_has(rejoin_relays_, id) && !f.out_at({Role::Relay, id}, k)) admit({Role::Relay, id}, "rejoined");
+  }
+  rejoin_agents_ = rejoin_relays_ = 0;
+}
+
+void PlantCore::admit(ProcessId who, const std::string& reason) {
+  IdMask& live = who.role == Role::Agent ? clock_.live_agents : clock_.live_relays;
+  if (mask_has(live, who.id)) return;
+  live |= id_bit(who.id);
+  (who.role == Role::Agent ? joined_agents_ : joined_relays_) |= id_bit(who.id);
+  // Its MG's breakers, tripped when it was lost, are the relays' again.
+  if (who.role == Role::Agent) tripped_ &= ~breakers_of_mg_of(who.id);
+  if (events_) events_(clock_.tick, "process_joined", to_string(who) + ": " + reason);
+}
+
+void PlantCore::request_rejoin(ProcessId who) {
+  const IdMask live = who.role == Role::Agent ? clock_.live_agents : clock_.live_relays;
+  if (mask_has(live, who.id)) return;
+  (who.role == Role::Agent ? rejoin_agents_ : rejoin_relays_) |= id_bit(who.id);
 }
 
 bool PlantCore::accepts(Tick t) const {
@@ -33,14 +83,43 @@ bool PlantCore::accepts(Tick t) const {
 
 void PlantCore::on_command(Tick t, const CommandData& c) {
   if (!accepts(t) || !mask_has(clock_.live_agents, c.ibr_id)) return;
-  model_->apply_command(c);
   barrier_.answered({Role::Agent, c.ibr_id}, t);
+  const ControlClock cc = scenario_.clock();
+  for (const CommandDelayConfig& d : scenario_.faults.command_delays) {
+    if (d.ibr_id == c.ibr_id && d.window.contains(cc.time_of(t))) {
+      pending_commands_.push_back({t + std::max<Tick>(1, ceil_div(d.delay_ns, cc.period_ns)), t, c});
+      return;
+    }
+  }
+  Tick& applied = applied_send_tick_[index_of(ibr_ids_, c.ibr_id)];
+  if (t <= applied) return;
+  applied = t;
+  model_->apply_command(c);
+}
+
+// Delayed commands due now, oldest first; one older than what the IBR already
+// has is dropped, so a delay window's end never rolls a reference back.
+void PlantCore::apply_due_commands() {
+  std::stable_sort(pending_commands_.begin(), pending_commands_.end(),
+                   [](const PendingCommand& a, const PendingCommand& b) { return a.send_tick < b.send_tick; });
+  for (auto it = pending_commands_.begin(); it != pending_commands_.end();) {
+    if (it->due_tick > clock_.tick) {
+      ++it;
+      continue;
+    }
+    Tick& applied = applied_send_tick_[index_of(ibr_ids_, it->command.ibr_id)];
+    if (it->send_tick > applied) {
+      applied = it->send_tick;
+      model_->apply_command(it->command);
+    }
+    it = pending_commands_.erase(it);
+  }
 }
 
 void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close) {
   if (!accepts(t) || !mask_has(clock_.live_relays, breaker_id)) return;
-  if (close) desired_closed_ |= id_bit(breaker_id);
-  else desired_closed_ &= ~id_bit(breaker_id);
+  if (close && !mask_has(tripped_, breaker_id)) desired_closed_ |= id_bit(breaker_id);
+  if (!close) desired_closed_ &= ~id_bit(breaker_id);
   barrier_.answered({Role::Relay, breaker_id}, t);
 }
 
@@ -50,16 +129,42 @@ void PlantCore::drop(ProcessId who, const std::string& reason) {
   live &= ~id_bit(who.id);
   barrier_.drop(who);
   if (events_) events_(clock_.tick, "process_dropped", to_string(who) + ": " + reason);
+  if (who.role == Role::Agent && scenario_.policies.lost_agent == LostAgentPolicy::TripBreakers) {
+    trip_breakers_of(who.id);
+  }
+}
+
+IdMask PlantCore::breakers_of_mg_of(std::uint16_t ibr_id) const {
+  const auto& ibrs = scenario_.ibrs;
+  const auto me = std::find_if(ibrs.begin(), ibrs.end(), [&](const IbrConfig& i) { return i.id == ibr_id; });
+  IdMask out = 0;
+  for (const auto& b : scenario_.breakers) {
+    if (me != ibrs.end() && (b.mg_a == me->mg || b.mg_b == me->mg)) out |= id_bit(b.id);
+  }
+  return out;
+}
+
+// The lost-agent policy trip_breakers: every breaker of the IBR's MG opens at
+// this tick's advance and stays open until the agent is back.
+void PlantCore::trip_breakers_of(std::uint16_t ibr_id) {
+  const IdMask mine = breakers_of_mg_of(ibr_id);
+  tripped_ |= mine;
+  desired_closed_ &= ~mine;
 }
 
 std::vector<BreakerChange> PlantCore::advance() {
+  apply_due_commands();
   std::vector<BreakerChange> changes;
   for (auto id : breaker_ids_) {
     const bool want = mask_has(desired_closed_, id);
     if (want != mask_has(clock_.breakers_closed, id)) {
       model_->set_breaker(id, want);
       changes.push_back({id, want});
-      if (events_) events_(clock_.tick, want ? "breaker_closed" : "breaker_opened", "breaker " + std::to_string(id));
+      const bool trip = !want && mask_has(tripped_, id);
+      if (events_) {
+        events_(clock_.tick, want ? "breaker_closed" : trip ? "breaker_tripped" : "breaker_opened",
+                "breaker " + std::to_string(id));
+      }
     }
   }
   clock_.breakers_closed = desired_closed_;

@@ -111,6 +111,12 @@ class IbrController {
                 IbrControllerState initial = IbrControllerState{});
 
   IbrControllerOutputs step(const IbrControllerInputs& in, const ClusterMap& clusters);
+  // A bumpless start mid-run (a restarted agent, or one back from a pause):
+  // the secondary states are set so that this tick's droop gives exactly the
+  // measured frequency and voltage, the phase reference is the measured PCC
+  // angle, and the sync dwell starts over. Zeros would step the references
+  // by up to m (P - P*) and n (Q - Q*) and upset the neighbours.
+  void resume_from(const IbrControllerInputs& in, const ClusterMap& clusters);
 
   const IbrControllerParams& params() const { return params_; }
   const IbrControllerState& state() const { return state_; }
@@ -119,6 +125,8 @@ class IbrController {
 
  private:
   void learn_setpoints(std::span<const NeighbourConsensus> consensus);
+  // Section IV: the participation share once connected, else the islanded setpoints.
+  ClusterShare current_share(const ClusterMap& clusters) const;
   void build_neighbour_terms(const IbrControllerInputs& in, const ClusterMap& clusters,
                              bool soft_start_active);
   void build_adjacent_flags(std::span<const AdjacentSync> adjacent);

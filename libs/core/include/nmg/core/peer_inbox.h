@@ -4,6 +4,7 @@
 // scheduled samples up to the highest received send tick are in; the inbox is
 // complete for tick k when no scheduled, delivered sample due by k is still
 // missing. Physical delivery order therefore never changes what is used.
+#include <algorithm>
 #include <deque>
 #include <optional>
 
@@ -62,6 +63,17 @@ class PeerInbox {
   void clear() {
     pending_.clear();
     latest_.reset();
+  }
+
+  // The sender (or this receiver) is back in the run from tick k: forget what
+  // was sent before k and expect none of it, since it may never come. What
+  // was sent at k or later stays, however early it physically arrived.
+  void restart_from(Tick k) {
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                  [k](const Pending& p) { return p.sample.send_tick < k; }),
+                   pending_.end());
+    latest_.reset();
+    highest_received_ = std::max(highest_received_, k - 1);
   }
 
   const std::optional<HeldSample<T>>& latest() const { return latest_; }

@@ -1,10 +1,15 @@
 #pragma once
 // The part an agent and a relay process share: they follow the plant's clock
 // tick by tick. Start-up handshake, the tick loop, and every way a follower
-// leaves: the run finished, a stop command or signal, the plant lost, this
-// process dropped from the run, or no progress for the stall timeout.
+// leaves: the run finished, a stop command or signal, the plant lost, or no
+// progress for the stall timeout. Out of the run at a tick, it acts on the
+// fault schedule (a scheduled kill crashes it, a scheduled pause stops it
+// until the launcher resumes it) or, dropped otherwise, asks to rejoin; it
+// skips the ticks it is out and its core resumes safely when it is back.
+#include <chrono>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "nmg/dds/liveness.h"
@@ -51,6 +56,8 @@ class FollowerNode {
 
  private:
   bool in_run(const sim::ClockData& c) const;
+  // A clock that leaves this process out: acts on it, then the tick is skipped.
+  void out_of_run(const sim::ClockData& c);
 
   Waiter tick_waiter_;  // tick inputs only
   Waiter any_waiter_;   // tick and neighbour inputs
@@ -61,6 +68,11 @@ class FollowerNode {
   Reader<msg::Clock> clock_reader_;
   std::map<Tick, sim::ClockData> clocks_;
   Tick next_tick_ = 0;
+  bool restarted_ = false;          // joins at the first clock seen
+  bool announced_drop_ = false;     // the current absence is logged and a rejoin asked
+  std::chrono::steady_clock::time_point last_rejoin_request_{};
+  std::chrono::steady_clock::time_point last_clock_{};
+  std::optional<std::chrono::steady_clock::time_point> plant_lost_since_;
 };
 
 }  // namespace nmg::dds

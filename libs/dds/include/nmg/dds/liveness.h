@@ -46,6 +46,9 @@ class LivenessWatch : public fdds::DataReaderListener {
   // Learns writers from heartbeats and returns the watched processes that
   // lost liveliness since the last call. Main-loop thread only.
   std::vector<ProcessId> poll_lost();
+  // `who` was killed on schedule: the lease of its current writer running out
+  // is expected and must not count against the process that replaces it.
+  void forget(ProcessId who);
   fdds::ReadCondition* condition() const { return reader_.condition(); }
 
   void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override;
@@ -53,6 +56,7 @@ class LivenessWatch : public fdds::DataReaderListener {
  private:
   std::vector<ProcessId> watched_;
   std::map<fdds::InstanceHandle_t, ProcessId> writer_of_;
+  std::map<ProcessId, fdds::InstanceHandle_t> newest_writer_;  // the last to send a heartbeat
   std::mutex mutex_;
   std::vector<fdds::InstanceHandle_t> lost_handles_;  // filled by the DDS thread
   // Last: its listener (this object) may be called as soon as it exists.

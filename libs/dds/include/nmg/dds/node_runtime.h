@@ -23,6 +23,7 @@ struct NodeArgs {
   std::uint16_t id = 0;
   std::int64_t run_epoch_ns = 0;  // the launcher's wall-clock start of the run
   int parent_pid = 0;             // exit when this process goes away
+  bool restarted = false;         // started mid-run in place of a killed one: join at the first clock seen
 };
 
 // The participant of a node process of this run.

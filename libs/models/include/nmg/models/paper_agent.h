@@ -18,6 +18,7 @@ class PaperAgent final : public sim::AgentLogic {
   PaperAgent(const Scenario& s, std::uint16_t ibr_id);
 
   sim::AgentTickOutput step(const sim::AgentTickInput& in) override;
+  void rejoin(const sim::AgentTickInput& in) override;
 
   // omega_secondary_rad_s, e_v, delta_ref_rad, omega_ref_rad_s, v_ref_v, p_star_w, q_star_var,
   // sync_local, sync, soft_start_active, freq_error_hz, voltage_error_fraction, phase_sum_rad.
@@ -28,6 +29,7 @@ class PaperAgent final : public sim::AgentLogic {
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
+  control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
 
   ControlClock clock_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "nmg/core/fault_schedule.h"
 #include "nmg/core/link_model.h"
 #include "nmg/core/sim_time.h"
 #include "nmg/scenario/yaml_field.h"
@@ -47,7 +48,7 @@ struct DdsConfig {
   // and the writer then blocks on every write (measured: a killed agent
   // stalled the plant and its heartbeats); it was no faster here either.
   bool data_sharing = false;
-  std::int64_t lease_ns = 2 * kNsPerSecond;
+  std::int64_t lease_ns = 4 * kNsPerSecond;
   std::int64_t heartbeat_ns = 250 * kNsPerMilli;
   // Discovery's own participant lease: long, so that a starved announcement
   // never unmatches healthy endpoints; deaths are caught by the heartbeats.
@@ -82,6 +83,37 @@ struct BreakerConfig {
   bool initially_closed = false;
 };
 
+// Scheduled faults (docs/faults.md). Process faults (kill, pause, restart)
+// are in control ticks; the link and command faults in simulated time.
+struct LinkFaultConfig {
+  std::uint16_t from_ibr = 0;
+  std::optional<ProcessId> to;  // an agent or a relay; unset: every link out of from_ibr
+  LinkChange change;            // its window, and the latency or loss in force inside it
+  bool cut = false;             // nothing sent inside the window gets through
+};
+
+// An agent's commands reach the plant delay_ns late when sent inside the window.
+struct CommandDelayConfig {
+  std::uint16_t ibr_id = 0;
+  OutageWindow window;
+  std::int64_t delay_ns = 0;
+};
+
+struct FaultsConfig {
+  FaultSchedule processes;
+  std::vector<LinkFaultConfig> links;
+  std::vector<CommandDelayConfig> command_delays;
+};
+
+// What the plant does with the inverter of an agent that left the run:
+// hold its last references (it keeps forming its grid), or also open every
+// breaker of its microgrid and keep them open.
+enum class LostAgentPolicy { HoldReferences, TripBreakers };
+
+struct PolicyConfig {
+  LostAgentPolicy lost_agent = LostAgentPolicy::HoldReferences;
+};
+
 // Stand-in dynamics drive the protocol until the EMT plant and the paper's
 // controllers take over; they are kept for protocol tests and benchmarks.
 struct StandinConfig {
@@ -113,6 +145,8 @@ struct Scenario {
   std::optional<YamlField> agents_paper;
   std::optional<YamlField> relays_paper;
   int record_decimation = 1;  // record every n-th control tick
+  FaultsConfig faults;
+  PolicyConfig policies;
 
   ControlClock clock() const { return ControlClock{time.control_period_ns}; }
   // Ids in scenario order.

@@ -51,6 +51,7 @@ class AgentCore {
   std::unique_ptr<AgentLogic> logic_;
   EventSink events_;
   SyncData last_sync_;  // flags of the previous tick: both start low
+  Tick last_handled_ = -1;
 };
 
 }  // namespace nmg::sim

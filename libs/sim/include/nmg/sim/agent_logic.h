@@ -37,6 +37,10 @@ struct AgentTickOutput {
 class AgentLogic : public Recordable {
  public:
   virtual AgentTickOutput step(const AgentTickInput& in) = 0;
+  // Called before step() when this agent is in the run again after missing
+  // ticks (back from a pause, or restarted mid-run): set a safe state from
+  // what it measures now, not from where it stopped or from zeros.
+  virtual void rejoin(const AgentTickInput& in) { (void)in; }
 };
 
 }  // namespace nmg::sim

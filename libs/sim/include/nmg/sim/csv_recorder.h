@@ -12,7 +12,10 @@ namespace nmg::sim {
 
 class CsvRecorder {
  public:
-  CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation);
+  // append: a restarted process continues the file of the one it replaces
+  // (the header is written only to an empty file).
+  CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation,
+              bool append = false);
   ~CsvRecorder();
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;

@@ -12,7 +12,9 @@ class EventLog {
  public:
   EventLog() = default;
   // run_epoch_ns: the launcher's wall-clock start of the run (CLOCK_REALTIME).
-  EventLog(const std::string& path, std::string source, std::int64_t run_epoch_ns, ControlClock clock);
+  // append: a restarted process continues the file of the one it replaces.
+  EventLog(const std::string& path, std::string source, std::int64_t run_epoch_ns, ControlClock clock,
+           bool append = false);
   ~EventLog();
   EventLog(const EventLog&) = delete;
   EventLog& operator=(const EventLog&) = delete;

@@ -34,6 +34,13 @@ class PlantCore : public Recordable {
   void on_breaker_command(Tick t, std::uint16_t breaker_id, bool close);
   // A process left the run: drop it from the barrier and from the next clocks.
   void drop(ProcessId who, const std::string& reason);
+  // A dropped process asks to come back: it is in the run from the next tick,
+  // unless the fault schedule keeps it out then.
+  void request_rejoin(ProcessId who);
+  // Processes that joined the run at the current tick (a resumed pause, a
+  // restart, a granted rejoin): the node re-sends them this tick's inputs.
+  IdMask joined_agents() const { return joined_agents_; }
+  IdMask joined_relays() const { return joined_relays_; }
 
   bool tick_complete() const { return barrier_.complete(); }
   const TickBarrier& barrier() const { return barrier_; }
@@ -46,6 +53,11 @@ class PlantCore : public Recordable {
 
  private:
   void open_tick();
+  void apply_schedule();
+  void admit(ProcessId who, const std::string& reason);
+  void trip_breakers_of(std::uint16_t ibr_id);
+  IdMask breakers_of_mg_of(std::uint16_t ibr_id) const;
+  void apply_due_commands();
   bool accepts(Tick answer_tick) const;
 
   const Scenario& scenario_;
@@ -57,6 +69,18 @@ class PlantCore : public Recordable {
   std::vector<std::uint16_t> ibr_ids_;
   std::vector<std::uint16_t> breaker_ids_;
   IdMask desired_closed_ = 0;
+  IdMask tripped_ = 0;  // opened by the lost-agent policy; relays cannot close them
+  IdMask rejoin_agents_ = 0, rejoin_relays_ = 0;  // admitted at the next tick
+  IdMask joined_agents_ = 0, joined_relays_ = 0;
+  // Commands the fault schedule delays, applied at their due tick; per IBR
+  // the newest sent wins, as in the inboxes.
+  struct PendingCommand {
+    Tick due_tick;
+    Tick send_tick;
+    CommandData command;
+  };
+  std::vector<PendingCommand> pending_commands_;
+  std::vector<Tick> applied_send_tick_;  // per IBR, in ibr_ids_ order
 };
 
 }  // namespace nmg::sim

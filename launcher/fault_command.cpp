@@ -1,0 +1,52 @@
+#include "fault_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "nmg/core/input_error.h"
+
+namespace nmg::launcher {
+
+namespace fs = std::filesystem;
+
+std::string restart_request_dir(const std::string& out_dir) { return out_dir + "/requests"; }
+
+int fault_command(const FaultCommandOptions& opt) {
+  const std::string table_path = opt.dir + "/processes.json";
+  std::ifstream in(table_path);
+  if (!in) throw InputError(table_path, "(file)", "no run was started in " + opt.dir);
+  nlohmann::json table;
+  try {
+    table = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(table_path, "(file)", std::string("not a process table: ") + e.what());
+  }
+  const auto launcher = table.find("launcher");
+  if (launcher == table.end() || ::kill(launcher->get<pid_t>(), 0) != 0) {
+    throw InputError(table_path, "launcher", "the run in " + opt.dir + " is not running");
+  }
+  const bool follower = opt.process.rfind("agent", 0) == 0 || opt.process.rfind("relay", 0) == 0;
+  const auto entry = table.find(opt.process);
+  if (!follower || entry == table.end()) {
+    throw InputError(table_path, opt.process, "not an agent or relay of this run (agent<i>, relay<b>)");
+  }
+  const pid_t pid = entry->get<pid_t>();
+  if (opt.action == "restart") {
+    if (opt.process.rfind("agent", 0) != 0) throw InputError(table_path, opt.process, "only agents can be restarted");
+    fs::create_directories(restart_request_dir(opt.dir));
+    std::ofstream(restart_request_dir(opt.dir) + "/" + opt.process) << "\n";
+    std::printf("nmg: asked the launcher to restart %s\n", opt.process.c_str());
+    return 0;
+  }
+  const int sig = opt.action == "kill" ? SIGKILL : opt.action == "pause" ? SIGSTOP : opt.action == "resume" ? SIGCONT : 0;
+  if (sig == 0) throw InputError("(command line)", "action", "must be kill, pause, resume or restart, not '" + opt.action + "'");
+  if (::kill(pid, sig) != 0) throw InputError(table_path, opt.process, "process " + std::to_string(pid) + " is gone");
+  std::printf("nmg: %s %s (pid %d)\n", opt.action.c_str(), opt.process.c_str(), pid);
+  return 0;
+}
+
+}  // namespace nmg::launcher

@@ -1,0 +1,185 @@
+#include "nmg/scenario/fault_loader.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace nmg {
+namespace {
+
+constexpr double kMs = 1.0e6;
+constexpr double kS = 1.0e9;
+
+// "agent3" or "relay2", naming a process of this scenario.
+ProcessId read_process(const YamlField& f, const Scenario& s) {
+  const std::string name = f.as_string();
+  const auto number = [&](std::size_t prefix) -> std::uint16_t {
+    const std::string digits = name.substr(prefix);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit) || digits.size() > 2) return 0;
+    return static_cast<std::uint16_t>(std::stoi(digits));
+  };
+  if (name.rfind("agent", 0) == 0) {
+    const auto ids = s.ibr_ids();
+    const std::uint16_t id = number(5);
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) return {Role::Agent, id};
+  } else if (name.rfind("relay", 0) == 0) {
+    const auto ids = s.breaker_ids();
+    const std::uint16_t id = number(5);
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) return {Role::Relay, id};
+  }
+  f.fail("'" + name + "' is not a process of this scenario (agent<ibr id> or relay<breaker id>)");
+}
+
+std::uint16_t read_ibr(const YamlField& f, const Scenario& s) {
+  const auto ids = s.ibr_ids();
+  const auto id = static_cast<std::uint16_t>(f.as_int_in(1, kMaxIds));
+  if (std::find(ids.begin(), ids.end(), id) == ids.end()) f.fail("unknown IBR " + std::to_string(id));
+  return id;
+}
+
+bool comm_neighbours(const Scenario& s, std::uint16_t a, std::uint16_t b) {
+  return std::any_of(s.communication.edges.begin(), s.communication.edges.end(), [&](const auto& e) {
+    return (e.first == a && e.second == b) || (e.first == b && e.second == a);
+  });
+}
+
+// A relay reads an IBR when the IBR's microgrid is on one side of its breaker.
+bool relay_reads(const Scenario& s, std::uint16_t breaker, std::uint16_t ibr) {
+  const auto i = std::find_if(s.ibrs.begin(), s.ibrs.end(), [&](const IbrConfig& c) { return c.id == ibr; });
+  const auto b = std::find_if(s.breakers.begin(), s.breakers.end(), [&](const BreakerConfig& c) { return c.id == breaker; });
+  return i != s.ibrs.end() && b != s.breakers.end() && (b->mg_a == i->mg || b->mg_b == i->mg);
+}
+
+struct Window {
+  SimTimeNs at_ns = 0, until_ns = 0;
+};
+
+// at_s (and until_s when required) inside the run, until after at.
+Window read_window(const YamlField& f, const Scenario& s, bool needs_until) {
+  Window w;
+  w.at_ns = f.required("at_s").as_duration_ns(kS);
+  if (w.at_ns >= s.time.duration_ns) f["at_s"].fail("must be before the end of the run");
+  if (!needs_until) {
+    if (f["until_s"].present()) f["until_s"].fail("not used by this fault");
+    return w;
+  }
+  w.until_ns = f.required("until_s").as_duration_ns(kS);
+  if (w.until_ns <= w.at_ns) f["until_s"].fail("must be after at_s");
+  return w;
+}
+
+// The directed links of a link or cut fault: {from, to} or {from, to_relay}
+// (one direction), or {between: [a, b]} (both directions between two IBRs).
+std::vector<LinkFaultConfig> read_links(const YamlField& l, const Scenario& s) {
+  l.allow_keys({"from", "to", "to_relay", "between"});
+  std::vector<LinkFaultConfig> out;
+  const auto agent_link = [&](const YamlField& at, std::uint16_t a, std::uint16_t b) {
+    if (!comm_neighbours(s, a, b)) {
+      at.fail("IBRs " + std::to_string(a) + " and " + std::to_string(b) + " are not communication neighbours");
+    }
+    LinkFaultConfig c;
+    c.from_ibr = a;
+    c.to = ProcessId{Role::Agent, b};
+    return c;
+  };
+  if (l["between"].present()) {
+    if (l["from"].present() || l["to"].present() || l["to_relay"].present()) l.fail("'between' stands alone");
+    const YamlField pair = l["between"];
+    if (pair.size() != 2) pair.fail("must be a pair [ibr_a, ibr_b]");
+    const std::uint16_t a = read_ibr(pair.at(0), s), b = read_ibr(pair.at(1), s);
+    out.push_back(agent_link(pair, a, b));
+    out.push_back(agent_link(pair, b, a));
+    return out;
+  }
+  const std::uint16_t from = read_ibr(l.required("from"), s);
+  if (l["to"].present() == l["to_relay"].present()) l.fail("needs exactly one of 'to' (an IBR), 'to_relay' or 'between'");
+  if (l["to"].present()) {
+    out.push_back(agent_link(l["to"], from, read_ibr(l["to"], s)));
+    return out;
+  }
+  const auto relay = static_cast<std::uint16_t>(l["to_relay"].as_int_in(1, kMaxIds));
+  if (!relay_reads(s, relay, from)) {
+    l["to_relay"].fail("relay " + std::to_string(relay) + " does not read IBR " + std::to_string(from));
+  }
+  LinkFaultConfig c;
+  c.from_ibr = from;
+  c.to = ProcessId{Role::Relay, relay};
+  out.push_back(c);
+  return out;
+}
+
+// One entry of `faults`: the key that names its kind, its target and window.
+void read_fault(const YamlField& f, Scenario& s, std::vector<ProcessFault>& processes) {
+  f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "at_s", "until_s", "delay_ms", "loss",
+                "latency_ms"});
+  const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut"};
+  const auto named = std::count_if(kinds.begin(), kinds.end(), [&](const char* k) { return f[k].present(); });
+  if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link or cut");
+  const ControlClock clock = s.clock();
+  const auto tick = [&](SimTimeNs t) { return clock.first_tick_at_or_after(t); };
+  const auto only = [&](std::initializer_list<const char*> unused) {
+    for (const char* k : unused) {
+      if (f[k].present()) f[k].fail("not used by this fault");
+    }
+  };
+
+  if (f["kill"].present() || f["restart"].present() || f["pause"].present()) {
+    only({"delay_ms", "loss", "latency_ms"});
+    const char* key = f["kill"].present() ? "kill" : f["restart"].present() ? "restart" : "pause";
+    const ProcessFaultKind kind = f["kill"].present()      ? ProcessFaultKind::Kill
+                                  : f["restart"].present() ? ProcessFaultKind::Restart
+                                                           : ProcessFaultKind::Pause;
+    const Window w = read_window(f, s, kind == ProcessFaultKind::Pause);
+    const ProcessId who = read_process(f[key], s);
+    if (kind == ProcessFaultKind::Restart && who.role != Role::Agent) f[key].fail("only agents can be restarted");
+    processes.push_back({kind, who, tick(w.at_ns), kind == ProcessFaultKind::Pause ? tick(w.until_ns) : 0});
+    return;
+  }
+  const Window w = read_window(f, s, true);
+  const OutageWindow window{w.at_ns, w.until_ns};
+  if (f["delay"].present()) {
+    only({"loss", "latency_ms"});
+    const ProcessId who = read_process(f["delay"], s);
+    if (who.role != Role::Agent) f["delay"].fail("only an agent's outputs can be delayed");
+    const std::int64_t d = f.required("delay_ms").as_duration_ns(kMs);
+    LinkFaultConfig all_out;
+    all_out.from_ibr = who.id;
+    all_out.change = LinkChange{window, std::nullopt, std::nullopt, d};
+    s.faults.links.push_back(all_out);
+    s.faults.command_delays.push_back({who.id, window, d});
+    return;
+  }
+  only({"delay_ms"});
+  const bool cut = f["cut"].present();
+  if (cut) only({"loss", "latency_ms"});
+  if (!cut && !f["loss"].present() && !f["latency_ms"].present()) f.fail("a link fault needs loss or latency_ms");
+  LinkChange change{window, std::nullopt, std::nullopt, 0};
+  if (f["loss"].present()) change.loss_probability = f["loss"].as_double_in(0.0, 1.0);
+  if (f["latency_ms"].present()) change.latency_ns = f["latency_ms"].as_duration_ns(kMs);
+  for (LinkFaultConfig c : read_links(f[cut ? "cut" : "link"], s)) {
+    c.change = change;
+    c.cut = cut;
+    s.faults.links.push_back(c);
+  }
+}
+
+}  // namespace
+
+void read_faults(const YamlField& faults, Scenario& s) {
+  std::vector<ProcessFault> processes;
+  faults.for_each([&](const YamlField& f) { read_fault(f, s, processes); });
+  try {
+    s.faults.processes = FaultSchedule(std::move(processes));
+  } catch (const std::invalid_argument& e) {
+    faults.fail(e.what());
+  }
+}
+
+void read_policies(const YamlField& policies, Scenario& s) {
+  policies.allow_keys({"lost_agent"});
+  const std::string lost = policies["lost_agent"].as_string_or("hold_references");
+  if (lost == "hold_references") s.policies.lost_agent = LostAgentPolicy::HoldReferences;
+  else if (lost == "trip_breakers") s.policies.lost_agent = LostAgentPolicy::TripBreakers;
+  else policies["lost_agent"].fail("must be hold_references or trip_breakers, not '" + lost + "'");
+}
+
+}  // namespace nmg

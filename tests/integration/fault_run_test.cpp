@@ -1,0 +1,138 @@
+// Scheduled faults on the paper's case (averaged inverters): every kind over
+// Fast DDS reproduces the in-process reference byte for byte, and each kind
+// has the physical effect it should. The single-kind cases run in-process:
+// the first test shows that is the same run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include "nmg_process.h"
+
+namespace nmg::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The averaged paper case with `yaml` laid over it (an absolute feeder path: the file is elsewhere).
+std::string paper_with(const std::string& name, const std::string& yaml) {
+  return scenario_extending(source_path("configs/ieee123_nmg7_averaged.yaml"), name + ".yaml",
+                            "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}\n" +
+                                yaml);
+}
+
+nlohmann::json run_in_process(const std::string& name, const std::string& yaml) {
+  const std::string out = fresh_dir(name);
+  const Finished f = run_nmg({"run", paper_with(name, yaml), "--out", out, "--in-process", "--quiet"});
+  EXPECT_EQ(f.exit_code, 0) << f.stderr_text;
+  return read_json(out + "/summary.json");
+}
+
+double close_time(const nlohmann::json& s, int breaker) {
+  const auto& t = s["breaker_close_time_s"][std::to_string(breaker)];
+  return t.is_null() ? std::numeric_limits<double>::infinity() : t.get<double>();
+}
+
+// Every fault kind at once: a pause, a delay, a lossy link, a cut, a kill and a restart.
+const std::string kEveryFault =
+    "time: {duration_s: 8.0}\n"
+    "faults:\n"
+    "  - {pause: agent2, at_s: 2.0, until_s: 2.6}\n"
+    "  - {delay: agent4, at_s: 3.0, until_s: 4.0, delay_ms: 200}\n"
+    "  - {link: {from: 1, to: 2}, at_s: 1.0, until_s: 5.0, loss: 0.5, latency_ms: 30}\n"
+    "  - {cut: {between: [5, 6]}, at_s: 4.0, until_s: 4.5}\n"
+    "  - {kill: agent7, at_s: 5.5}\n"
+    "  - {restart: agent7, at_s: 6.5}\n";
+
+TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
+  const std::string scenario = paper_with("every_fault", kEveryFault);
+  const std::string dds = fresh_dir("every_fault_dds"), ref = fresh_dir("every_fault_ref");
+  NmgProcess nmg({"run", scenario, "--out", dds, "--quiet"});
+  // After the kill (tick 496): the killed agent's shared-memory files must not outlive the run.
+  ASSERT_TRUE(wait_for_tick(dds, 500, 120s));
+  const auto shm_files = shm_files_of(child_pids(dds));
+  const Finished f = nmg.wait(200s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
+  for (const pid_t pid : child_pids(dds)) EXPECT_FALSE(alive(pid)) << pid;
+  ASSERT_EQ(run_nmg({"run", scenario, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
+  for (const std::string p : {"plant", "agent1", "agent2", "agent3", "agent4", "agent5", "agent6", "agent7", "relay1",
+                              "relay2", "relay3", "relay4", "relay5", "relay6"}) {
+    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", ref + "/" + p + ".csv"), "") << p << ".csv";
+  }
+  const std::string events = read_text(dds + "/events.csv");
+  for (const std::string e : {"agent2,paused,scheduled pause", "agent2,rejoined", "agent7,killed,scheduled kill",
+                              "launcher,process_restarted,agent7", "plant,process_joined,agent7: back by the fault schedule",
+                              "agent7,rejoined"}) {
+    EXPECT_NE(events.find(e), std::string::npos) << e << "\n" << events;
+  }
+  // The restarted agent's file has its predecessor's rows, then its own from the restart tick.
+  const auto rows = csv_rows(dds + "/agent7.csv");
+  const auto first_tick_at = [](long long t_ns) { return (t_ns + 11'100'000 - 1) / 11'100'000; };
+  const long long kill_tick = first_tick_at(5'500'000'000), restart_tick = first_tick_at(6'500'000'000);
+  const long long last_tick = 720;  // 8 s; the last tick is recorded by the plant only
+  EXPECT_EQ(static_cast<long long>(rows.size()), 1 + kill_tick + (last_tick - restart_tick));
+  const auto summary = read_json(dds + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_TRUE(summary["stable"].get<bool>());
+}
+
+TEST(ScheduledFaults, AfterAnAgentDiesPostConnectionTheSurvivorsHold60HzAndShare) {
+  // Every breaker is closed by 7.4 s; agent 3 dies at 8 s. With trip_breakers its MG is cut
+  // off (breaker 3) and the six others share among themselves.
+  const std::string out = fresh_dir("kill_post");
+  const Finished f = run_nmg({"run", paper_with("kill_post", "faults: [{kill: agent3, at_s: 8.0}]\n"
+                                                             "policies: {lost_agent: trip_breakers}"),
+                              "--out", out, "--quiet"},
+                             200s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto s = read_json(out + "/summary.json");
+  EXPECT_LE(s["freq_dev_hz_final"].get<double>(), 0.05);
+  EXPECT_LE(s["p_share_error"].get<double>(), 0.05);
+  EXPECT_TRUE(s["stable"].get<bool>());
+  const std::string events = read_text(out + "/events.csv");
+  EXPECT_NE(events.find("plant,breaker_tripped,breaker 3"), std::string::npos) << events;
+  EXPECT_NE(events.find("plant,process_dropped,agent3: scheduled kill"), std::string::npos) << events;
+}
+
+TEST(ScheduledFaults, ABreakerWhoseSideLostItsAgentBeforeSyncNeverCloses) {
+  const auto s = run_in_process("kill_pre", "faults: [{kill: agent7, at_s: 1.0}]");
+  EXPECT_EQ(close_time(s, 6), std::numeric_limits<double>::infinity());  // 97-197, MG5-MG7: its relay has no fresh sync from IBR 7
+  for (int b = 1; b <= 5; ++b) EXPECT_LT(close_time(s, b), 10.0) << "breaker " << b;
+}
+
+TEST(ScheduledFaults, ACutRelayLinkKeepsItsBreakerOpenUntilTheCutEnds) {
+  // Without the cut, 18-135 (breaker 3) closes at 3.2 s (docs/results.md).
+  const auto s = run_in_process("cut_relay", "faults: [{cut: {from: 2, to_relay: 3}, at_s: 0.5, until_s: 6.0}]");
+  EXPECT_GE(close_time(s, 3), 6.0);
+  EXPECT_LT(close_time(s, 3), 7.0);
+}
+
+TEST(ScheduledFaults, ADelayedAgentMakesItsBreakersCloseAtLeastTheDelayLater) {
+  const auto base = run_in_process("delay_base", "seed: 1");
+  const auto s = run_in_process("delay_agent3", "faults: [{delay: agent3, at_s: 2.0, until_s: 6.0, delay_ms: 300}]");
+  // IBR 3's sync flag reaches relay 3 (18-135) 300 ms late, and so does everything it sends.
+  EXPECT_GE(close_time(s, 3), close_time(base, 3) + 0.3);
+  EXPECT_TRUE(s["stable"].get<bool>());
+}
+
+TEST(ScheduledFaults, ConsensusConvergesWithZeroToFiftyPercentLossOnEveryLink) {
+  for (const double loss : {0.0, 0.1, 0.3, 0.5}) {
+    const std::string name = "loss_" + std::to_string(static_cast<int>(loss * 100));
+    const auto s = run_in_process(name, "time: {duration_s: 20.0}\ncommunication: {agent_link: {loss: " +
+                                            std::to_string(loss) + "}, relay_link: {loss: " + std::to_string(loss) + "}}");
+    ASSERT_FALSE(s["all_breakers_closed_time_s"].is_null()) << "loss " << loss;
+    std::printf("loss %.0f %%: every breaker closed at %.2f s, p_share_error %.4f, freq_dev_hz_final %.5f\n",
+                loss * 100, s["all_breakers_closed_time_s"].get<double>(), s["p_share_error"].get<double>(),
+                s["freq_dev_hz_final"].get<double>());
+    EXPECT_LE(s["freq_dev_hz_final"].get<double>(), 0.01) << "loss " << loss;
+    EXPECT_LE(s["p_share_error"].get<double>(), 0.02) << "loss " << loss;
+    EXPECT_TRUE(s["stable"].get<bool>()) << "loss " << loss;
+  }
+}
+
+}  // namespace
+}  // namespace nmg::test

@@ -1,0 +1,90 @@
+// The faults and policies sections: what each fault becomes, and errors that
+// name the fault and the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "nmg/core/input_error.h"
+#include "nmg/scenario/scenario_loader.h"
+#include "nmg/scenario/wiring.h"
+
+namespace nmg {
+namespace {
+
+const std::string kBase = NMG_SOURCE_DIR "/configs/standin_7mg.yaml";
+
+Scenario with_faults(const std::string& name, const std::string& yaml) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / name).string();
+  std::ofstream(path) << "extends: " << kBase << "\n" << yaml << "\n";
+  return load_scenario(path);
+}
+
+TEST(FaultLoader, ProcessFaultsBecomeTicksOfTheSchedule) {
+  const Scenario s = with_faults("f_proc.yaml",
+                                 "faults:\n"
+                                 "  - {kill: agent3, at_s: 2.0}\n"
+                                 "  - {restart: agent3, at_s: 3.0}\n"
+                                 "  - {pause: relay2, at_s: 1.0, until_s: 1.5}\n"
+                                 "policies: {lost_agent: trip_breakers}\n");
+  const ControlClock c = s.clock();
+  const ProcessId agent3{Role::Agent, 3}, relay2{Role::Relay, 2};
+  EXPECT_FALSE(s.faults.processes.out_at(agent3, c.first_tick_at_or_after(2'000'000'000) - 1));
+  EXPECT_TRUE(s.faults.processes.out_at(agent3, c.first_tick_at_or_after(2'000'000'000)));
+  EXPECT_FALSE(s.faults.processes.out_at(agent3, c.first_tick_at_or_after(3'000'000'000)));
+  EXPECT_TRUE(s.faults.processes.out_at(relay2, c.first_tick_at_or_after(1'200'000'000)));
+  EXPECT_EQ(s.policies.lost_agent, LostAgentPolicy::TripBreakers);
+}
+
+TEST(FaultLoader, LinkFaultsChangeOnlyTheirLinksInsideTheirWindow) {
+  const Scenario s = with_faults("f_link.yaml",
+                                 "faults:\n"
+                                 "  - {link: {from: 1, to: 2}, at_s: 1.0, until_s: 2.0, latency_ms: 100}\n"
+                                 "  - {cut: {between: [2, 3]}, at_s: 1.0, until_s: 2.0}\n"
+                                 "  - {delay: agent4, at_s: 1.0, until_s: 2.0, delay_ms: 50}\n");
+  const LinkModel m = make_link_model(s);
+  const ControlClock c = s.clock();
+  const Tick inside = c.first_tick_at_or_after(1'500'000'000), before = c.first_tick_at_or_after(500'000'000);
+  const ProcessId a1{Role::Agent, 1}, a2{Role::Agent, 2}, a3{Role::Agent, 3}, a4{Role::Agent, 4};
+  EXPECT_EQ(m.decide(Stream::Consensus, a1, a2, inside).due_tick, inside + ceil_div(100'000'000, c.period_ns));
+  EXPECT_EQ(m.decide(Stream::Consensus, a1, a2, before).due_tick, before + 1);
+  EXPECT_EQ(m.decide(Stream::Consensus, a2, a1, inside).due_tick, inside + 1);  // one direction only
+  EXPECT_FALSE(m.decide(Stream::Sync, a2, a3, inside).delivered);
+  EXPECT_FALSE(m.decide(Stream::Sync, a3, a2, inside).delivered);
+  EXPECT_TRUE(m.decide(Stream::Sync, a3, a2, before).delivered);
+  for (auto j : make_wiring(s).comm_neighbours(4)) {
+    EXPECT_EQ(m.decide(Stream::Consensus, a4, {Role::Agent, j}, inside).due_tick,
+              inside + ceil_div(50'000'000, c.period_ns));
+  }
+  ASSERT_EQ(s.faults.command_delays.size(), 1u);
+  EXPECT_EQ(s.faults.command_delays[0].delay_ns, 50'000'000);
+}
+
+void expect_error(const std::string& name, const std::string& yaml, const std::string& field,
+                  const std::string& problem) {
+  try {
+    with_faults(name, yaml);
+    ADD_FAILURE() << "no error for " << yaml;
+  } catch (const InputError& e) {
+    EXPECT_NE(e.field().find(field), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find(problem), std::string::npos) << e.what();
+  }
+}
+
+TEST(FaultLoader, BadFaultsNameTheFaultTheFieldAndTheProblem) {
+  expect_error("e1.yaml", "faults: [{kill: agent9, at_s: 1}]", "faults[0].kill", "not a process");
+  expect_error("e2.yaml", "faults: [{kill: agent1}]", "faults[0].at_s", "required");
+  expect_error("e3.yaml", "faults: [{kill: agent1, pause: agent2, at_s: 1}]", "faults[0]", "exactly one");
+  expect_error("e4.yaml", "faults: [{pause: agent1, at_s: 2, until_s: 1}]", "faults[0].until_s", "after at_s");
+  expect_error("e5.yaml", "faults: [{restart: agent1, at_s: 2}]", "faults", "earlier kill");
+  expect_error("e6.yaml", "faults: [{kill: agent1, at_s: 99}]", "faults[0].at_s", "end of the run");
+  expect_error("e7.yaml", "faults: [{cut: {from: 1, to: 5}, at_s: 1, until_s: 2}]", "faults[0].cut.to",
+               "not communication neighbours");
+  expect_error("e8.yaml", "faults: [{link: {from: 1, to: 2}, at_s: 1, until_s: 2}]", "faults[0]", "loss or latency_ms");
+  expect_error("e9.yaml", "faults: [{kill: agent1, at_s: 1, delay_ms: 5}]", "faults[0].delay_ms", "not used");
+  expect_error("e10.yaml", "policies: {lost_agent: explode}", "policies.lost_agent", "hold_references");
+  expect_error("e11.yaml", "faults: [{restart: relay1, at_s: 2}]", "faults[0].restart", "only agents");
+}
+
+}  // namespace
+}  // namespace nmg

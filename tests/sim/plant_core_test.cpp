@@ -1,0 +1,155 @@
+// The plant core under scheduled faults: who is in each tick's clock, what the
+// lost-agent policy does to the breakers, and when a delayed command lands.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "nmg/sim/plant_core.h"
+
+namespace nmg::sim {
+namespace {
+
+// Remembers what the core did to it; the physics does not matter here.
+class RecordingModel : public PlantModel {
+ public:
+  std::map<std::uint16_t, bool>* breakers;
+  std::map<std::uint16_t, double>* omega;
+  RecordingModel(std::map<std::uint16_t, bool>* b, std::map<std::uint16_t, double>* w) : breakers(b), omega(w) {}
+  void set_breaker(std::uint16_t id, bool closed) override { (*breakers)[id] = closed; }
+  void apply_command(const CommandData& c) override { (*omega)[c.ibr_id] = c.omega_rad_s; }
+  void advance(SimTimeNs, SimTimeNs) override {}
+  MeasurementData measure(std::uint16_t id) const override { return {id, 0, 0, 0, 0, 0}; }
+  std::vector<std::string> record_columns() const override { return {}; }
+  void record_values(std::vector<double>&) const override {}
+};
+
+// Three MGs in a row, one IBR each: breaker 1 joins MG1-MG2, breaker 2 MG2-MG3.
+Scenario three_mgs() {
+  Scenario s;
+  s.time.control_period_ns = 10'000'000;
+  s.time.duration_ns = 1'000'000'000;
+  for (std::uint16_t i = 1; i <= 3; ++i) {
+    s.microgrids.push_back({i, "MG" + std::to_string(i)});
+    s.ibrs.push_back({i, "", i, "", 1e6, std::nullopt, std::nullopt});
+  }
+  s.breakers = {{1, "b1", 1, 2, false}, {2, "b2", 2, 3, false}};
+  return s;
+}
+
+struct Plant {
+  Scenario s;
+  Wiring w;
+  std::map<std::uint16_t, bool> breakers;
+  std::map<std::uint16_t, double> omega;
+  std::vector<std::string> events;
+  PlantCore core;
+  explicit Plant(Scenario scenario)
+      : s(std::move(scenario)), w(make_wiring(s)),
+        core(s, w, std::make_unique<RecordingModel>(&breakers, &omega),
+             [this](Tick k, const std::string& kind, const std::string& d) {
+               events.push_back(std::to_string(k) + " " + kind + " " + d);
+             }) {}
+
+  // Every live process answers: agents command omega = 100 + tick, relays close.
+  void answer_all(bool close = true) {
+    const Tick k = core.tick();
+    for (auto id : s.ibr_ids()) {
+      if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, 100.0 + static_cast<double>(k), 0, 0});
+    }
+    for (auto id : s.breaker_ids()) {
+      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, close);
+    }
+    ASSERT_TRUE(core.tick_complete()) << "tick " << k;
+    core.advance();
+  }
+  void run_to(Tick k) {
+    while (core.tick() < k) answer_all();
+  }
+};
+
+const ProcessId kAgent2{Role::Agent, 2};
+
+TEST(PlantCoreFaults, AScheduledKillLeavesTheClockAtItsTickAndTheBarrierStopsWaiting) {
+  Scenario s = three_mgs();
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, 5, 0}});
+  Plant p(std::move(s));
+  p.run_to(4);
+  EXPECT_TRUE(mask_has(p.core.clock().live_agents, 2));
+  p.run_to(5);
+  EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
+  EXPECT_FALSE(mask_has(p.core.barrier().waiting_agents(), 2));
+  p.run_to(50);  // never waits for it again
+  EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
+  EXPECT_EQ(p.omega[2], 104.0);  // hold_references: the last command it sent
+  EXPECT_NE(std::find(p.events.begin(), p.events.end(), "5 process_dropped agent2: scheduled kill"), p.events.end());
+}
+
+TEST(PlantCoreFaults, APausedAgentIsBackAtItsResumeTickAndMarkedJoined) {
+  Scenario s = three_mgs();
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Pause, kAgent2, 3, 6}});
+  Plant p(std::move(s));
+  p.run_to(3);
+  EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
+  p.run_to(5);
+  EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
+  p.run_to(6);
+  EXPECT_TRUE(mask_has(p.core.clock().live_agents, 2));
+  EXPECT_TRUE(mask_has(p.core.joined_agents(), 2));
+  EXPECT_TRUE(mask_has(p.core.barrier().waiting_agents(), 2));  // it owes tick 6 again
+  p.run_to(7);
+  EXPECT_EQ(p.core.joined_agents(), 0u);
+}
+
+TEST(PlantCoreFaults, TripBreakersOpensTheLostAgentsMicrogridUntilItIsBack) {
+  Scenario s = three_mgs();
+  s.policies.lost_agent = LostAgentPolicy::TripBreakers;
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, {Role::Agent, 3}, 10, 0},
+                                      {ProcessFaultKind::Restart, {Role::Agent, 3}, 20, 0}});
+  Plant p(std::move(s));
+  p.run_to(10);
+  EXPECT_TRUE(p.breakers[1] && p.breakers[2]);  // the relays closed both at tick 0
+  p.run_to(11);
+  EXPECT_TRUE(p.breakers[1]);   // MG1-MG2: not MG3's
+  EXPECT_FALSE(p.breakers[2]);  // MG2-MG3: tripped, though its relay keeps asking to close
+  p.run_to(20);
+  EXPECT_FALSE(p.breakers[2]);
+  p.run_to(21);  // agent 3 restarted at 20: its relay closes it again
+  EXPECT_TRUE(p.breakers[2]);
+  EXPECT_NE(std::find(p.events.begin(), p.events.end(), "10 breaker_tripped breaker 2"), p.events.end());
+}
+
+TEST(PlantCoreFaults, ADelayedAgentsCommandsLandTheirDelayLateAndNeverRollBack) {
+  Scenario s = three_mgs();
+  // Commands sent in [50 ms, 80 ms) (ticks 5, 6, 7) land 25 ms = 3 ticks late.
+  s.faults.command_delays.push_back({2, {50'000'000, 80'000'000}, 25'000'000});
+  Plant p(std::move(s));
+  p.run_to(5);
+  EXPECT_EQ(p.omega[2], 104.0);
+  p.run_to(6);
+  EXPECT_EQ(p.omega[2], 104.0);  // tick 5's command is held back
+  p.run_to(8);
+  EXPECT_EQ(p.omega[2], 104.0);
+  EXPECT_EQ(p.omega[1], 107.0);  // the others are not delayed
+  // Tick 8: its own command (not delayed) and tick 5's (due at 8) compete; the newest wins.
+  p.run_to(9);
+  EXPECT_EQ(p.omega[2], 108.0);
+  p.run_to(12);
+  EXPECT_EQ(p.omega[2], 111.0);  // ticks 6 and 7, due at 9 and 10, were older: dropped
+}
+
+TEST(PlantCoreFaults, ARejoinRequestIsGrantedAtTheNextTickUnlessTheScheduleKeepsItOut) {
+  Scenario s = three_mgs();
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, {Role::Relay, 1}, 2, 0}});
+  Plant p(std::move(s));
+  p.run_to(3);
+  p.core.drop(kAgent2, "DDS liveliness lost");
+  p.core.request_rejoin(kAgent2);
+  p.core.request_rejoin({Role::Relay, 1});
+  EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
+  p.answer_all();
+  EXPECT_TRUE(mask_has(p.core.clock().live_agents, 2));
+  EXPECT_FALSE(mask_has(p.core.clock().live_relays, 1));  // killed by the schedule: stays out
+}
+
+}  // namespace
+}  // namespace nmg::sim
