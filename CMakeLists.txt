@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(NMG_BUILD_TESTS "Build the test suite" ON)
 option(NMG_BUILD_BENCH "Build the benchmarks" ON)
 option(NMG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NMG_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; docs/fuzzing.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NmgWarnings)
@@ -21,6 +22,17 @@ include(FastDdsGen)
 
 if(NMG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(NMG_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NMG_BUILD_FUZZERS needs clang (cmake --preset fuzz)")
+  endif()
+  # Every library gets coverage for the fuzzer and the sanitizers' checks; only the fuzz
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -44,4 +56,7 @@ if(NMG_BUILD_TESTS)
 endif()
 if(NMG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(NMG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

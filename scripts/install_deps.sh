@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs. Idempotent and quiet when
 # everything is already present (only missing packages are fetched).
+# --fuzz: also clang and its libFuzzer and sanitizer runtimes (docs/fuzzing.md).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-dev)  # the runtimes are only a recommendation of clang
+fi
 
 missing=()
 for p in "${packages[@]}"; do

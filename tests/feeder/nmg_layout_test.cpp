@@ -103,6 +103,16 @@ TEST(NmgLayout, MicrogridThatIsNotOneIslandIsReported) {
   EXPECT_TRUE(mentions(problems, "microgrid mg4: not one island with the breakers open")) << all(problems);
 }
 
+TEST(NmgLayout, PccBusProblemsNameAnUnknownBusAndABusOfAnotherMicrogrid) {
+  const network::Network net = ieee123_at_published_taps();
+  Microgrid mg = default_nmg_layout().microgrid("mg2");
+  EXPECT_TRUE(pcc_bus_problems(net, mg).empty()) << all(pcc_bus_problems(net, mg));
+  mg.pcc_bus = "1055";
+  EXPECT_EQ(pcc_bus_problems(net, mg), std::vector<std::string>{"PCC bus 1055 is not a bus of the feeder"});
+  mg.pcc_bus = "8";  // three-phase, in mg1
+  EXPECT_EQ(pcc_bus_problems(net, mg), std::vector<std::string>{"PCC bus 8 is not one of its buses"});
+}
+
 TEST(NmgLayout, SinglePhasePccBusIsReported) {
   NmgLayout l = default_nmg_layout();
   const_cast<Microgrid&>(l.microgrid("mg1")).pcc_bus = "3";

@@ -106,7 +106,27 @@ TEST(PaperScenario, BadModelSectionsNameTheFieldAndTheProblem) {
                      "ibrs[0]", "p_star_kw");
   expect_input_error(variant("kappa_s: 0.1", "kapa_s: 0.1"), "agents.paper.dapi.kapa_s", "unknown field");
   expect_input_error(variant("name: \"72-76\"", "name: \"72-77\""), "breakers[4].name", "not a breaker");
-  expect_input_error(variant("bus: \"105\"", "bus: \"nowhere\""), "plant.emt", "nowhere");
+  expect_input_error(variant("bus: \"105\"", "bus: \"nowhere\""), "ibrs[6].bus",
+                     "PCC bus nowhere is not a bus of the feeder");
+}
+
+// What the layout check finds about an IBR's own bus is named at that IBR, and the feeder's and
+// the taps' problems at their own fields.
+TEST(PaperScenario, BusFeederAndTapProblemsNameTheirField) {
+  expect_input_error(variant("bus: \"8\"", "bus: \"12\""), "ibrs[0].bus", "PCC bus 12 has no phase 1");
+  expect_input_error(variant("bus: \"25\"", "bus: \"8\""), "ibrs[1].bus", "PCC bus 8 is not one of its buses");
+  expect_input_error(variant("ieee123/IEEE123Master.dss", "ieee123/SOURCE.md"), "plant.emt.feeder", "SOURCE.md:");
+  expect_input_error(variant("    # regulator_taps:", "    regulator_taps: \"creg1a=17\"\n    #"),
+                     "plant.emt.regulator_taps", "step 17 is outside");
+}
+
+// The relays and agents take a breaker's sides from the scenario, the plant from its layout.
+TEST(PaperScenario, BreakerSidesMustBeTheLayouts) {
+  expect_input_error(variant("name: \"13-18\",  mg_a: 1, mg_b: 2", "name: \"13-18\",  mg_a: 1, mg_b: 3"),
+                     "breakers[0]", "joins mg1 and mg2 in the EMT plant's NMG layout, not mg1 and mg3");
+  const std::string swapped = variant("name: \"13-18\",  mg_a: 1, mg_b: 2", "name: \"13-18\",  mg_a: 2, mg_b: 1");
+  EXPECT_NO_THROW(check_models(load_scenario(swapped)));  // a breaker has no direction
+  std::filesystem::remove(swapped);
 }
 
 }  // namespace

@@ -124,6 +124,15 @@ TEST(OpenDssErrors, MissingRedirectTargetNamesTheRedirectLine) {
   EXPECT_NE(std::string(e.what()).find("cannot open file"), std::string::npos) << e.what();
 }
 
+// A folder would read as nothing and a device might never end.
+TEST(OpenDssErrors, RedirectToSomethingThatIsNotAFileIsAnError) {
+  for (const char* target : {"/tmp", "/dev/zero"}) {
+    const DssError e = error_of(kSource + "Redirect " + target + "\n");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("'" + std::string(target) + "' is not a file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(OpenDssErrors, MissingTopFileIsAnError) {
   EXPECT_THROW(read_opendss("/nonexistent/dir/feeder.dss"), DssError);
 }

@@ -95,7 +95,16 @@ TEST(ScenarioLoader, DisconnectedCommunicationGraphIsRejected) {
 TEST(ScenarioLoader, LossOutsideZeroToOneIsRejected) {
   expect_error(variant("loss.yaml", "agent_link: \\{latency_ms: 0, jitter_ms: 0, loss: 0.0\\}",
                        "agent_link: {latency_ms: 0, jitter_ms: 0, loss: 1.5}"),
-               "communication.agent_link.loss", "between");
+               "communication.agent_link.loss", "between 0 and 1");
+}
+
+TEST(ScenarioLoader, AFieldNameThatIsNotAPlainWordIsAnInputError) {
+  expect_error(write_temp("key.yaml", "name: x\n[a, b]: 1\n"), "(top level) (line 2)", "plain word");
+}
+
+TEST(ScenarioLoader, MissingFastDdsProfilesAreRejectedBeforeAnyProcessLoadsThem) {
+  expect_error(variant("xml.yaml", "\nmicrogrids:", "\ndds: {profiles_xml: /nonexistent/p.xml}\nmicrogrids:"),
+               "dds.profiles_xml", "'/nonexistent/p.xml' does not exist");
 }
 
 }  // namespace

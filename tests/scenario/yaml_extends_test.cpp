@@ -68,5 +68,44 @@ TEST(YamlExtends, AMissingBaseOrACycleIsAnErrorNamingTheField) {
   expect_extends_error(write_temp("ext_list.yaml", "extends: [a, b]\n"), "path of a base");
 }
 
+TEST(YamlExtends, ABaseThatIsAFolderIsAnError) {
+  expect_extends_error(write_temp("ext_folder.yaml", "extends: " + ::testing::TempDir() + "\n"), "is not a file");
+}
+
+// The field at `line`, wherever it came from, must be named with that line.
+void expect_error_at_line(const std::string& path, const std::string& field, int line) {
+  try {
+    load_scenario(path);
+    FAIL() << "no error for " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), field + " (line " + std::to_string(line) + ")") << e.what();
+  }
+}
+
+TEST(YamlExtends, AnErrorNamesTheLineInTheFileThatHoldsTheField) {
+  // Line 3 of the variant: a changed value, a new field, and a list that replaces the base's.
+  expect_error_at_line(write_temp("ext_line_value.yaml", "extends: " + kBase + "\ntime:\n  emt_step_us: 7\n"),
+                       "time.emt_step_us", 3);
+  expect_error_at_line(write_temp("ext_line_key.yaml", "extends: " + kBase + "\ntime:\n  duration_sec: 7\n"),
+                       "time.duration_sec", 3);
+  expect_error_at_line(write_temp("ext_line_list.yaml", "extends: " + kBase + "\n\nmicrogrids: {id: 1}\n"),
+                       "microgrids", 3);
+  // Line 2 of a base, loaded through a variant that leaves the field alone.
+  const std::string base = write_temp("ext_line_base.yaml", "name: b\nseed: many\nmicrogrids: []\nibrs: []\n");
+  expect_error_at_line(write_temp("ext_line_variant.yaml", "extends: " + base + "\nname: v\n"), "seed", 2);
+}
+
+TEST(YamlExtends, AFieldNameThatIsNotAPlainWordIsAnInputError) {
+  const std::string variant = write_temp("ext_key.yaml", "extends: " + kBase + "\ntime: {[a, b]: 1}\n");
+  try {
+    load_scenario(variant);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), variant);
+    EXPECT_EQ(e.field(), "line 2");
+    EXPECT_NE(e.problem().find("plain word"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace nmg

@@ -193,16 +193,8 @@ class Checker {
   }
 
   void check_pcc_buses() {
-    for (const Microgrid& mg : layout_.microgrids) {
-      const std::string who = "microgrid " + mg.name + ": PCC bus " + mg.pcc_bus;
-      if (owner(mg.pcc_bus) != mg.name) problem(who + " is not one of its buses");
-      const network::Bus* bus = net_.find_bus(mg.pcc_bus);
-      if (bus == nullptr) continue;
-      for (int phase : {1, 2, 3})
-        if (std::find(bus->nodes.begin(), bus->nodes.end(), phase) == bus->nodes.end()) {
-          problem(who + " has no phase " + std::to_string(phase) + " (an inverter needs all three)");
-        }
-    }
+    for (const Microgrid& mg : layout_.microgrids)
+      for (const std::string& p : pcc_bus_problems(net_, mg)) problem("microgrid " + mg.name + ": " + p);
   }
 
   static constexpr const char* kSubstation = "\x01substation";
@@ -217,6 +209,21 @@ class Checker {
 };
 
 }  // namespace
+
+std::vector<std::string> pcc_bus_problems(const network::Network& feeder, const Microgrid& mg) {
+  const std::string who = "PCC bus " + mg.pcc_bus;
+  const network::Bus* bus = feeder.find_bus(mg.pcc_bus);
+  if (bus == nullptr) return {who + " is not a bus of the feeder"};
+  std::vector<std::string> problems;
+  if (std::find(mg.buses.begin(), mg.buses.end(), mg.pcc_bus) == mg.buses.end()) {
+    problems.push_back(who + " is not one of its buses");
+  }
+  for (int phase : {1, 2, 3})
+    if (std::find(bus->nodes.begin(), bus->nodes.end(), phase) == bus->nodes.end()) {
+      problems.push_back(who + " has no phase " + std::to_string(phase) + " (an inverter needs all three)");
+    }
+  return problems;
+}
 
 LayoutError::LayoutError(std::vector<std::string> problems)
     : std::invalid_argument("the NMG layout does not fit the feeder:\n  " + joined(problems, "\n  ")),

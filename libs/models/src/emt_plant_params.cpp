@@ -87,6 +87,12 @@ void name_breakers(const Scenario& s, emt_plant::EmtPlantConfig& c) {
     if (found == c.layout.breakers.end()) {
       throw InputError(s.source_file, at + ".name", "'" + b.name + "' is not a breaker of the EMT plant's NMG layout");
     }
+    // The relays and agents take the scenario's sides, the plant the layout's: they must agree.
+    const std::string side_a = "mg" + std::to_string(b.mg_a), side_b = "mg" + std::to_string(b.mg_b);
+    if (!((found->mg_a == side_a && found->mg_b == side_b) || (found->mg_a == side_b && found->mg_b == side_a))) {
+      throw InputError(s.source_file, at, "breaker '" + b.name + "' joins " + found->mg_a + " and " + found->mg_b +
+                                              " in the EMT plant's NMG layout, not " + side_a + " and " + side_b);
+    }
     c.breaker_ids[b.id - 1u] = b.name;
   }
 }

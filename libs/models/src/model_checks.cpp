@@ -4,8 +4,11 @@
 
 #include "nmg/core/input_error.h"
 #include "nmg/emt_plant/plant_circuit.hpp"
+#include "nmg/feeder/layout_check.hpp"
 #include "nmg/models/emt_plant_params.h"
 #include "nmg/models/paper_params.h"
+#include "nmg/network/opendss_reader.hpp"
+#include "nmg/network/regulators.hpp"
 
 namespace nmg::models {
 
@@ -23,8 +26,41 @@ void check_one_ibr_per_mg(const Scenario& s) {
   }
 }
 
+// The feeder with the scenario's taps, each problem named at the field that caused it: the
+// feeder file (its error names the OpenDSS file and line) or the taps.
+network::Network read_feeder(const Scenario& s, const emt_plant::EmtPlantConfig& config) {
+  network::Network net;
+  try {
+    net = network::read_opendss(config.feeder_master_file);
+  } catch (const network::DssError& e) {
+    throw InputError(s.source_file, "plant.emt.feeder", e.what());
+  }
+  try {
+    network::set_regulator_taps(net, config.regulator_taps);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.source_file, "plant.emt.regulator_taps", e.what());
+  }
+  return net;
+}
+
+// An IBR's own bus is named at ibrs[k].bus, not as one of the layout's problems.
+void check_ibr_buses(const Scenario& s, const emt_plant::EmtPlantConfig& config, const network::Network& net) {
+  for (std::size_t k = 0; k < s.ibrs.size(); ++k) {
+    if (s.ibrs[k].bus.empty()) continue;
+    const feeder::Microgrid& mg = config.layout.microgrid("mg" + std::to_string(s.ibrs[k].mg));
+    std::string problems;
+    for (const std::string& p : feeder::pcc_bus_problems(net, mg)) problems += (problems.empty() ? "" : "; ") + p;
+    if (!problems.empty()) {
+      throw InputError(s.source_file, "ibrs[" + std::to_string(k) + "].bus",
+                       "microgrid " + mg.name + ": " + problems + " (feeder " +
+                           config.feeder_master_file.string() + ")");
+    }
+  }
+}
+
 void check_emt_plant(const Scenario& s) {
   const emt_plant::EmtPlantConfig config = emt_plant_config(s);
+  check_ibr_buses(s, config, read_feeder(s, config));
   try {
     (void)emt_plant::build_plant_circuit(config);
   } catch (const InputError&) {

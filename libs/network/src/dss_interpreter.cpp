@@ -330,6 +330,8 @@ void apply_vsource(VsourceSpec& e, const std::string& key, std::string_view valu
 std::string read_whole_file(const fs::path& path, const SourceLocation& where) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(where, "cannot open file '" + path.string() + "'");
+  // A folder reads as empty and a device may never end: neither is a feeder file.
+  if (!fs::is_regular_file(path)) fail(where, "'" + path.string() + "' is not a file");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

@@ -1,6 +1,7 @@
 #include "nmg/scenario/scenario_checks.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -46,6 +47,14 @@ void check_connected(const Scenario& s) {
                            " (phase consensus needs a connected graph, paper Sec. II-C)");
     }
   }
+}
+
+// Every process loads the profiles when it starts: a missing file must stop the run before.
+void check_profiles_file(const Scenario& s) {
+  const std::string& xml = s.dds.profiles_xml;
+  if (xml.empty() || std::filesystem::is_regular_file(xml)) return;
+  throw InputError(s.source_file, "dds.profiles_xml",
+                   "file '" + xml + "' does not exist (a relative path is taken from the working folder)");
 }
 
 }  // namespace
@@ -105,6 +114,7 @@ void check_scenario(const Scenario& s) {
       throw InputError(f, at + ".to_relay", "unknown breaker " + std::to_string(l.to_relay));
     }
   }
+  check_profiles_file(s);
 }
 
 }  // namespace nmg

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 #include <vector>
 
 #include "nmg/core/input_error.h"
@@ -23,15 +24,19 @@ YAML::Node load_one(const std::string& file) {
   }
 }
 
-// `over` laid on a copy of `base`.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
+// `over` laid on `base`, which it changes. Nodes are linked, not cloned: yaml-cpp's Clone
+// drops every node's line, and the errors name it. Both trees are fresh from their files.
+YAML::Node merged(YAML::Node base, const YAML::Node& over, const std::string& file) {
+  if (!base.IsMap() || !over.IsMap()) return over;
   for (const auto& kv : over) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(file, "line " + std::to_string(kv.first.Mark().line + 1), "a field name must be a plain word");
+    }
     const std::string key = kv.first.as<std::string>();
-    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+    if (std::as_const(base)[key]) base[key] = merged(base[key], kv.second, file);
+    else base.force_insert(kv.first, kv.second);  // the key node keeps its line too
   }
-  return out;
+  return base;
 }
 
 ExtendedYaml load(const std::string& file, std::vector<std::string>& seen) {
@@ -50,10 +55,11 @@ ExtendedYaml load(const std::string& file, std::vector<std::string>& seen) {
     throw InputError(file, "extends", "more than " + std::to_string(kMaxDepth) + " levels of extends");
   }
   if (!std::filesystem::exists(base_path)) throw InputError(file, "extends", base_file + " does not exist");
+  if (!std::filesystem::is_regular_file(base_path)) throw InputError(file, "extends", base_file + " is not a file");
   seen.push_back(canonical);
   const ExtendedYaml base = load(base_file, seen);
   root.remove("extends");
-  return {merged(base.root, root), file + " (extends " + base.chain + ")"};
+  return {merged(base.root, root, file), file + " (extends " + base.chain + ")"};
 }
 
 }  // namespace

@@ -4,9 +4,22 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <set>
+#include <sstream>
 
 namespace nmg {
+
+namespace {
+
+// A limit as a person writes it: 0.001 and 1000000, not 0.001000 and 1000000.000000.
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << std::setprecision(12) << v;
+  return out.str();
+}
+
+}  // namespace
 
 YamlField::YamlField(std::string file, std::string path, YAML::Node node)
     : file_(std::move(file)), path_(std::move(path)), node_(std::move(node)) {}
@@ -68,6 +81,7 @@ void YamlField::allow_keys(std::initializer_list<const char*> keys) const {
   expect_map();
   std::set<std::string> allowed(keys.begin(), keys.end());
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) YamlField(file_, path_, kv.first).fail("a field name must be a plain word");
     const std::string k = kv.first.as<std::string>();
     if (!allowed.count(k)) {
       std::string list;
@@ -117,7 +131,7 @@ std::int64_t YamlField::as_int() const {
 
 double YamlField::as_double_in(double lo, double hi) const {
   const double v = as_double();
-  if (v < lo || v > hi) fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+  if (v < lo || v > hi) fail("must be between " + number_text(lo) + " and " + number_text(hi));
   return v;
 }
 
@@ -129,7 +143,7 @@ std::int64_t YamlField::as_int_in(std::int64_t lo, std::int64_t hi) const {
 
 std::int64_t YamlField::as_duration_ns(double unit_ns, double min_value) const {
   const double v = as_double();
-  if (v < min_value) fail("must be at least " + std::to_string(min_value));
+  if (v < min_value) fail("must be at least " + number_text(min_value));
   const double ns = v * unit_ns;
   if (ns > 9.0e18) fail("is too large");
   return std::llround(ns);

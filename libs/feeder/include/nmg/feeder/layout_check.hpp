@@ -35,6 +35,10 @@ NmgLayout lower_cased(NmgLayout layout);
 
 // The problems found (empty: the layout is valid).
 std::vector<std::string> layout_problems(const network::Network& feeder, const NmgLayout& layout);
+// What is wrong with mg's PCC bus (empty: nothing): not a bus of the feeder, not one of mg's
+// buses, or without one of the phases 1, 2, 3. Names in lower case (lower_cased). The layout
+// problems include these, prefixed "microgrid NAME: ".
+std::vector<std::string> pcc_bus_problems(const network::Network& feeder, const Microgrid& mg);
 // Throws LayoutError with every problem.
 void check_nmg_layout(const network::Network& feeder, const NmgLayout& layout);
 

@@ -1,0 +1,108 @@
+# The bad-input corpus. tests/integration/bad_input_corpus_test.cpp runs `nmg validate FILE`
+# and `nmg run FILE --out DIR` on each case's file (relative to this folder) and expects exit
+# code 2, no process started (no DIR/processes.json), and stderr holding the file's path and
+# every `expect` text: the field (or, for a feeder, its file and line) and the problem.
+# scenarios/ are small variants (`extends`) of the shipped scenarios; feeders/ are broken
+# OpenDSS files, each read through the EMT scenario (scenarios/feeder_*.yaml) that names it.
+
+# The bases of the cases: they must pass, so that each case fails for its own change only.
+valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml]
+
+cases:
+  # Files
+  - {name: MissingScenarioFile, file: scenarios/no_such_scenario.yaml, absent: true,
+     expect: ["(file)", "cannot be opened"]}
+  - {name: MissingBaseScenario, file: scenarios/missing_base.yaml,
+     expect: ["extends", "standin_7mg_old.yaml does not exist"]}
+  - {name: YamlSyntaxError, file: scenarios/yaml_syntax.yaml, expect: ["line 4", "YAML syntax"]}
+  - {name: MissingFeederFile, file: scenarios/missing_feeder.yaml,
+     expect: ["plant.emt.feeder (line 5)", "scenarios/configs/ieee123/IEEE123Master.dss' does not exist"]}
+  - {name: MissingFastDdsProfiles, file: scenarios/missing_profiles_xml.yaml,
+     expect: ["dds.profiles_xml", "/nonexistent/nmg_profiles.xml' does not exist"]}
+
+  # Missing, unknown and mistyped fields
+  - {name: MissingBreakerSide, file: scenarios/missing_breaker_side.yaml,
+     expect: ["breakers[1].mg_b", "is required but missing"]}
+  - {name: EmptyRequiredField, file: scenarios/empty_name.yaml, expect: ["name: is required but missing"]}
+  - {name: UnknownField, file: scenarios/unknown_field.yaml,
+     expect: ["time.control_period (line 4)", "unknown field", "control_period_ms"]}
+  - {name: MisspeltIbrField, file: scenarios/misspelt_ibr_field.yaml,
+     expect: ["ibrs[0].rating_kw (line 4)", "unknown field", "rating_kva"]}
+  - {name: TextForANumber, file: scenarios/wrong_type_duration.yaml,
+     expect: ["time.duration_s (line 4)", "must be a number, not 'ten'"]}
+  - {name: MappingForAList, file: scenarios/wrong_type_list.yaml, expect: ["microgrids (line 3)", "must be a list"]}
+  - {name: UnknownPlantModel, file: scenarios/unknown_plant_model.yaml,
+     expect: ["plant.model (line 3)", "must be standin or emt, not 'emtp'"]}
+  - {name: UnknownAgentModel, file: scenarios/unknown_agent_model.yaml,
+     expect: ["agents.model (line 3)", "must be standin or paper, not 'papers'"]}
+  - {name: UnknownBridgeModel, file: scenarios/unknown_bridge.yaml,
+     expect: ["plant.emt.bridge (line 5)", "must be averaged or switching, not 'average'"]}
+
+  # Wrong units and values out of range
+  - {name: LossInPercent, file: scenarios/loss_in_percent.yaml,
+     expect: ["communication.agent_link.loss (line 4)", "must be between 0 and 1"]}
+  - {name: NegativeLatency, file: scenarios/negative_latency.yaml,
+     expect: ["communication.links[0].latency_ms (line 5)", "must be at least 0"]}
+  - {name: RatingInVaNotKva, file: scenarios/rating_in_va.yaml,
+     expect: ["ibrs[0].rating_kva (line 4)", "must be between 0.001 and 1000000"]}
+  - {name: LeaseInSecondsNotMs, file: scenarios/lease_in_seconds.yaml,
+     expect: ["dds.lease_ms (line 4)", "must be at least 10"]}
+  - {name: HeartbeatSlowerThanHalfTheLease, file: scenarios/heartbeat_too_slow.yaml,
+     expect: ["dds.heartbeat_ms (line 3)", "at most half of lease_ms"]}
+  - {name: DomainIdOutOfRange, file: scenarios/domain_out_of_range.yaml,
+     expect: ["dds.domain_id (line 3)", "between 0 and 232"]}
+  - {name: ZeroControlPeriod, file: scenarios/zero_control_period.yaml,
+     expect: ["time.control_period_ms (line 4)", "must be at least 0.001"]}
+  - {name: RunShorterThanOneControlPeriod, file: scenarios/duration_shorter_than_period.yaml,
+     expect: ["time.duration_s", "at least one control period"]}
+  - {name: EmtStepDoesNotDivideTheControlPeriod, file: scenarios/emt_step_not_dividing.yaml,
+     expect: ["time.emt_step_us (line 4)", "must divide the control period exactly"]}
+  - {name: OutageEndsBeforeItStarts, file: scenarios/outage_ends_before_start.yaml,
+     expect: ["communication.relay_link.outages_s[0] (line 4)", "end must be after start"]}
+  - {name: RegulatorTapOutOfRange, file: scenarios/regulator_tap_out_of_range.yaml,
+     expect: ["plant.emt.regulator_taps", "creg1a", "step 40 is outside"]}
+  - {name: UnequalInverterRatings, file: scenarios/unequal_ratings.yaml,
+     expect: ["ibrs[2].rating_kva", "all ratings must be equal"]}
+
+  # Topology: ids, microgrids, breakers, the communication graph
+  - {name: DuplicateIbrId, file: scenarios/duplicate_ibr_id.yaml, expect: ["ibrs[3].id", "duplicate id 3"]}
+  - {name: DuplicateMicrogridId, file: scenarios/duplicate_microgrid_id.yaml,
+     expect: ["microgrids[2].id", "duplicate id 2"]}
+  - {name: UnknownMicrogrid, file: scenarios/unknown_microgrid.yaml,
+     expect: ["breakers[0].mg_b", "unknown microgrid 8"]}
+  - {name: MicrogridWithoutIbr, file: scenarios/microgrid_without_ibr.yaml,
+     expect: ["microgrids", "microgrid 8 has no IBR"]}
+  - {name: BreakerWithinOneMicrogrid, file: scenarios/breaker_within_one_mg.yaml,
+     expect: ["breakers[1]", "mg_a and mg_b must differ"]}
+  - {name: DisconnectedCommunicationGraph, file: scenarios/disconnected_graph.yaml,
+     expect: ["communication", "not connected", "IBR 4 cannot reach IBR 1"]}
+  - {name: LinkOverrideBetweenNonNeighbours, file: scenarios/link_between_strangers.yaml,
+     expect: ["communication.links[0]", "IBRs 1 and 7 are not communication neighbours"]}
+  - {name: BreakerNotInThePlantLayout, file: scenarios/breaker_not_in_layout.yaml,
+     expect: ["breakers[4].name", "'72-77' is not a breaker of the EMT plant's NMG layout"]}
+  - {name: BreakerSidesDisagreeWithThePlant, file: scenarios/breaker_sides_disagree.yaml,
+     expect: ["breakers[0]", "'13-18' joins mg1 and mg2 in the EMT plant's NMG layout, not mg1 and mg3"]}
+  - {name: TwoIbrsInOneMicrogridWithPaperAgents, file: scenarios/two_ibrs_in_one_mg.yaml,
+     expect: ["ibrs[7].mg", "microgrid 1 already has IBR 1"]}
+  - {name: PaperAgentWithoutSetpoints, file: scenarios/paper_agent_without_setpoint.yaml,
+     expect: ["ibrs[3]", "needs p_star_kw and q_star_kvar"]}
+
+  # Inverter buses
+  - {name: IbrOnUnknownBus, file: scenarios/ibr_unknown_bus.yaml,
+     expect: ["ibrs[6].bus", "PCC bus 1055 is not a bus of the feeder"]}
+  - {name: IbrOnBusWithoutThreePhases, file: scenarios/ibr_single_phase_bus.yaml,
+     expect: ["ibrs[0].bus", "PCC bus 12 has no phase 1", "an inverter needs all three"]}
+  - {name: IbrOnBusOfAnotherMicrogrid, file: scenarios/ibr_bus_in_other_mg.yaml,
+     expect: ["ibrs[1].bus", "microgrid mg2: PCC bus 8 is not one of its buses"]}
+
+  # Feeders (OpenDSS): the file and line of the problem
+  - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,
+     expect: ["plant.emt.feeder", "feeders/truncated_master.dss:16", "positional value 'LineCo'"]}
+  - {name: TruncatedFeederInsideABracket, file: scenarios/feeder_truncated_bracket.yaml,
+     expect: ["plant.emt.feeder", "feeders/truncated_bracket.dss:6", "unterminated '['"]}
+  - {name: FeederWithUnsupportedElement, file: scenarios/feeder_unsupported_element.yaml,
+     expect: ["plant.emt.feeder", "feeders/pv_system.dss:4", "element class 'pvsystem' not supported"]}
+  - {name: FeederWithUnsupportedProperty, file: scenarios/feeder_unsupported_property.yaml,
+     expect: ["plant.emt.feeder", "feeders/load_vminpu.dss:4", "property 'vminpu'", "not supported"]}
+  - {name: FeederWithUndefinedLineCode, file: scenarios/feeder_undefined_linecode.yaml,
+     expect: ["plant.emt.feeder", "feeders/undefined_linecode.dss:3", "LineCode '1x' is not defined"]}

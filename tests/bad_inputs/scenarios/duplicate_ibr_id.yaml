@@ -1,0 +1,10 @@
+# Two IBRs with id 3 (a copied line not renumbered).
+extends: ../../../configs/standin_7mg.yaml
+ibrs:
+  - {id: 1, mg: 1}
+  - {id: 2, mg: 2}
+  - {id: 3, mg: 3}
+  - {id: 3, mg: 4}
+  - {id: 5, mg: 5}
+  - {id: 6, mg: 6}
+  - {id: 7, mg: 7}
