@@ -68,7 +68,7 @@ agents:
     sync_flag_max_age_ms: 500              # chosen, as the relay's
     hand_over_setpoints: true              # Sec. IV participation factors
     setpoints_from: scenario               # Sec. IV: "determined by the operator at the tertiary level
-                                           # beforehand"; consensus reaches one hop only (docs/control.md)
+                                           # beforehand"; consensus: learnt hop by hop (docs/control.md)
 relays:
   model: paper
   paper: {sync_max_age_ms: 500}            # chosen: 45 ticks; refuses a silent agent in 0.5 s

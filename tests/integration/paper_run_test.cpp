@@ -111,5 +111,19 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
   EXPECT_EQ(sync_rose.size(), 7u);  // every IBR's second-stage flag rose at least once
 }
 
+// Issue 4: the islanded setpoints learnt over the consensus topic alone, relayed hop by
+// hop, reach every member of each cluster before it forms, so the run is the one with the
+// setpoints preloaded from the scenario, tick for tick.
+TEST(PaperRun, SetpointsRelayedOverConsensusGiveTheSameRunAsPreloadedOnes) {
+  const std::string preloaded = fresh_dir("setpoints_scenario"), relayed = fresh_dir("setpoints_consensus");
+  const std::string base = averaged_paper_scenario("setpoints_base", "10.0");
+  const std::string from_consensus =
+      scenario_extending(base, "setpoints_consensus.yaml", "agents: {paper: {setpoints_from: consensus}}");
+  ASSERT_EQ(run_nmg({"run", base, "--out", preloaded, "--in-process", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_nmg({"run", from_consensus, "--out", relayed, "--in-process", "--quiet"}).exit_code, 0);
+  EXPECT_EQ(first_difference(preloaded + "/plant.csv", relayed + "/plant.csv"), "");
+  EXPECT_LE(read_json(relayed + "/summary.json")["p_share_error"].get<double>(), 0.02);
+}
+
 }  // namespace
 }  // namespace nmg::test

@@ -61,5 +61,27 @@ TEST(PaperAgent, SetpointsFromConsensusAloneKeepTheIslandedOnesUntilEveryMemberI
   EXPECT_NEAR(share.q_star_var, *ibr(s, 1).q_star_var, 1e-6);
 }
 
+TEST(PaperAgent, SetpointsRelayedHopByHopCompleteTheClusterShareFromConsensusAlone) {
+  const std::string path = ::testing::TempDir() + "/relayed_setpoints.yaml";
+  std::ofstream(path) << "extends: " << kScenario << "\nagents: {paper: {setpoints_from: consensus}}\n"
+                      << "plant: {emt: {feeder: " << NMG_SOURCE_DIR << "/configs/ieee123/IEEE123Master.dss}}\n";
+  const Scenario s = load_scenario(path);
+  // IBR 2 (a neighbour) sends its own setpoints and relays MG3's, two hops from IBR 1.
+  sim::AgentTickInput in = joined_input();
+  sim::ConsensusData from2{2, 0, 0, 0, *ibr(s, 2).p_star_w, *ibr(s, 2).q_star_var, 1e6, {}};
+  from2.relayed.push_back({3, *ibr(s, 3).p_star_w, *ibr(s, 3).q_star_var, 1e6});
+  in.consensus[0].latest = HeldSample<sim::ConsensusData>{99, from2};
+  PaperAgent agent(s, 1);
+  const sim::AgentTickOutput out = agent.step(in);
+  const control::ClusterShare& share = agent.last_outputs().share;
+  EXPECT_TRUE(share.complete);
+  EXPECT_NEAR(share.p_star_w, (*ibr(s, 1).p_star_w + *ibr(s, 2).p_star_w + *ibr(s, 3).p_star_w) / 3.0, 1e-6);
+  // And it relays on what it learnt: MG2's and MG3's entries, not its own.
+  ASSERT_EQ(out.consensus.relayed.size(), 2u);
+  EXPECT_EQ(out.consensus.relayed[0].mg_id, 2);
+  EXPECT_EQ(out.consensus.relayed[1].mg_id, 3);
+  EXPECT_DOUBLE_EQ(out.consensus.relayed[1].p_star_islanded_w, *ibr(s, 3).p_star_w);
+}
+
 }  // namespace
 }  // namespace nmg::models

@@ -40,8 +40,12 @@ void to_msg(const sim::CommandData& d, msg::Command& m) {
 }
 
 sim::ConsensusData from_msg(const msg::Consensus& m) {
-  return sim::ConsensusData{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(),
-                            m.p_star_islanded_w(), m.q_star_islanded_var(), m.s_rated_va()};
+  sim::ConsensusData d{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(),
+                       m.p_star_islanded_w(), m.q_star_islanded_var(), m.s_rated_va(), {}};
+  for (const msg::RelayedSetpoint& r : m.relayed()) {
+    d.relayed.push_back({r.mg_id(), r.p_star_islanded_w(), r.q_star_islanded_var(), r.s_rated_va()});
+  }
+  return d;
 }
 
 void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
@@ -52,6 +56,15 @@ void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
   m.p_star_islanded_w(d.p_star_islanded_w);
   m.q_star_islanded_var(d.q_star_islanded_var);
   m.s_rated_va(d.s_rated_va);
+  m.relayed().clear();
+  for (const sim::RelayedSetpointData& r : d.relayed) {
+    msg::RelayedSetpoint e;
+    e.mg_id(r.mg_id);
+    e.p_star_islanded_w(r.p_star_islanded_w);
+    e.q_star_islanded_var(r.q_star_islanded_var);
+    e.s_rated_va(r.s_rated_va);
+    m.relayed().push_back(e);
+  }
 }
 
 sim::SyncData from_msg(const msg::SyncStatus& m) { return sim::SyncData{m.ibr_id(), m.sync_local(), m.sync()}; }

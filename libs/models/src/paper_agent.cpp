@@ -33,6 +33,7 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
       breaker_ids_(s.breaker_ids()),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
+  // Farther MGs: preloaded from the scenario, or learnt hop by hop (relayed_setpoints()).
   if (paper_setpoint_source(s) != SetpointSource::scenario) return;
   for (const IbrConfig& i : s.ibrs) controller_.ledger().record(i.mg, paper_controller_params(s, i.id).islanded);
 }
@@ -45,8 +46,29 @@ std::uint64_t PaperAgent::cluster_mask(IdMask breakers_closed) const {
   return mask;
 }
 
+// Every other MG's islanded setpoints this agent knows, for its neighbours:
+// flooding, so the whole cluster's reach every member (T_com per hop).
+std::vector<sim::RelayedSetpointData> PaperAgent::relayed_setpoints() const {
+  std::vector<sim::RelayedSetpointData> out;
+  const control::SetpointLedger& ledger = controller_.ledger();
+  for (std::size_t mg = 1; mg <= ledger.mg_count(); ++mg) {
+    const auto& e = ledger.find(static_cast<control::MgId>(mg));
+    if (!e || mg == controller_.params().id) continue;
+    out.push_back({static_cast<std::uint16_t>(mg), e->p_star_w, e->q_star_var, e->s_rated_va});
+  }
+  return out;
+}
+
 void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
   const Tick now = in.clock.tick;
+  // What neighbours relay is static per MG: any sample that got through is good evidence.
+  for (const auto& view : in.consensus) {
+    if (!view.live || !view.latest) continue;
+    for (const sim::RelayedSetpointData& r : view.latest->value.relayed) {
+      if (r.mg_id < 1 || r.mg_id > controller_.ledger().mg_count()) continue;
+      controller_.ledger().record(r.mg_id, {r.p_star_islanded_w, r.q_star_islanded_var, r.s_rated_va});
+    }
+  }
   consensus_.resize(in.consensus.size());
   for (std::size_t j = 0; j < in.consensus.size(); ++j) {
     const auto& view = in.consensus[j];
@@ -87,7 +109,7 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   sim::AgentTickOutput out;
   out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad};
   out.consensus = {m.ibr_id, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w,
-                   c.q_star_islanded_var, c.s_rated_va};
+                   c.q_star_islanded_var, c.s_rated_va, relayed_setpoints()};
   out.sync = {m.ibr_id, last_.sync_local, last_.sync};
   if (was_ramping_ && !last_.soft_start_active) out.events.push_back({"soft_start_done", "V* at nominal"});
   was_ramping_ = last_.soft_start_active;

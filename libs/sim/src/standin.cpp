@@ -90,7 +90,7 @@ AgentTickOutput StandinAgent::step(const AgentTickInput& in) {
   sync_ = sync_local_ && neighbours_synced;
   AgentTickOutput out;
   out.command = CommandData{m.ibr_id, omega_cmd_, kNominalV, 0.0};
-  out.consensus = ConsensusData{m.ibr_id, omega_secondary_, 0.0, m.theta_rad, p_star_w_, 0.0, 1.0e6};
+  out.consensus = ConsensusData{m.ibr_id, omega_secondary_, 0.0, m.theta_rad, p_star_w_, 0.0, 1.0e6, {}};
   out.sync = SyncData{m.ibr_id, sync_local_, sync_};
   return out;
 }

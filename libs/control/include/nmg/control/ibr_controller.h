@@ -122,6 +122,7 @@ class IbrController {
   const IbrControllerState& state() const { return state_; }
   // Preload entries here for MGs beyond one communication hop (participation.h).
   SetpointLedger& ledger() { return ledger_; }
+  const SetpointLedger& ledger() const { return ledger_; }
 
  private:
   void learn_setpoints(std::span<const NeighbourConsensus> consensus);

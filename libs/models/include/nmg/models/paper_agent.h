@@ -29,6 +29,7 @@ class PaperAgent final : public sim::AgentLogic {
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
+  std::vector<sim::RelayedSetpointData> relayed_setpoints() const;
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
 

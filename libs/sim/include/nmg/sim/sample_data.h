@@ -2,6 +2,7 @@
 // The content of the samples as plain structs: the logic works on these, the
 // DDS nodes convert them to and from the generated IDL types.
 #include <cstdint>
+#include <vector>
 
 #include "nmg/core/process_id.h"
 #include "nmg/core/sim_time.h"
@@ -28,10 +29,17 @@ struct CommandData {
   double omega_rad_s = 0, v_peak_v = 0, delta_rad = 0;
 };
 
+// Another MG's islanded setpoints, passed on hop by hop (setpoints_from: consensus).
+struct RelayedSetpointData {
+  std::uint16_t mg_id = 0;
+  double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
+};
+
 struct ConsensusData {
   std::uint16_t ibr_id = 0;
   double omega_secondary_rad_s = 0, q_ratio = 0, theta_rad = 0;
   double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
+  std::vector<RelayedSetpointData> relayed;  // every other MG's the sender knows
 };
 
 struct SyncData {
