@@ -31,6 +31,9 @@ cases:
   - {name: TextForANumber, file: scenarios/wrong_type_duration.yaml,
      expect: ["time.duration_s (line 4)", "must be a number, not 'ten'"]}
   - {name: MappingForAList, file: scenarios/wrong_type_list.yaml, expect: ["microgrids (line 3)", "must be a list"]}
+  # fuzz_scenario's find: yaml-cpp's own exception got out (exit 1, "error: bad conversion")
+  - {name: MappingForAFieldName, file: scenarios/field_name_not_a_word.yaml,
+     expect: ["ibrs[1] (line 5)", "a field name must be a plain word"]}
   - {name: UnknownPlantModel, file: scenarios/unknown_plant_model.yaml,
      expect: ["plant.model (line 3)", "must be standin or emt, not 'emtp'"]}
   - {name: UnknownAgentModel, file: scenarios/unknown_agent_model.yaml,

@@ -18,10 +18,10 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BadInput {
-  std::string name;  // the test's name
-  std::string path;  // absolute
-  bool absent = false;               // the case is a file that does not exist
-  std::vector<std::string> expect;   // texts stderr must hold besides the path
+  std::string name;                 // the test's name
+  std::string path;                 // absolute
+  bool absent = false;              // the case is a file that does not exist
+  std::vector<std::string> expect;  // texts stderr must hold besides the path
 };
 
 // gtest names a failing case by this, not by its bytes.
