@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -156,6 +157,7 @@ struct DdsRun {
     std::string stop_reason;
     auto last_observed = SteadyClock::now() - std::chrono::seconds(1);
     PlantWatch plant_watch(s);
+    std::set<ProcessId> startup_retries;  // followers started again after a start-up crash
     while (!plant_exit && stop_reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
@@ -165,6 +167,15 @@ struct DdsRun {
       for (const auto& e : sup.reap()) {
         if (e.who == plant) {
           plant_exit = e;
+        } else if (e.signaled && e.signal == SIGSEGV && !sim::read_progress(opt.out_dir) &&
+                   startup_retries.insert(e.who).second) {
+          // Before tick 0 nothing of the run depends on it yet. A follower dying of
+          // SIGSEGV inside Fast DDS's start-up (rare: 4 times in about 60 runs with
+          // two runs at once on 2 cores, not reproduced alone; no core kept) is
+          // started once more; the others match its new endpoints.
+          events.log(0, "process_restarted", to_string(e.who) + ": " + e.describe() + " during start-up, started again");
+          spawn(e.who, e.who.role == Role::Agent ? "ibr_agent" : "breaker_relay", e.who.id);
+          write_process_table(sup);
         } else if (e.signaled || e.exit_code != 0) {
           // A follower exits 0 only after the final clock or a stop command.
           note_lost(e);
