@@ -9,11 +9,11 @@ function(nmg_fastddsgen)
   set(sources)
   foreach(idl ${ARG_IDL})
     get_filename_component(stem ${idl} NAME_WE)
-    set(gen ${out_dir}/${stem}.cxx ${out_dir}/${stem}PubSubTypes.cxx ${out_dir}/${stem}TypeObject.cxx)
+    set(gen ${out_dir}/${stem}.cxx ${out_dir}/${stem}PubSubTypes.cxx)
     add_custom_command(
       OUTPUT ${gen}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
-      COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -typeobject -d ${out_dir} ${idl}
+      COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -d ${out_dir} ${idl}
       DEPENDS ${idl}
       COMMENT "fastddsgen ${stem}.idl"
       VERBATIM)
