@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -18,6 +17,7 @@
 #include "fault_command.h"
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
+#include "nmg/scenario/wiring.h"
 #include "nmg/scenario/yaml_extends.h"
 #include "nmg/sim/event_log.h"
 #include "nmg/models/in_process_run.h"
@@ -25,7 +25,7 @@
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/progress_file.h"
 #include "results.h"
-#include "shm_cleanup.h"
+#include "nmg/dds/shm_cleanup.h"
 #include "supervisor.h"
 
 namespace nmg::launcher {
@@ -131,13 +131,17 @@ struct DdsRun {
   int go() {
     DomainLock lock = DomainLock::acquire(opt.domain_id ? opt.domain_id : s.dds.domain_id);
     outcome.domain_id = lock.id();
-    ShmJanitor janitor(lock.id());
+    dds::ShmJanitor janitor(lock.id());
     ControlChannel channel(lock.id(), s);
     Supervisor sup;
+    int replacements = 0;  // started so far: each takes a participant id of its own
     const ProcessId plant{Role::Plant, 0};
     auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id, bool restarted = false) {
       std::vector<std::string> argv = node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id);
-      if (restarted) argv.push_back("--restarted");
+      if (restarted) {
+        const int participant = make_wiring(s).replacement_participant_index(replacements++);
+        argv.insert(argv.end(), {"--restarted", "--participant-id", std::to_string(participant)});
+      }
       sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", restarted);
     };
     FaultActions faults(s.faults.processes, sup, [&](ProcessId who) {
@@ -157,7 +161,6 @@ struct DdsRun {
     std::string stop_reason;
     auto last_observed = SteadyClock::now() - std::chrono::seconds(1);
     PlantWatch plant_watch(s);
-    std::set<ProcessId> startup_retries;  // followers started again after a start-up crash
     while (!plant_exit && stop_reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
@@ -167,15 +170,6 @@ struct DdsRun {
       for (const auto& e : sup.reap()) {
         if (e.who == plant) {
           plant_exit = e;
-        } else if (e.signaled && e.signal == SIGSEGV && !sim::read_progress(opt.out_dir) &&
-                   startup_retries.insert(e.who).second) {
-          // Before tick 0 nothing of the run depends on it yet. A follower dying of
-          // SIGSEGV inside Fast DDS's start-up (rare: 4 times in about 60 runs with
-          // two runs at once on 2 cores, not reproduced alone; no core kept) is
-          // started once more; the others match its new endpoints.
-          events.log(0, "process_restarted", to_string(e.who) + ": " + e.describe() + " during start-up, started again");
-          spawn(e.who, e.who.role == Role::Agent ? "ibr_agent" : "breaker_relay", e.who.id);
-          write_process_table(sup);
         } else if (e.signaled || e.exit_code != 0) {
           // A follower exits 0 only after the final clock or a stop command.
           note_lost(e);
