@@ -1,7 +1,6 @@
 add_library(nmg_launcher STATIC
   supervisor.cpp
   domain_lock.cpp
-  shm_cleanup.cpp
   control_channel.cpp
   results.cpp
   report_command.cpp

@@ -86,9 +86,7 @@ TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
 }
 
 // `nmg fault` from another shell: a killed agent is restarted on demand and rejoins.
-// Disabled: passes locally, but on the fresh-clone CI machine the replacement never
-// matched an endpoint (docs/faults.md, "Known problems").
-TEST(Failures, DISABLED_AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
+TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
   const std::string out = fresh_dir("fault_on_demand");
   const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "on_demand_7mg.yaml",
                                                 "duration_s: 6.0", "duration_s: 20.0");

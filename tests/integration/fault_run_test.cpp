@@ -36,9 +36,7 @@ double close_time(const nlohmann::json& s, int breaker) {
   return t.is_null() ? std::numeric_limits<double>::infinity() : t.get<double>();
 }
 
-// Every fault kind at once: a pause, a delay, a lossy link, a cut and a kill. A restart is
-// left out: on the fresh-clone CI machine the replacement process never matched a single
-// endpoint (all 0/1) though it does locally; to be found (docs/faults.md, "Known problems").
+// Every fault kind at once: a pause, a delay, a lossy link, a cut, a kill and a restart.
 const std::string kEveryFault =
     "time: {duration_s: 8.0}\n"
     "faults:\n"
@@ -46,7 +44,8 @@ const std::string kEveryFault =
     "  - {delay: agent4, at_s: 3.0, until_s: 4.0, delay_ms: 200}\n"
     "  - {link: {from: 1, to: 2}, at_s: 1.0, until_s: 5.0, loss: 0.5, latency_ms: 30}\n"
     "  - {cut: {between: [5, 6]}, at_s: 4.0, until_s: 4.5}\n"
-    "  - {kill: agent7, at_s: 5.5}\n";
+    "  - {kill: agent7, at_s: 5.5}\n"
+    "  - {restart: agent7, at_s: 6.5}\n";
 
 TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
   const std::string scenario = paper_with("every_fault", kEveryFault);
@@ -65,12 +64,17 @@ TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
     EXPECT_EQ(first_difference(dds + "/" + p + ".csv", ref + "/" + p + ".csv"), "") << p << ".csv";
   }
   const std::string events = read_text(dds + "/events.csv");
-  for (const std::string e : {"agent2,paused,scheduled pause", "agent2,rejoined", "agent7,killed,scheduled kill"}) {
+  for (const std::string e : {"agent2,paused,scheduled pause", "agent2,rejoined", "agent7,killed,scheduled kill",
+                              "launcher,process_restarted,agent7", "plant,process_joined,agent7: back by the fault schedule",
+                              "agent7,rejoined"}) {
     EXPECT_NE(events.find(e), std::string::npos) << e << "\n" << events;
   }
-  // The killed agent's file holds exactly its rows up to the tick before its kill.
+  // The restarted agent's file has its predecessor's rows, then its own from the restart tick.
+  const auto rows = csv_rows(dds + "/agent7.csv");
   const auto first_tick_at = [](long long t_ns) { return (t_ns + 11'100'000 - 1) / 11'100'000; };
-  EXPECT_EQ(static_cast<long long>(csv_rows(dds + "/agent7.csv").size()), 1 + first_tick_at(5'500'000'000));
+  const long long kill_tick = first_tick_at(5'500'000'000), restart_tick = first_tick_at(6'500'000'000);
+  const long long last_tick = 720;  // 8 s; the last tick is recorded by the plant only
+  EXPECT_EQ(static_cast<long long>(rows.size()), 1 + kill_tick + (last_tick - restart_tick));
   const auto summary = read_json(dds + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
   EXPECT_TRUE(summary["stable"].get<bool>());

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "nmg/sim/progress_file.h"
-#include "shm_cleanup.h"
+#include "nmg/dds/shm_cleanup.h"
 
 namespace nmg::test {
 
@@ -176,14 +176,14 @@ std::set<std::string> shm_files_of(const std::vector<pid_t>& pids) {
 }
 
 std::vector<std::string> left_behind(const std::set<std::string>& files, int domain_id) {
-  const auto used = launcher::shm_paths_in_use("/dev/shm");
+  const auto used = dds::shm_paths_in_use("/dev/shm");
   std::vector<std::string> left;
   for (const auto& name : files) {
     if (fs::exists("/dev/shm/" + name)) left.push_back(name);
   }
   for (const auto& e : fs::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
-    if (launcher::is_domain_port_file(name, domain_id) && !used.count(name)) left.push_back(name);
+    if (dds::is_domain_port_file(name, domain_id) && !used.count(name)) left.push_back(name);
   }
   return left;
 }

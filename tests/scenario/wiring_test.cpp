@@ -1,3 +1,5 @@
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "nmg/scenario/scenario_loader.h"
@@ -27,6 +29,23 @@ TEST(Wiring, ParticipantIdsAreDistinctAndDense) {
   std::sort(ids.begin(), ids.end());
   for (int k = 0; k < static_cast<int>(ids.size()); ++k) EXPECT_EQ(ids[k], k);
   EXPECT_EQ(w.participant_count(), 15);
+}
+
+// A replacement never reuses a live or dead participant's id (and so its ports),
+// and unicast discovery reaches every id a run can use.
+TEST(Wiring, ReplacementsTakeIdsOfTheirOwnWithinTheDiscoveryRange) {
+  const Scenario s = load_scenario(NMG_SOURCE_DIR "/configs/standin_7mg.yaml");
+  const Wiring w = make_wiring(s);
+  std::set<int> ids;
+  for (int n = 0; n < Wiring::kReplacementIds; ++n) {
+    const int id = w.replacement_participant_index(n);
+    EXPECT_GE(id, 15);
+    EXPECT_LT(id, w.discovery_range());
+    ids.insert(id);
+  }
+  EXPECT_EQ(static_cast<int>(ids.size()), Wiring::kReplacementIds);
+  // The ninth replacement takes the first one's id: that one is long gone by then.
+  EXPECT_EQ(w.replacement_participant_index(Wiring::kReplacementIds), w.replacement_participant_index(0));
 }
 
 }  // namespace

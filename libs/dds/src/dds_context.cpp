@@ -20,7 +20,7 @@ namespace rtps = eprosima::fastdds::rtps;
 // Transports as configured: shared memory (optional) and UDP restricted to
 // loopback, which is always on because the launcher uses only UDP. A run
 // lives on one host; other hosts come through XML profiles.
-void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int participant_count) {
+void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int discovery_range) {
   q.transport().use_builtin_transports = false;
   if (cfg.transport == "shm+udp") {
     q.transport().user_transports.push_back(std::make_shared<rtps::SharedMemTransportDescriptor>());
@@ -29,7 +29,7 @@ void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int par
   udp->interfaceWhiteList.emplace_back("127.0.0.1");
   // Unicast discovery probes exactly the run's participant ids (the default
   // of 4 leaves participants of a 15-process run undiscovered).
-  udp->maxInitialPeersRange = static_cast<uint32_t>(participant_count);
+  udp->maxInitialPeersRange = static_cast<uint32_t>(discovery_range);
   q.transport().user_transports.push_back(udp);
   eprosima::fastrtps::rtps::Locator_t peer;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
@@ -58,7 +58,7 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
       throw std::runtime_error(cfg.profiles_xml + " has no participant profile named 'nmg_participant'");
     }
   } else {
-    set_transports(q, cfg, spec.participant_count);
+    set_transports(q, cfg, spec.discovery_range);
   }
   q.wire_protocol().participant_id = spec.participant_id;
   q.name(to_string(self_));

@@ -11,6 +11,7 @@
 
 #include "nmg/core/input_error.h"
 #include "nmg/dds/duration.h"
+#include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/topics.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/wiring.h"
@@ -42,12 +43,22 @@ void install_signals(int parent_pid) {
   }
 }
 
+// The launcher's janitor removes a run's shared-memory files at its end; a
+// launcher killed by SIGKILL cannot. Fast DDS does not always remove its port
+// files when every participant of a run closes at once (seen on a loaded 2-core
+// machine: up to 9 port files left), so each process of an orphaned run removes
+// the files of the run's domain that no live process holds: the last one out
+// leaves none.
+void clean_up_after_a_dead_launcher(int domain_id) {
+  if (g_parent_pid > 0 && getppid() != g_parent_pid) ShmJanitor(domain_id).clean();
+}
+
 }  // namespace
 
 ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
   const Wiring w = make_wiring(s);
-  return ParticipantSpec{args.domain_id, self, w.participant_index(self), w.participant_count(),
-                         s.time.control_period_ns};
+  const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
+  return ParticipantSpec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns};
 }
 
 bool stop_requested() { return g_stop != 0 || (g_parent_pid > 0 && getppid() != g_parent_pid); }
@@ -66,6 +77,9 @@ int node_main(int argc, char** argv, Role role,
   app.add_option("--parent-pid", args.parent_pid, "exit when this process exits");
   app.add_flag("--restarted", args.restarted,
                "replaces a killed process mid-run: appends to its outputs, joins at the first clock it sees");
+  app.add_option("--participant-id", args.participant_id,
+                 "DDS participant id (default: the process's own in the run; the launcher gives a replacement a new one)")
+      ->check(CLI::Range(0, 100));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,7 +89,9 @@ int node_main(int argc, char** argv, Role role,
   spdlog::set_pattern("[%H:%M:%S.%e] [" + to_string(ProcessId{role, args.id}) + "] %v");
   try {
     const Scenario s = load_scenario(args.scenario_path);
-    return body(args, s);
+    const int code = body(args, s);  // the participant is deleted by now
+    clean_up_after_a_dead_launcher(args.domain_id);
+    return code;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -90,6 +90,10 @@ int Wiring::participant_index(ProcessId p) const {
 
 int Wiring::participant_count() const { return 2 + static_cast<int>(scenario->ibrs.size() + scenario->breakers.size()); }
 
+int Wiring::replacement_participant_index(int nth_replacement) const {
+  return participant_count() + nth_replacement % kReplacementIds;
+}
+
 LinkModel make_link_model(const Scenario& s) {
   LinkModel m(s.seed, s.clock(), s.communication.default_agent_link);
   // Relay links have their own default; set it on every agent -> relay pair.

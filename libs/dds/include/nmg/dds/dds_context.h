@@ -23,7 +23,7 @@ struct ParticipantSpec {
   int domain_id = 0;
   ProcessId self;
   int participant_id = -1;     // Wiring::participant_index
-  int participant_count = 0;   // Wiring::participant_count: the unicast discovery range
+  int discovery_range = 0;     // Wiring::discovery_range: the participant ids unicast discovery probes
   std::int64_t control_period_ns = 1;
 };
 

@@ -24,6 +24,7 @@ struct NodeArgs {
   std::int64_t run_epoch_ns = 0;  // the launcher's wall-clock start of the run
   int parent_pid = 0;             // exit when this process goes away
   bool restarted = false;         // started mid-run in place of a killed one: join at the first clock seen
+  int participant_id = -1;        // -1: Wiring::participant_index of the process
 };
 
 // The participant of a node process of this run.

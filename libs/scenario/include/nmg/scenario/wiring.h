@@ -29,6 +29,14 @@ struct Wiring {
   // simultaneous starts and keep the unicast discovery range exact.
   int participant_index(ProcessId p) const;
   int participant_count() const;
+  // A replacement (restarted) process takes a participant id of its own,
+  // participant_count() + (n mod kReplacementIds) for the run's n-th
+  // replacement: reusing its predecessor's id would reuse its ports, and
+  // Fast DDS peers keep writing to the dead process's shared-memory port.
+  static constexpr int kReplacementIds = 8;
+  int replacement_participant_index(int nth_replacement) const;
+  // The participant ids unicast discovery probes: originals and replacements.
+  int discovery_range() const { return participant_count() + kReplacementIds; }
 
   const Scenario* scenario = nullptr;
 };

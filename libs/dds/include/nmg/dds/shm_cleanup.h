@@ -10,7 +10,7 @@
 #include <sys/types.h>
 #include <vector>
 
-namespace nmg::launcher {
+namespace nmg::dds {
 
 class ShmJanitor {
  public:
@@ -33,4 +33,4 @@ bool is_domain_port_file(const std::string& name, int domain_id);
 // The /dev/shm names the processes hold (open or mapped); every process when pids is empty.
 std::set<std::string> shm_paths_in_use(const std::string& dir, const std::vector<pid_t>& pids = {});
 
-}  // namespace nmg::launcher
+}  // namespace nmg::dds

@@ -1,10 +1,10 @@
-#include "shm_cleanup.h"
+#include "nmg/dds/shm_cleanup.h"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-namespace nmg::launcher {
+namespace nmg::dds {
 
 namespace fs = std::filesystem;
 
@@ -82,4 +82,4 @@ std::vector<std::string> ShmJanitor::clean() const {
   return removed;
 }
 
-}  // namespace nmg::launcher
+}  // namespace nmg::dds
