@@ -67,6 +67,7 @@ TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
                                                 "duration_s: 6.0", "duration_s: 20.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
+  const auto shm_files = shm_files_of(child_pids(out));
   const pid_t agent = pid_of(out, "agent4");
   ASSERT_EQ(kill(agent, SIGSTOP), 0);
   std::this_thread::sleep_for(6s);  // past the 4 s lease
@@ -83,6 +84,7 @@ TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
   const std::string last = plant.back();
   EXPECT_NE(last.find(",127,63"), std::string::npos) << last;  // live agents 1-7, relays 1-6
   EXPECT_TRUE(all_gone(child_pids(out), 3s));
+  EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
 // `nmg fault` from another shell: a killed agent is restarted on demand and rejoins.
@@ -92,6 +94,7 @@ TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
                                                 "duration_s: 6.0", "duration_s: 20.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
+  const auto shm_files = shm_files_of(child_pids(out));
   ASSERT_EQ(run_nmg({"fault", out, "kill", "agent3"}).exit_code, 0);
   std::this_thread::sleep_for(1s);
   ASSERT_EQ(run_nmg({"fault", out, "restart", "agent3"}).exit_code, 0);
@@ -104,6 +107,8 @@ TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
   }
   EXPECT_NE(csv_rows(out + "/plant.csv").back().find(",127,63"), std::string::npos);  // every agent live at the end
   EXPECT_TRUE(all_gone(child_pids(out), 3s));
+  // The killed agent's files and the replacement's (of the domain's ports) are gone too.
+  EXPECT_EQ(left_behind(shm_files, read_json(out + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
 TEST(Failures, FaultOnDemandWithoutARunningRunIsBadInput) {
