@@ -49,7 +49,8 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, follower_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
       status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
-      recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation) {
+      recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
+      waveform_recorder_(sim::open_waveform_recorder(args.out_dir, core_.waveforms())) {
   for (const auto& i : s.ibrs) {
     measurement_writers_.push_back(
         ctx_.writer<msg::MeasurementPubSubType>(dds::measurement_topic(i.id), QosClass::TickStream, 1));
@@ -253,10 +254,12 @@ int PlantNode::run() {
     }
     exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
     publish_breaker_changes(core_.advance());
+    if (waveform_recorder_) waveform_recorder_->record();
     report_progress(false);
   }
   report_progress(true);
   recorder_.flush();
+  if (waveform_recorder_) waveform_recorder_->flush();
   write_timing();
   events_.log(core_.tick(), code == 0 ? "run_finished" : "run_incomplete", "");
   status_.publish(code == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED, "");

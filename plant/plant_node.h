@@ -5,6 +5,7 @@
 // period. Drops processes that die (DDS liveliness, the launcher's word, or a
 // stall) so that the run never hangs.
 #include <chrono>
+#include <memory>
 #include <vector>
 
 #include "nmg/dds/every.h"
@@ -13,6 +14,7 @@
 #include "nmg/sim/csv_recorder.h"
 #include "nmg/sim/event_log.h"
 #include "nmg/sim/plant_core.h"
+#include "nmg/sim/waveform_recorder.h"
 #include "nmgPubSubTypes.h"
 
 namespace nmg {
@@ -56,6 +58,7 @@ class PlantNode {
   std::vector<dds::Reader<msg::BreakerCommand>> breaker_command_readers_;
   dds::Reader<msg::ProcessStatus> status_reader_;
   sim::CsvRecorder recorder_;
+  std::unique_ptr<sim::WaveformRecorder> waveform_recorder_;  // only when the plant records waveforms
   IdMask ready_agents_ = 0, ready_relays_ = 0;
   bool stop_ = false;
   std::vector<std::int64_t> exchange_ns_;

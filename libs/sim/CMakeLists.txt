@@ -8,6 +8,7 @@ add_library(nmg_sim STATIC
   src/plant_core.cpp
   src/standin.cpp
   src/csv_recorder.cpp
+  src/waveform_recorder.cpp
   src/event_log.cpp
   src/output_files.cpp
   src/progress_file.cpp)

@@ -97,6 +97,10 @@ cases:
      expect: ["ibrs[0].bus", "PCC bus 12 has no phase 1", "an inverter needs all three"]}
   - {name: IbrOnBusOfAnotherMicrogrid, file: scenarios/ibr_bus_in_other_mg.yaml,
      expect: ["ibrs[1].bus", "microgrid mg2: PCC bus 8 is not one of its buses"]}
+  - {name: WaveformOfUnknownBus, file: scenarios/waveform_unknown_bus.yaml,
+     expect: ["plant.emt.waveforms.nodes[1]", "no bus '1300' in the plant's circuit"]}
+  - {name: WaveformOfPhaseFour, file: scenarios/waveform_bad_phase.yaml,
+     expect: ["plant.emt.waveforms.nodes[0]", "the phase after the dot must be 1, 2 or 3"]}
 
   # Feeders (OpenDSS): the file and line of the problem
   - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,

@@ -8,6 +8,7 @@ nmg_add_test(nmg_emt_plant_tests
     islanded_microgrid_test.cpp
     no_allocation_test.cpp
     plant_test_support.cpp
+    waveform_test.cpp
   LIBS nmg_emt_plant nmg_powerflow
   LABELS unit
   TIMEOUT 300)

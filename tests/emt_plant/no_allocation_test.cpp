@@ -1,5 +1,6 @@
 // advance() allocates nothing: operator new is counted (allocation_counter.hpp) over whole
-// control periods of the averaged and the switching bridge (breaker event included).
+// control periods of the averaged and the switching bridge (breaker event included), and with
+// raw waveforms recorded.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
@@ -8,10 +9,11 @@
 namespace nmg::emt_plant::test {
 namespace {
 
-long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns) {
+long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns, WaveformRequest waveforms = {}) {
   EmtPlantConfig c = test_config();
   c.bridge = bridge;
   c.emt_step_ns = step_ns;
+  c.waveforms = std::move(waveforms);
   EmtPlantModel plant(c);
   apply_fixed_references(plant);
   run_for(plant, 0.05);
@@ -24,6 +26,11 @@ long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns) 
 TEST(EmtPlantModel, AdvanceDoesNotAllocate) {
   EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::averaged, 20'000), 0);
   EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::switching, 5'000), 0);
+}
+
+// Raw waveforms at every step, sampled into the rows reserved for one control period.
+TEST(EmtPlantModel, AdvanceRecordingWaveformsDoesNotAllocate) {
+  EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::switching, 5'000, WaveformRequest{.nodes = {"13", "7.2"}}), 0);
 }
 
 }  // namespace

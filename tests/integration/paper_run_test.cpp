@@ -16,10 +16,13 @@ namespace nmg::test {
 namespace {
 
 // The averaged variant, extended in the test folder with its horizon and an absolute feeder path.
-std::string averaged_paper_scenario(const std::string& name, const std::string& duration) {
+// `emt_extra`: more fields of plant.emt, as "key: value, ...".
+std::string averaged_paper_scenario(const std::string& name, const std::string& duration,
+                                    const std::string& emt_extra = "") {
   return scenario_extending(source_path("configs/ieee123_nmg7_averaged.yaml"), name + ".yaml",
                             "time: {duration_s: " + duration + "}\nplant: {emt: {feeder: " +
-                                source_path("configs/ieee123/IEEE123Master.dss") + "}}");
+                                source_path("configs/ieee123/IEEE123Master.dss") +
+                                (emt_extra.empty() ? "" : ", " + emt_extra) + "}}");
 }
 
 // Column `name` of the last row of a CSV file.
@@ -36,14 +39,21 @@ double last_value(const std::string& csv, const std::string& name) {
 
 TEST(PaperRun, FifteenProcessesOnTheEmtPlantEqualTheInProcessRunAndStartEveryMicrogrid) {
   // 2.5 s: past the 0.5 s soft start and the settling of the islands.
-  const std::string scenario = averaged_paper_scenario("paper_short", "2.5");
+  // With raw waveforms of MG1's PCC bus over the last 0.5 s, every 50th 20 us step (1 ms).
+  const std::string scenario = averaged_paper_scenario(
+      "paper_short", "2.5", "waveforms: {nodes: [\"8\"], every_n_steps: 50, from_s: 2.0}");
   const std::string dds = fresh_dir("paper_dds"), ref = fresh_dir("paper_ref");
   const Finished run = run_nmg({"run", scenario, "--out", dds, "--quiet"}, std::chrono::seconds(200));
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   ASSERT_EQ(run_nmg({"run", scenario, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
-  for (const std::string f : {"plant", "agent1", "agent4", "agent7", "relay1", "relay6"}) {
+  for (const std::string f : {"plant", "agent1", "agent4", "agent7", "relay1", "relay6", "waveforms"}) {
     EXPECT_EQ(first_difference(dds + "/" + f + ".csv", ref + "/" + f + ".csv"), "") << f << ".csv";
   }
+  // 2.0 s to the last tick's end (225 ticks of 11.1 ms = 2.4975 s), one row per ms.
+  const auto waves = csv_rows(dds + "/waveforms.csv");
+  EXPECT_EQ(waves.front(), "time_s,v_8.1,v_8.2,v_8.3");
+  EXPECT_EQ(waves.size(), 1u + 498u);
+  EXPECT_EQ(waves[1].substr(0, 12), "2.000000000,");
   // Black start done: every island formed at f* = 60 Hz and near V* (paper Table II). The
   // breakers are still open at 2.5 s, so each inverter carries its own microgrid, and the EMT
   // agrees with a second method: P* and Q* are the served load of the phasor power flow of

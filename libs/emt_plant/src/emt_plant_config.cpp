@@ -37,6 +37,8 @@ void EmtPlantConfig::validate() const {
     if (!names.insert(b).second) fail("breaker " + b + " listed twice in breaker_ids");
     layout.breaker(b);
   }
+  if (waveforms.every_n_steps < 1) fail("waveforms.every_n_steps must be >= 1");
+  if (waveforms.from_ns > waveforms.to_ns) fail("waveforms: the window ends before it starts");
   inverter.validate();
 }
 

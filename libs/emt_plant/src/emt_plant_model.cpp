@@ -25,6 +25,11 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
     inv->initialize_zero();  // black start: the agents' soft start ramps V* from 0
     inverters_.push_back(inv.get());
   }
+  if (config.waveforms.enabled()) {
+    waveforms_ = std::make_unique<WaveformProbe>(
+        resolve_waveform_channels(plant_.circuit.description, config.waveforms.nodes), config.waveforms, step_ns_,
+        config.control_period_ns);
+  }
   for (std::size_t k = 0; k < ibrs_.size(); ++k) {
     const std::size_t id = ibrs_[k].ibr_id;
     if (index_of_ibr_.size() <= id) index_of_ibr_.resize(id + 1, -1);
@@ -67,6 +72,7 @@ void EmtPlantModel::advance(SimTimeNs t_from, SimTimeNs t_to) {
   if (t_to <= t_from || (t_to - t_from) % step_ns_ != 0)
     throw std::invalid_argument(at_time(time_ns()) + "advance to " + std::to_string(t_to) +
                                 " ns is not a whole number of " + std::to_string(step_ns_) + " ns steps");
+  if (waveforms_) waveforms_->begin_advance();
   try {
     run_steps((t_to - t_from) / step_ns_);
   } catch (const emt::SolverError& e) {
@@ -82,6 +88,7 @@ void EmtPlantModel::run_steps(std::int64_t steps) {
     for (inverter::GridFormingInverter* inv : inverters_) inv->before_step(t_s);
     simulation_->step();
     for (inverter::GridFormingInverter* inv : inverters_) inv->after_step(*simulation_);
+    if (waveforms_) waveforms_->sample(*simulation_);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "nmg/models/emt_plant_params.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "nmg/core/input_error.h"
@@ -47,6 +48,19 @@ void read_slot(const YamlField& f, feeder::SlotOptions& o) {
   f.allow_keys({"x_percent", "r_percent"});
   if (f["x_percent"].present()) o.x_percent = f["x_percent"].as_double_in(0.01, 50.0);
   if (f["r_percent"].present()) o.r_percent = f["r_percent"].as_double_in(0.0, 50.0);
+}
+
+// plant.emt.waveforms: {nodes: ["150", "8.1"], every_n_steps: 5, from_s: 3.0, to_s: 3.2}
+void read_waveforms(const YamlField& f, emt_plant::WaveformRequest& w) {
+  if (!f.present()) return;
+  f.allow_keys({"nodes", "every_n_steps", "from_s", "to_s"});
+  const YamlField nodes = f.required("nodes");
+  nodes.for_each([&](const YamlField& n) { w.nodes.push_back(n.as_string()); });
+  if (w.nodes.empty()) nodes.fail("must list at least one bus or bus.phase");
+  if (f["every_n_steps"].present()) w.every_n_steps = static_cast<int>(f["every_n_steps"].as_int_in(1, 1000000));
+  if (f["from_s"].present()) w.from_ns = std::llround(1e9 * f["from_s"].as_double_in(0.0, 1.0e6));
+  if (f["to_s"].present()) w.to_ns = std::llround(1e9 * f["to_s"].as_double_in(0.0, 1.0e6));
+  if (w.to_ns < w.from_ns) f["to_s"].fail("must not be before from_s");
 }
 
 void place_ibrs(const Scenario& s, emt_plant::EmtPlantConfig& c) {
@@ -102,7 +116,7 @@ void name_breakers(const Scenario& s, emt_plant::EmtPlantConfig& c) {
 emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   if (!s.plant_emt) throw InputError(s.source_file, "plant.emt", "is required with plant.model: emt");
   const YamlField& f = *s.plant_emt;
-  f.allow_keys({"feeder", "bridge", "regulator_taps", "inverter", "transformer", "min_rcond"});
+  f.allow_keys({"feeder", "bridge", "regulator_taps", "inverter", "transformer", "min_rcond", "waveforms"});
   emt_plant::EmtPlantConfig c;
   c.feeder_master_file = feeder_path(s, f.required("feeder"));
   const std::string bridge = f["bridge"].as_string_or("averaged");
@@ -118,6 +132,7 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   }
   read_inverter(f["inverter"], c.inverter);
   read_slot(f["transformer"], c.slot);
+  read_waveforms(f["waveforms"], c.waveforms);
   if (f["min_rcond"].present()) c.min_rcond = f["min_rcond"].as_double_in(0.0, 1.0);
   c.emt_step_ns = s.time.emt_step_ns;
   c.control_period_ns = s.time.control_period_ns;

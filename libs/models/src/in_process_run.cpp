@@ -7,6 +7,7 @@
 #include "nmg/models/model_factory.h"
 #include "nmg/sim/agent_core.h"
 #include "nmg/sim/csv_recorder.h"
+#include "nmg/sim/waveform_recorder.h"
 #include "nmg/sim/event_log.h"
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/plant_core.h"
@@ -56,6 +57,7 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
                  : nullptr;
   };
   if (write) plant_rec = std::make_unique<CsvRecorder>(timeseries_path(out_dir, plant_id), plant, s.clock(), s.record_decimation);
+  const auto waveform_rec = write ? open_waveform_recorder(out_dir, plant.waveforms()) : nullptr;
   for (const auto& a : agents) recorders.push_back(recorder_of({Role::Agent, a.id()}, a.logic(), false));
   for (const auto& r : relays) recorders.push_back(recorder_of({Role::Relay, r.id()}, r.logic(), false));
   const FaultSchedule& faults = s.faults.processes;
@@ -96,6 +98,7 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     plant.advance();
     stats.tick_ns.push_back(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    if (waveform_rec) waveform_rec->record();
     ++stats.ticks;
   }
   return stats;

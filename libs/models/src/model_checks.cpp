@@ -62,9 +62,12 @@ void check_emt_plant(const Scenario& s) {
   const emt_plant::EmtPlantConfig config = emt_plant_config(s);
   check_ibr_buses(s, config, read_feeder(s, config));
   try {
-    (void)emt_plant::build_plant_circuit(config);
+    const emt_plant::PlantCircuit plant = emt_plant::build_plant_circuit(config);
+    (void)emt_plant::resolve_waveform_channels(plant.circuit.description, config.waveforms.nodes);
   } catch (const InputError&) {
     throw;
+  } catch (const emt_plant::WaveformNodeError& e) {
+    throw InputError(s.source_file, "plant.emt.waveforms.nodes[" + std::to_string(e.index) + "]", e.what());
   } catch (const std::exception& e) {
     throw InputError(s.source_file, "plant.emt", e.what());
   }

@@ -8,4 +8,6 @@ std::string events_path(const std::string& out_dir, ProcessId p) {
   return out_dir + "/events_" + to_string(p) + ".jsonl";
 }
 
+std::string waveforms_path(const std::string& out_dir) { return out_dir + "/waveforms.csv"; }
+
 }  // namespace nmg::sim

@@ -11,6 +11,7 @@
 #include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/inverter/grid_forming_inverter.hpp"
 #include "nmg/inverter/inverter_params.hpp"
+#include "nmg/emt_plant/waveform_probe.hpp"
 #include "nmg/network/regulators.hpp"
 
 namespace nmg::emt_plant {
@@ -53,6 +54,7 @@ struct EmtPlantConfig {
   std::vector<std::string> breaker_ids = brief_breaker_order();  // breaker id k -> entry k - 1
   // Below this KLU reciprocal condition estimate the matrix counts as singular (nmg_emt default).
   double min_rcond = 1e-10;
+  WaveformRequest waveforms{};  // raw node voltages on request; none by default
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -44,6 +44,8 @@ class EmtPlantModel final : public sim::PlantModel {
   // std::invalid_argument otherwise.
   void advance(SimTimeNs t_from, SimTimeNs t_to) override;
   sim::MeasurementData measure(std::uint16_t ibr_id) const override;
+  // The requested node voltages of the last advance (EmtPlantConfig::waveforms), or null.
+  const sim::WaveformSource* waveforms() const override { return waveforms_.get(); }
 
   // ibr<i>_p_w, ibr<i>_q_var, ibr<i>_v_peak_v, ibr<i>_f_hz, ibr<i>_theta_rad per IBR.
   std::vector<std::string> record_columns() const override;
@@ -71,6 +73,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::unique_ptr<emt::Simulation> simulation_;
   std::vector<inverter::GridFormingInverter*> inverters_;  // the loop's view of plant_.inverters
   std::vector<int> index_of_ibr_;                         // ibr_id -> index, -1 if none
+  std::unique_ptr<WaveformProbe> waveforms_;              // only when requested
 };
 
 }  // namespace nmg::emt_plant

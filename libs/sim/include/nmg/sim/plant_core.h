@@ -50,6 +50,8 @@ class PlantCore : public Recordable {
 
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
+  // The model's raw waveforms of the last advance, if it records any.
+  const WaveformSource* waveforms() const { return model_->waveforms(); }
 
  private:
   void open_tick();

@@ -5,6 +5,7 @@
 
 #include "nmg/sim/recordable.h"
 #include "nmg/sim/sample_data.h"
+#include "nmg/sim/waveform_source.h"
 
 namespace nmg::sim {
 
@@ -15,6 +16,8 @@ class PlantModel : public Recordable {
   // Advances from t_from to t_to (one control period).
   virtual void advance(SimTimeNs t_from, SimTimeNs t_to) = 0;
   virtual MeasurementData measure(std::uint16_t ibr_id) const = 0;
+  // Raw waveforms of the last advance, when the model records any.
+  virtual const WaveformSource* waveforms() const { return nullptr; }
 };
 
 }  // namespace nmg::sim
