@@ -4,37 +4,6 @@
 #include <stdexcept>
 
 namespace nmg {
-namespace {
-
-// The ticks [from, to) a fault keeps its target out; a kill lasts until the
-// target's next restart (or the end of the run).
-struct OutInterval {
-  Tick from, to;
-};
-
-constexpr Tick kForever = INT64_MAX;
-
-std::vector<OutInterval> out_intervals(const std::vector<ProcessFault>& faults, ProcessId who) {
-  std::vector<OutInterval> out;
-  for (std::size_t i = 0; i < faults.size(); ++i) {
-    const ProcessFault& f = faults[i];
-    if (f.target != who) continue;
-    if (f.kind == ProcessFaultKind::Pause) out.push_back({f.at_tick, f.until_tick});
-    if (f.kind == ProcessFaultKind::Kill) {
-      Tick back = kForever;
-      for (std::size_t j = i + 1; j < faults.size(); ++j) {
-        if (faults[j].target == who && faults[j].kind == ProcessFaultKind::Restart) {
-          back = faults[j].at_tick;
-          break;
-        }
-      }
-      out.push_back({f.at_tick, back});
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 FaultSchedule::FaultSchedule(std::vector<ProcessFault> faults) : faults_(std::move(faults)) {
   std::stable_sort(faults_.begin(), faults_.end(), [](const ProcessFault& a, const ProcessFault& b) {
@@ -70,13 +39,19 @@ FaultSchedule::FaultSchedule(std::vector<ProcessFault> faults) : faults_(std::mo
         break;
     }
   }
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const ProcessFault& f = faults_[i];
+    if (f.kind == ProcessFaultKind::Pause) out_.push_back({f.target, f.at_tick, f.until_tick});
+    if (f.kind != ProcessFaultKind::Kill) continue;
+    // Sorted by target then time, and validated: a restart of the target follows its kill directly.
+    const bool restarted = i + 1 < faults_.size() && faults_[i + 1].target == f.target &&
+                           faults_[i + 1].kind == ProcessFaultKind::Restart;
+    out_.push_back({f.target, f.at_tick, restarted ? faults_[i + 1].at_tick : kForever});
+  }
 }
 
 bool FaultSchedule::out_at(ProcessId who, Tick k) const {
-  for (const OutInterval& o : out_intervals(faults_, who)) {
-    if (k >= o.from && k < o.to) return true;
-  }
-  return false;
+  return std::any_of(out_.begin(), out_.end(), [&](const OutInterval& o) { return o.who == who && k >= o.from && k < o.to; });
 }
 
 std::optional<ProcessFaultKind> FaultSchedule::leaves_at(ProcessId who, Tick k) const {
@@ -88,8 +63,8 @@ std::optional<ProcessFaultKind> FaultSchedule::leaves_at(ProcessId who, Tick k) 
 
 std::optional<Tick> FaultSchedule::returns_after(ProcessId who, Tick k) const {
   std::optional<Tick> best;
-  for (const OutInterval& o : out_intervals(faults_, who)) {
-    if (o.to != kForever && o.to > k && (!best || o.to < *best)) best = o.to;
+  for (const OutInterval& o : out_) {
+    if (o.who == who && o.to != kForever && o.to > k && (!best || o.to < *best)) best = o.to;
   }
   return best;
 }

@@ -44,7 +44,17 @@ class FaultSchedule {
   bool restarts_at(ProcessId who, Tick k) const;
 
  private:
+  // The ticks [from, to) a fault keeps its target out; a kill lasts until the
+  // target's next restart (or the end of the run). Built once: the plant asks
+  // out_at of every process at every tick.
+  struct OutInterval {
+    ProcessId who;
+    Tick from, to;
+  };
+  static constexpr Tick kForever = INT64_MAX;
+
   std::vector<ProcessFault> faults_;  // by target, then time
+  std::vector<OutInterval> out_;
 };
 
 }  // namespace nmg
