@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstring>
 #include <thread>
 
 #include "nmg_process.h"
@@ -117,13 +118,16 @@ TEST(Failures, FaultOnDemandWithoutARunningRunIsBadInput) {
   EXPECT_NE(f.stderr_text.find("no run was started"), std::string::npos) << f.stderr_text;
 }
 
-TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsIncomplete) {
-  const std::string out = fresh_dir("sigterm_launcher");
+// Ctrl-C (SIGINT) and SIGTERM alike.
+class StopSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(StopSignal, ToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsIncomplete) {
+  const std::string out = fresh_dir(std::string("signal_launcher_") + sigabbrev_np(GetParam()));
   NmgProcess nmg({"run", long_scenario(), "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 100, 60s));
   const auto children = child_pids(out);
   const auto shm_files = shm_files_of(children);
-  ASSERT_EQ(kill(nmg.pid(), SIGTERM), 0);
+  ASSERT_EQ(kill(nmg.pid(), GetParam()), 0);
   // The children must be gone within 2 s of the signal; the launcher itself then writes the
   // results stage (summary, merged time series), which on a loaded machine takes longer.
   EXPECT_TRUE(all_gone(children, 2s));
@@ -135,6 +139,9 @@ TEST(Failures, SigtermToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResults
   EXPECT_GT(csv_rows(out + "/plant.csv").size(), 100u);  // partial results were flushed
   EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
 }
+
+INSTANTIATE_TEST_SUITE_P(Failures, StopSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& p) { return std::string(sigabbrev_np(p.param)); });
 
 TEST(Failures, SigkillOfTheLauncherLeavesNoOrphansAndNoStaleSharedMemory) {
   const std::string out = fresh_dir("sigkill_launcher");
