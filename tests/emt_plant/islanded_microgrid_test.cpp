@@ -26,14 +26,26 @@ constexpr double kPowerTolerance = 5e-3;
 constexpr double kFrequencyTolerance_hz = 1e-3;  // fixed omega reference: the mean is nominal
 constexpr double kPccBand_pu = 0.10;             // the issue's band
 
+// Negative-sequence regulation for the PCC band: gain 5 with Q 10 is the strongest setting
+// measured stable in the joined 7-MG paper case (docs/inverter.md).
+EmtPlantConfig regulating_negative_sequence() {
+  EmtPlantConfig c = test_config();
+  c.inverter.control.negative_sequence_gain = 5.0;
+  c.inverter.control.negative_sequence_quality = 10.0;
+  return c;
+}
+
 class IslandedMicrogrids : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    plant_ = std::make_unique<EmtPlantModel>(test_config());
+  static EmtPlantConfig config() { return test_config(); }
+  template <class Suite>
+  static void set_up() {
+    plant_ = std::make_unique<EmtPlantModel>(Suite::config());
     apply_fixed_references(*plant_);
     run_for(*plant_, kSettle_s);
     averages_ = std::make_unique<std::map<std::uint16_t, IbrAverages>>(average_over_cycles(*plant_, kAverageCycles));
   }
+  static void SetUpTestSuite() { set_up<IslandedMicrogrids>(); }
   static void TearDownTestSuite() {
     averages_.reset();
     plant_.reset();
@@ -44,18 +56,34 @@ class IslandedMicrogrids : public ::testing::Test {
 std::unique_ptr<EmtPlantModel> IslandedMicrogrids::plant_;
 std::unique_ptr<std::map<std::uint16_t, IbrAverages>> IslandedMicrogrids::averages_;
 
-TEST_F(IslandedMicrogrids, InverterPowerEqualsTheIslandsLoadFromThePhasorPowerFlow) {
-  const PhasorAnswer answer = phasor_answer(*plant_, *averages_);
-  for (const IbrPlacement& p : plant_->ibrs()) {
-    const IbrAverages& a = averages_->at(p.ibr_id);
+// The same islands with the inverters regulating the negative sequence of their voltage.
+class IslandedMicrogridsRegulatingNegativeSequence : public IslandedMicrogrids {
+ public:
+  static EmtPlantConfig config() { return regulating_negative_sequence(); }
+  static void SetUpTestSuite() { set_up<IslandedMicrogridsRegulatingNegativeSequence>(); }
+};
+
+void expect_inverter_power_equals_the_phasor_answer(const EmtPlantModel& plant,
+                                                    const std::map<std::uint16_t, IbrAverages>& averages) {
+  const PhasorAnswer answer = phasor_answer(plant, averages);
+  for (const IbrPlacement& p : plant.ibrs()) {
+    const IbrAverages& a = averages.at(p.ibr_id);
     const double phasor_w = answer.p_w.at(p.ibr_id);
     const Phasors3 seq = sequence_components(a.capacitor_v);
     std::cout << "[ measured ] ibr" << p.ibr_id << " (" << p.microgrid << "): P " << a.p_w / 1e3 << " kW, phasor "
               << phasor_w / 1e3 << " kW, rel " << (a.p_w - phasor_w) / phasor_w << "; capacitor V1 "
-              << std::abs(seq[1]) << " V peak (V* " << plant_->inverter(p.ibr_id).params().rating.v_peak_v()
+              << std::abs(seq[1]) << " V peak (V* " << plant.inverter(p.ibr_id).params().rating.v_peak_v()
               << "), V2/V1 " << std::abs(seq[2]) / std::abs(seq[1]) << "\n";
     EXPECT_NEAR(a.p_w, phasor_w, kPowerTolerance * phasor_w) << "ibr" << p.ibr_id;
   }
+}
+
+TEST_F(IslandedMicrogrids, InverterPowerEqualsTheIslandsLoadFromThePhasorPowerFlow) {
+  expect_inverter_power_equals_the_phasor_answer(*plant_, *averages_);
+}
+
+TEST_F(IslandedMicrogridsRegulatingNegativeSequence, InverterPowerEqualsTheIslandsLoadFromThePhasorPowerFlow) {
+  expect_inverter_power_equals_the_phasor_answer(*plant_, *averages_);
 }
 
 TEST_F(IslandedMicrogrids, FrequencyIsNominal) {
@@ -67,12 +95,10 @@ TEST_F(IslandedMicrogrids, FrequencyIsNominal) {
   }
 }
 
-// DISABLED until the inverter regulates negative sequence: its dq voltage
-// loop holds only the positive sequence, and the single-phase loads of the
-// IEEE 123 MGs leave 9.5-10.5 % negative sequence at mg1, mg2 and mg5, so
-// one phase is up to 12.4 % off nominal (docs/emt_plant.md). Tracked in
-// issue 3; enable it with the fix.
-TEST_F(IslandedMicrogrids, DISABLED_EveryPccVoltageIsWithinTenPercentOfNominal) {
+// Only with negative-sequence regulation: the default dq voltage loop holds the positive
+// sequence alone, and the single-phase loads of the IEEE 123 MGs leave 9.5-10.5 % negative
+// sequence at mg1, mg2 and mg5, one phase up to 12.4 % off nominal (docs/inverter.md).
+TEST_F(IslandedMicrogridsRegulatingNegativeSequence, EveryPccVoltageIsWithinTenPercentOfNominal) {
   const double nominal_peak_v = std::numbers::sqrt2 * 4160.0 / std::sqrt(3.0);
   for (const IbrPlacement& p : plant_->ibrs()) {
     double worst = 0.0;

@@ -77,12 +77,8 @@ TEST(PaperRun, FifteenProcessesOnTheEmtPlantEqualTheInProcessRunAndStartEveryMic
 // Issue 5's reduced CI case: the paper's whole sequence (black start, sync, all six
 // closings) with averaged inverters, judged by the run's own summary against the paper's
 // criteria (Sec. IV): 60 Hz within 0.01 Hz and V within 5 % of V* after connection.
-TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
-  const std::string out = fresh_dir("paper_full");
-  const Finished run =
-      run_nmg({"run", averaged_paper_scenario("paper_full", "10.0"), "--out", out, "--quiet"}, std::chrono::seconds(220));
-  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
-  const auto s = read_json(out + "/summary.json");
+// The paper's criteria on a finished run's summary.
+void expect_paper_criteria(const nlohmann::json& s) {
   ASSERT_TRUE(s["completed"].get<bool>());
   for (const auto& [id, t] : s["breaker_close_time_s"].items()) EXPECT_FALSE(t.is_null()) << "breaker " << id;
   ASSERT_FALSE(s["all_breakers_closed_time_s"].is_null());
@@ -94,6 +90,15 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
   EXPECT_LE(s["v_dev_pu_max_after_connection"].get<double>(), 0.05);
   EXPECT_LE(s["p_share_error"].get<double>(), 0.02);
   EXPECT_TRUE(s["stable"].get<bool>());
+}
+
+TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
+  const std::string out = fresh_dir("paper_full");
+  const Finished run =
+      run_nmg({"run", averaged_paper_scenario("paper_full", "10.0"), "--out", out, "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto s = read_json(out + "/summary.json");
+  expect_paper_criteria(s);
 
   // The events say when each stage happened: every soft start done on the first tick at or
   // after 0.5 s (paper Sec. IV), and every closing commanded by its relay on the tick the
@@ -133,6 +138,17 @@ TEST(PaperRun, SetpointsRelayedOverConsensusGiveTheSameRunAsPreloadedOnes) {
   ASSERT_EQ(run_nmg({"run", from_consensus, "--out", relayed, "--in-process", "--quiet"}).exit_code, 0);
   EXPECT_EQ(first_difference(preloaded + "/plant.csv", relayed + "/plant.csv"), "");
   EXPECT_LE(read_json(relayed + "/summary.json")["p_share_error"].get<double>(), 0.02);
+}
+
+// Negative-sequence regulation (docs/inverter.md) at the strongest setting measured stable
+// keeps the whole sequence within the paper's criteria (in-process: the same run).
+TEST(PaperRun, WithNegativeSequenceRegulationTheAveragedCaseStillMeetsThePapersCriteria) {
+  const std::string out = fresh_dir("paper_negative_sequence");
+  const std::string scenario = averaged_paper_scenario(
+      "paper_negative_sequence", "10.0", "inverter: {negative_sequence_gain: 5, negative_sequence_quality: 10}");
+  const Finished run = run_nmg({"run", scenario, "--out", out, "--in-process", "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  expect_paper_criteria(read_json(out + "/summary.json"));
 }
 
 }  // namespace

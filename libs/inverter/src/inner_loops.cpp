@@ -16,7 +16,19 @@ InnerLoops::InnerLoops(const InverterParams& p, double sample_s)
       i_limit_a_(p.control.current_limit_pu * p.rating.i_peak_a()),
       e_limit_v_(p.control.modulation_limit * 0.5 * p.v_dc_v),
       voltage_pi_(pi_gains(p.control.voltage_bandwidth_rad_s * c_f_f_, p.control.voltage_integral_zero_rad_s), sample_s),
-      current_pi_(pi_gains(p.control.current_bandwidth_rad_s * l_f_h_, p.control.current_integral_zero_rad_s), sample_s) {}
+      current_pi_(pi_gains(p.control.current_bandwidth_rad_s * l_f_h_, p.control.current_integral_zero_rad_s), sample_s),
+      k_neg_(p.control.negative_sequence_gain * p.control.voltage_bandwidth_rad_s * c_f_f_) {
+  if (k_neg_ > 0.0) {
+    const double two_f_hz = 2.0 * p.rating.frequency_hz;
+    neg_notch_d_ = NotchFilter(two_f_hz, p.control.negative_sequence_quality, sample_s);
+    neg_notch_q_ = NotchFilter(two_f_hz, p.control.negative_sequence_quality, sample_s);
+  }
+}
+
+Vec2 InnerLoops::negative_sequence_term(Vec2 v_error) {
+  if (k_neg_ <= 0.0) return {};
+  return Vec2{v_error.x - neg_notch_d_.step(v_error.x), v_error.y - neg_notch_q_.step(v_error.y)} * k_neg_;
+}
 
 Vec2 InnerLoops::voltage_feedforward(const FilterSignals& s, double omega_rad_s) const {
   const double wc = omega_rad_s * c_f_f_;
@@ -29,12 +41,15 @@ Vec2 InnerLoops::current_feedforward(const FilterSignals& s, double omega_rad_s)
 }
 
 Vec2 InnerLoops::step(Vec2 v_ref, const FilterSignals& s, double omega_rad_s) {
-  i_ref_ = voltage_pi_.step(v_ref - s.v_c, voltage_feedforward(s, omega_rad_s), i_limit_a_);
+  const Vec2 v_error = v_ref - s.v_c;
+  i_ref_ = voltage_pi_.step(v_error, voltage_feedforward(s, omega_rad_s) + negative_sequence_term(v_error), i_limit_a_);
   return current_pi_.step(i_ref_ - s.i_f, current_feedforward(s, omega_rad_s), e_limit_v_);
 }
 
 void InnerLoops::set_steady(const FilterSignals& s, Vec2 e_dq, double omega_rad_s) {
   i_ref_ = s.i_f;
+  neg_notch_d_.reset(0.0);  // zero error in this state
+  neg_notch_q_.reset(0.0);
   voltage_pi_.set_integral(s.i_f - voltage_feedforward(s, omega_rad_s));
   current_pi_.set_integral(e_dq - current_feedforward(s, omega_rad_s));
 }

@@ -26,13 +26,17 @@ std::filesystem::path feeder_path(const Scenario& s, const YamlField& f) {
 void read_inverter(const YamlField& f, inverter::InverterParams& p) {
   f.allow_keys({"v_dc_v", "carrier_hz", "pq_filter_rad_s", "current_limit_pu", "control_sample_us", "pcc",
                 "voltage_bandwidth_rad_s", "voltage_integral_zero_rad_s", "current_bandwidth_rad_s",
-                "grid_current_feedforward", "unbalance_notch_hz"});
+                "grid_current_feedforward", "unbalance_notch_hz", "negative_sequence_gain",
+                "negative_sequence_quality"});
   InnerControlParams& c = p.control;
   c.voltage_bandwidth_rad_s = f["voltage_bandwidth_rad_s"].as_double_or(c.voltage_bandwidth_rad_s);
   c.voltage_integral_zero_rad_s = f["voltage_integral_zero_rad_s"].as_double_or(c.voltage_integral_zero_rad_s);
   c.current_bandwidth_rad_s = f["current_bandwidth_rad_s"].as_double_or(c.current_bandwidth_rad_s);
   c.grid_current_feedforward = f["grid_current_feedforward"].as_double_or(c.grid_current_feedforward);
   p.measurement.unbalance_notch_hz = f["unbalance_notch_hz"].as_double_or(p.measurement.unbalance_notch_hz);
+  if (f["negative_sequence_gain"].present()) c.negative_sequence_gain = f["negative_sequence_gain"].as_double_in(0.0, 100.0);
+  if (f["negative_sequence_quality"].present())
+    c.negative_sequence_quality = f["negative_sequence_quality"].as_double_in(0.1, 100.0);
   if (f["v_dc_v"].present()) p.v_dc_v = f["v_dc_v"].as_double_in(1.0, 1.0e5);
   if (f["carrier_hz"].present()) p.pwm.carrier_hz = f["carrier_hz"].as_double_in(100.0, 1.0e6);
   if (f["pq_filter_rad_s"].present()) p.measurement.pq_filter_rad_s = f["pq_filter_rad_s"].as_double_in(0.1, 1.0e5);

@@ -9,9 +9,12 @@
 // k_iv = z_v k_pv. With an ideal current loop the voltage loop's closed loop is
 // (w_vc s + w_vc z_v) / (s^2 + w_vc s + w_vc z_v): a double pole at w_vc / 2 for the
 // default z_v = w_vc / 4 (see docs/inverter.md for the settling time it implies).
+// Optionally i_f* also gets k_neg k_pv BP_2w(v* - v): the negative sequence of v_c is a
+// 2 f ripple in this frame, and the band-pass drives it toward zero.
 
 #include "nmg/inverter/dq_pi_controller.hpp"
 #include "nmg/inverter/inverter_params.hpp"
+#include "nmg/inverter/notch_filter.hpp"
 
 namespace nmg::inverter {
 
@@ -39,10 +42,14 @@ class InnerLoops {
 
  private:
   Vec2 voltage_feedforward(const FilterSignals& s, double omega_rad_s) const;
+  Vec2 negative_sequence_term(Vec2 v_error);
   Vec2 current_feedforward(const FilterSignals& s, double omega_rad_s) const;
 
   double l_f_h_, c_f_f_, feedforward_, i_limit_a_, e_limit_v_;
   DqPiController voltage_pi_, current_pi_;
+  // Band-pass at 2 f_nom = the error minus its notch; off when the gain is 0.
+  double k_neg_;
+  NotchFilter neg_notch_d_, neg_notch_q_;
   Vec2 i_ref_{};
 };
 

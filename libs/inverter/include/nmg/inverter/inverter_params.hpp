@@ -61,6 +61,13 @@ struct InnerControlParams {
   /// Modulation limit of the bridge voltage reference magnitude, pu of V_dc / 2
   /// (1: the linear range of sine-triangle PWM).
   double modulation_limit = 1.0;
+  /// Negative-sequence voltage regulation: a resonant term at twice the nominal frequency
+  /// in the dq voltage loop (where the negative sequence of v_c appears), as a band-pass
+  /// of peak gain negative_sequence_gain x k_pv added to the current reference. 0: off,
+  /// the Pogaku structure, which holds only the positive sequence (chosen default: the
+  /// paper's inverter model says nothing of it; docs/inverter.md).
+  double negative_sequence_gain = 0.0;
+  double negative_sequence_quality = 10.0;  ///< its band-pass quality factor (chosen: Q 2 went unstable at gain 4 in the joined NMG, Q 10 is stable at 5)
 };
 
 struct MeasurementParams {
