@@ -16,6 +16,7 @@
 #include "fault_actions.h"
 #include "fault_command.h"
 #include "nmg/core/input_error.h"
+#include "nmg/core/replacement_slots.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/scenario/yaml_extends.h"
@@ -134,21 +135,31 @@ struct DdsRun {
     dds::ShmJanitor janitor(lock.id());
     ControlChannel channel(lock.id(), s);
     Supervisor sup;
-    int replacements = 0;  // started so far: each takes a participant id of its own
+    ReplacementSlots replacement_slots(Wiring::kReplacementIds);  // each replacement's participant id
     const ProcessId plant{Role::Plant, 0};
-    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id, bool restarted = false) {
-      std::vector<std::string> argv = node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id);
-      if (restarted) {
-        const int participant = make_wiring(s).replacement_participant_index(replacements++);
-        argv.insert(argv.end(), {"--restarted", "--participant-id", std::to_string(participant)});
-      }
-      sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", restarted);
+    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id) {
+      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id),
+                opt.out_dir + "/" + to_string(who) + ".log", false);
     };
-    FaultActions faults(s.faults.processes, sup, [&](ProcessId who) {
-      spawn(who, who.role == Role::Agent ? "ibr_agent" : "breaker_relay", who.id, true);
-      events.log(current_tick(), "process_restarted", to_string(who) + " (scheduled restart)");
+    // A new process in place of a dead agent; false (and an event) when no participant id is free.
+    auto respawn = [&](ProcessId who, const std::string& why) {
+      const auto slot = replacement_slots.take(who, sup.running());
+      if (!slot) {
+        events.log(current_tick(), "restart_refused",
+                   to_string(who) + ": all " + std::to_string(Wiring::kReplacementIds) +
+                       " participant ids for replacements are held by running replacements");
+        return;
+      }
+      const int participant = make_wiring(s).replacement_participant_index(*slot);
+      std::vector<std::string> argv =
+          node_argv(opt.bin_dir + "/ibr_agent", scenario_abs, opt.out_dir, lock.id(), epoch, who.id);
+      argv.insert(argv.end(), {"--restarted", "--participant-id", std::to_string(participant)});
+      sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", true);
+      events.log(current_tick(), "process_restarted",
+                 to_string(who) + " (" + why + "; participant id " + std::to_string(participant) + ")");
       write_process_table(sup);
-    });
+    };
+    FaultActions faults(s.faults.processes, sup, [&](ProcessId who) { respawn(who, "scheduled restart"); });
     spawn(plant, "plant", std::nullopt);
     for (const auto& i : s.ibrs) spawn({Role::Agent, i.id}, "ibr_agent", i.id);
     for (const auto& b : s.breakers) spawn({Role::Relay, b.id}, "breaker_relay", b.id);
@@ -183,7 +194,7 @@ struct DdsRun {
         }
       }
       faults.on_progress(current_tick());
-      take_restart_requests(sup, spawn);
+      take_restart_requests(sup, respawn);
       if (g_interrupted) stop_reason = "interrupted by a signal";
       if (plant_watch.stalled(sim::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
       if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
@@ -223,8 +234,8 @@ struct DdsRun {
 
   // `nmg fault DIR restart agent<i>` (fault_command.h): a new process for a
   // dead agent, which rejoins on its own.
-  template <class Spawn>
-  void take_restart_requests(Supervisor& sup, Spawn& spawn) {
+  template <class Respawn>
+  void take_restart_requests(const Supervisor& sup, Respawn& respawn) {
     const std::string dir = restart_request_dir(opt.out_dir);
     if (!fs::exists(dir)) return;
     for (const auto& f : fs::directory_iterator(dir)) {
@@ -239,9 +250,7 @@ struct DdsRun {
         events.log(current_tick(), "restart_refused", name + " is still running");
         continue;
       }
-      spawn(who, "ibr_agent", who.id, true);
-      events.log(current_tick(), "process_restarted", name + " (on demand)");
-      write_process_table(sup);
+      respawn(who, "on demand");
     }
   }
 

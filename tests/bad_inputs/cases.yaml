@@ -101,6 +101,10 @@ cases:
      expect: ["plant.emt.waveforms.nodes[1]", "no bus '1300' in the plant's circuit"]}
   - {name: WaveformOfPhaseFour, file: scenarios/waveform_bad_phase.yaml,
      expect: ["plant.emt.waveforms.nodes[0]", "the phase after the dot must be 1, 2 or 3"]}
+  - {name: WaveformAfterTheRunsEnd, file: scenarios/waveform_after_end.yaml,
+     expect: ["plant.emt.waveforms.from_s (line 5)", "after the run's end", "nothing would be recorded"]}
+  - {name: WaveformNodeListedTwice, file: scenarios/waveform_node_twice.yaml,
+     expect: ["plant.emt.waveforms.nodes[1]", "node 13.1 is listed twice"]}
 
   # Feeders (OpenDSS): the file and line of the problem
   - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,

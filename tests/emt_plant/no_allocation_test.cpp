@@ -20,7 +20,12 @@ long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns, 
   plant.set_breaker(1, true);
   start_counting_allocations();
   for (int k = 0; k < 5; ++k) plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns);
-  return stop_counting_allocations();
+  const long allocations = stop_counting_allocations();
+  // Recording, it did sample: a row per step of the last period.
+  if (plant.waveforms()) {
+    EXPECT_EQ(plant.waveforms()->waveform_rows().size(), static_cast<std::size_t>(kControlPeriod_ns / step_ns) * 5);
+  }
+  return allocations;
 }
 
 TEST(EmtPlantModel, AdvanceDoesNotAllocate) {

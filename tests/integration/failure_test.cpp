@@ -95,14 +95,17 @@ TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
                                                 "duration_s: 6.0", "duration_s: 20.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
-  const auto shm_files = shm_files_of(child_pids(out));
+  auto shm_files = shm_files_of(child_pids(out));
   ASSERT_EQ(run_nmg({"fault", out, "kill", "agent3"}).exit_code, 0);
   std::this_thread::sleep_for(1s);
   ASSERT_EQ(run_nmg({"fault", out, "restart", "agent3"}).exit_code, 0);
+  // The replacement's own shared-memory files too, once it is in the run (20 s run: tick 1801).
+  ASSERT_TRUE(wait_for_tick(out, 1000, 60s));
+  for (const auto& f : shm_files_of(child_pids(out))) shm_files.insert(f);
   const Finished f = nmg.wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   const std::string events = read_text(out + "/events.csv");
-  for (const std::string e : {"launcher,process_lost,agent3 killed by signal 9", "launcher,process_restarted,agent3 (on demand)",
+  for (const std::string e : {"launcher,process_lost,agent3 killed by signal 9", "launcher,process_restarted,agent3 (on demand; participant id 15)",
                               "plant,process_joined,agent3: rejoined", "agent3,rejoined"}) {
     EXPECT_NE(events.find(e), std::string::npos) << e << "\n" << events;
   }

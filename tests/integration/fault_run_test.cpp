@@ -51,7 +51,8 @@ TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
   const std::string scenario = paper_with("every_fault", kEveryFault);
   const std::string dds = fresh_dir("every_fault_dds"), ref = fresh_dir("every_fault_ref");
   NmgProcess nmg({"run", scenario, "--out", dds, "--quiet"});
-  // After the kill (tick 496): the killed agent's shared-memory files must not outlive the run.
+  // After the kill (tick 496; the restart is at 586): the killed agent's shared-memory files
+  // must not outlive the run.
   ASSERT_TRUE(wait_for_tick(dds, 500, 120s));
   const auto shm_files = shm_files_of(child_pids(dds));
   const Finished f = nmg.wait(200s);

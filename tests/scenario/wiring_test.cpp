@@ -33,19 +33,18 @@ TEST(Wiring, ParticipantIdsAreDistinctAndDense) {
 
 // A replacement never reuses a live or dead participant's id (and so its ports),
 // and unicast discovery reaches every id a run can use.
-TEST(Wiring, ReplacementsTakeIdsOfTheirOwnWithinTheDiscoveryRange) {
+TEST(Wiring, ReplacementSlotsHaveIdsOfTheirOwnWithinTheDiscoveryRange) {
   const Scenario s = load_scenario(NMG_SOURCE_DIR "/configs/standin_7mg.yaml");
   const Wiring w = make_wiring(s);
   std::set<int> ids;
-  for (int n = 0; n < Wiring::kReplacementIds; ++n) {
-    const int id = w.replacement_participant_index(n);
+  for (int slot = 0; slot < Wiring::kReplacementIds; ++slot) {
+    const int id = w.replacement_participant_index(slot);
     EXPECT_GE(id, 15);
     EXPECT_LT(id, w.discovery_range());
     ids.insert(id);
   }
   EXPECT_EQ(static_cast<int>(ids.size()), Wiring::kReplacementIds);
-  // The ninth replacement takes the first one's id: that one is long gone by then.
-  EXPECT_EQ(w.replacement_participant_index(Wiring::kReplacementIds), w.replacement_participant_index(0));
+  EXPECT_THROW(w.replacement_participant_index(Wiring::kReplacementIds), std::out_of_range);
 }
 
 }  // namespace

@@ -49,8 +49,12 @@ void install_signals(int parent_pid) {
 // machine: up to 9 port files left), so each process of an orphaned run removes
 // the files of the run's domain that no live process holds: the last one out
 // leaves none.
+// Safe for other runs: the children inherit the launcher's lock on the domain id
+// (domain_lock.h), so no other run takes this domain while any of them lives.
 void clean_up_after_a_dead_launcher(int domain_id) {
-  if (g_parent_pid > 0 && getppid() != g_parent_pid) ShmJanitor(domain_id).clean();
+  if (g_parent_pid <= 0 || getppid() == g_parent_pid) return;
+  alarm(0);  // the stop signal's 2 s alarm guards the shutdown, not this scan
+  ShmJanitor(domain_id).clean();
 }
 
 }  // namespace
@@ -77,9 +81,10 @@ int node_main(int argc, char** argv, Role role,
   app.add_option("--parent-pid", args.parent_pid, "exit when this process exits");
   app.add_flag("--restarted", args.restarted,
                "replaces a killed process mid-run: appends to its outputs, joins at the first clock it sees");
+  // 119: the last id whose ports fit in the domain's block of 250 (7400 + 250 d + 11 + 2 id).
   app.add_option("--participant-id", args.participant_id,
                  "DDS participant id (default: the process's own in the run; the launcher gives a replacement a new one)")
-      ->check(CLI::Range(0, 100));
+      ->check(CLI::Range(0, 119));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,18 +92,19 @@ int node_main(int argc, char** argv, Role role,
   }
   install_signals(args.parent_pid);
   spdlog::set_pattern("[%H:%M:%S.%e] [" + to_string(ProcessId{role, args.id}) + "] %v");
+  int code = 1;
   try {
     const Scenario s = load_scenario(args.scenario_path);
-    const int code = body(args, s);  // the participant is deleted by now
-    clean_up_after_a_dead_launcher(args.domain_id);
-    return code;
+    code = body(args, s);  // the participant is deleted by now
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return 2;
+    code = 2;
   } catch (const std::exception& e) {
     spdlog::error("failed: {}", e.what());
-    return 1;
+    code = 1;
   }
+  clean_up_after_a_dead_launcher(args.domain_id);
+  return code;
 }
 
 void Waiter::attach(fdds::Condition* c) { waitset_.attach_condition(*c); }

@@ -72,7 +72,7 @@ void EmtPlantModel::advance(SimTimeNs t_from, SimTimeNs t_to) {
   if (t_to <= t_from || (t_to - t_from) % step_ns_ != 0)
     throw std::invalid_argument(at_time(time_ns()) + "advance to " + std::to_string(t_to) +
                                 " ns is not a whole number of " + std::to_string(step_ns_) + " ns steps");
-  if (waveforms_) waveforms_->begin_advance();
+  if (waveforms_) waveforms_->begin_advance((t_to - t_from) / step_ns_);
   try {
     run_steps((t_to - t_from) / step_ns_);
   } catch (const emt::SolverError& e) {

@@ -15,6 +15,13 @@ std::string channel_name(const std::string& bus, int phase) { return "v_" + bus 
 std::vector<WaveformChannel> resolve_waveform_channels(const feeder::CircuitDescription& circuit,
                                                        const std::vector<std::string>& nodes) {
   std::vector<WaveformChannel> out;
+  const auto add = [&](std::size_t k, const std::string& bus, int phase, emt::NodeIndex node) {
+    const std::string name = channel_name(bus, phase);
+    for (const WaveformChannel& c : out) {
+      if (c.name == name) throw WaveformNodeError(k, "node " + bus + "." + std::to_string(phase) + " is listed twice");
+    }
+    out.push_back({name, node});
+  };
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const std::string entry = network::to_lower(nodes[k]);
     const auto dot = entry.find('.');
@@ -22,7 +29,7 @@ std::vector<WaveformChannel> resolve_waveform_channels(const feeder::CircuitDesc
     if (dot == std::string::npos) {
       const std::size_t before = out.size();
       for (int phase = 1; phase <= 3; ++phase) {
-        if (const auto n = circuit.find_node(bus, phase)) out.push_back({channel_name(bus, phase), *n});
+        if (const auto n = circuit.find_node(bus, phase)) add(k, bus, phase, *n);
       }
       if (out.size() == before) throw WaveformNodeError(k, "no bus '" + bus + "' in the plant's circuit");
       continue;
@@ -36,7 +43,7 @@ std::vector<WaveformChannel> resolve_waveform_channels(const feeder::CircuitDesc
     }
     const auto n = circuit.find_node(bus, phase);
     if (!n) throw WaveformNodeError(k, "no node '" + entry + "' in the plant's circuit");
-    out.push_back({channel_name(bus, phase), *n});
+    add(k, bus, phase, *n);
   }
   return out;
 }
@@ -44,8 +51,17 @@ std::vector<WaveformChannel> resolve_waveform_channels(const feeder::CircuitDesc
 WaveformProbe::WaveformProbe(std::vector<WaveformChannel> channels, const WaveformRequest& request,
                              std::int64_t step_ns, std::int64_t advance_ns)
     : channels_(std::move(channels)), request_(request), step_ns_(step_ns) {
-  const std::int64_t rows = advance_ns / step_ns / request_.every_n_steps + 1;
-  rows_.reserve(static_cast<std::size_t>(rows) * (1 + channels_.size()));
+  rows_.reserve(values_for(advance_ns / step_ns));
+}
+
+std::size_t WaveformProbe::values_for(std::int64_t steps) const {
+  const std::int64_t rows = steps / request_.every_n_steps + 1;
+  return static_cast<std::size_t>(rows) * (1 + channels_.size());
+}
+
+void WaveformProbe::begin_advance(std::int64_t steps) {
+  rows_.clear();
+  rows_.reserve(values_for(steps));
 }
 
 void WaveformProbe::sample(const emt::Simulation& sim) {

@@ -47,6 +47,8 @@ void InverterParams::validate() const {
   require_positive(control.current_limit_pu, "control.current_limit_pu");
   require(control.modulation_limit > 0.0 && control.modulation_limit <= 1.0, "control.modulation_limit",
           "must be in (0, 1]");
+  require_non_negative(control.negative_sequence_gain, "control.negative_sequence_gain");
+  require_positive(control.negative_sequence_quality, "control.negative_sequence_quality");
   require_positive(measurement.pq_filter_rad_s, "measurement.pq_filter_rad_s");
   require_positive(measurement.v_filter_rad_s, "measurement.v_filter_rad_s");
   require_positive(measurement.pll_natural_rad_s, "measurement.pll_natural_rad_s");

@@ -55,7 +55,7 @@ void read_slot(const YamlField& f, feeder::SlotOptions& o) {
 }
 
 // plant.emt.waveforms: {nodes: ["150", "8.1"], every_n_steps: 5, from_s: 3.0, to_s: 3.2}
-void read_waveforms(const YamlField& f, emt_plant::WaveformRequest& w) {
+void read_waveforms(const Scenario& s, const YamlField& f, emt_plant::WaveformRequest& w) {
   if (!f.present()) return;
   f.allow_keys({"nodes", "every_n_steps", "from_s", "to_s"});
   const YamlField nodes = f.required("nodes");
@@ -65,6 +65,10 @@ void read_waveforms(const YamlField& f, emt_plant::WaveformRequest& w) {
   if (f["from_s"].present()) w.from_ns = std::llround(1e9 * f["from_s"].as_double_in(0.0, 1.0e6));
   if (f["to_s"].present()) w.to_ns = std::llround(1e9 * f["to_s"].as_double_in(0.0, 1.0e6));
   if (w.to_ns < w.from_ns) f["to_s"].fail("must not be before from_s");
+  if (w.from_ns >= s.time.duration_ns) {
+    f["from_s"].fail("is at or after the run's end (time.duration_s " + std::to_string(s.time.duration_ns * 1e-9) +
+                     "): nothing would be recorded");
+  }
 }
 
 void place_ibrs(const Scenario& s, emt_plant::EmtPlantConfig& c) {
@@ -136,7 +140,7 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   }
   read_inverter(f["inverter"], c.inverter);
   read_slot(f["transformer"], c.slot);
-  read_waveforms(f["waveforms"], c.waveforms);
+  read_waveforms(s, f["waveforms"], c.waveforms);
   if (f["min_rcond"].present()) c.min_rcond = f["min_rcond"].as_double_in(0.0, 1.0);
   c.emt_step_ns = s.time.emt_step_ns;
   c.control_period_ns = s.time.control_period_ns;

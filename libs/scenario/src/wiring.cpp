@@ -1,6 +1,8 @@
 #include "nmg/scenario/wiring.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace nmg {
 
@@ -90,8 +92,9 @@ int Wiring::participant_index(ProcessId p) const {
 
 int Wiring::participant_count() const { return 2 + static_cast<int>(scenario->ibrs.size() + scenario->breakers.size()); }
 
-int Wiring::replacement_participant_index(int nth_replacement) const {
-  return participant_count() + nth_replacement % kReplacementIds;
+int Wiring::replacement_participant_index(int slot) const {
+  if (slot < 0 || slot >= kReplacementIds) throw std::out_of_range("replacement slot " + std::to_string(slot));
+  return participant_count() + slot;
 }
 
 LinkModel make_link_model(const Scenario& s) {

@@ -42,11 +42,13 @@ std::vector<WaveformChannel> resolve_waveform_channels(const feeder::CircuitDesc
 
 class WaveformProbe final : public sim::WaveformSource {
  public:
-  // Reserves the rows of one advance of advance_ns.
+  // Reserves the rows of one advance of advance_ns (the control period).
   WaveformProbe(std::vector<WaveformChannel> channels, const WaveformRequest& request, std::int64_t step_ns,
                 std::int64_t advance_ns);
 
-  void begin_advance() { rows_.clear(); }
+  // Forgets the last advance's rows and makes room for `steps` more: a no-op on the
+  // reserved capacity for an advance no longer than the one reserved for.
+  void begin_advance(std::int64_t steps);
   // After an EMT step: samples the node voltages if the step is on the grid and in the window.
   void sample(const emt::Simulation& sim);
 
@@ -54,6 +56,8 @@ class WaveformProbe final : public sim::WaveformSource {
   std::span<const double> waveform_rows() const override { return rows_; }
 
  private:
+  std::size_t values_for(std::int64_t steps) const;
+
   std::vector<WaveformChannel> channels_;
   WaveformRequest request_;
   std::int64_t step_ns_;

@@ -30,11 +30,12 @@ struct Wiring {
   int participant_index(ProcessId p) const;
   int participant_count() const;
   // A replacement (restarted) process takes a participant id of its own,
-  // participant_count() + (n mod kReplacementIds) for the run's n-th
-  // replacement: reusing its predecessor's id would reuse its ports, and
-  // Fast DDS peers keep writing to the dead process's shared-memory port.
+  // participant_count() + slot (ReplacementSlots picks the slot): reusing its
+  // predecessor's id would reuse its ports, and Fast DDS peers keep writing to
+  // the dead process's shared-memory port. Throws std::out_of_range for a slot
+  // outside [0, kReplacementIds).
   static constexpr int kReplacementIds = 8;
-  int replacement_participant_index(int nth_replacement) const;
+  int replacement_participant_index(int slot) const;
   // The participant ids unicast discovery probes: originals and replacements.
   int discovery_range() const { return participant_count() + kReplacementIds; }
 
