@@ -22,6 +22,12 @@ include(FastDdsGen)
 
 if(NMG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 with the sanitizers reports maybe-uninitialized inside libstdc++'s <regex>
+  # (std::function in _NFA::_M_insert_subexpr_*): a false positive of its instrumented
+  # flow analysis (GCC's manual warns that -fsanitize changes warnings), not our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
