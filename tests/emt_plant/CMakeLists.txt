@@ -2,13 +2,22 @@
 # seven microgrids energized; config and error handling.
 nmg_add_test(nmg_emt_plant_tests
   SOURCES
-    allocation_counter.cpp
     breaker_test.cpp
     config_test.cpp
     islanded_microgrid_test.cpp
-    no_allocation_test.cpp
     plant_test_support.cpp
     waveform_test.cpp
   LIBS nmg_emt_plant nmg_powerflow
   LABELS unit
   TIMEOUT 300)
+
+# Replaces the global operator new (allocation_counter.cpp), so it is an executable of its
+# own: linked into the others it mismatches the sanitizers' allocators (the asan preset
+# leaves out the NoAllocation tests).
+nmg_add_test(nmg_emt_plant_no_allocation_tests
+  SOURCES
+    allocation_counter.cpp
+    no_allocation_test.cpp
+    plant_test_support.cpp
+  LIBS nmg_emt_plant nmg_powerflow
+  LABELS unit)

@@ -28,13 +28,13 @@ long allocations_in_advance(inverter::BridgeModel bridge, std::int64_t step_ns, 
   return allocations;
 }
 
-TEST(EmtPlantModel, AdvanceDoesNotAllocate) {
+TEST(NoAllocation, EmtPlantAdvanceDoesNotAllocate) {
   EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::averaged, 20'000), 0);
   EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::switching, 5'000), 0);
 }
 
 // Raw waveforms at every step, sampled into the rows reserved for one control period.
-TEST(EmtPlantModel, AdvanceRecordingWaveformsDoesNotAllocate) {
+TEST(NoAllocation, EmtPlantAdvanceRecordingWaveformsDoesNotAllocate) {
   EXPECT_EQ(allocations_in_advance(inverter::BridgeModel::switching, 5'000, WaveformRequest{.nodes = {"13", "7.2"}}), 0);
 }
 
