@@ -141,7 +141,7 @@ struct DdsRun {
       sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id),
                 opt.out_dir + "/" + to_string(who) + ".log", false);
     };
-    // A new process in place of a dead agent; false (and an event) when no participant id is free.
+    // A new process in place of a dead agent, or a restart_refused event when no participant id is free.
     auto respawn = [&](ProcessId who, const std::string& why) {
       const auto slot = replacement_slots.take(who, sup.running());
       if (!slot) {

@@ -9,10 +9,11 @@
 // islanded setpoints and rating) and, for MGs more than one communication hop
 // away, (3) either entries preloaded from the scenario (the paper's
 // "determined by the operator at the tertiary level beforehand") or entries
-// relayed by neighbours (flooding: the Consensus sample's `relayed` list). The values are static per MG, so a ledger entry never ages. The
-// hand-over is applied only when the ledger covers the whole cluster; until
-// then the IBR keeps its islanded setpoints (and reports it), since a share
-// computed over part of a cluster would not sum to the cluster total.
+// relayed by neighbours (flooding: the Consensus sample's `relayed` list).
+// The values are static per MG, so a ledger entry never ages. The hand-over
+// is applied only when the ledger covers the whole cluster; until then the IBR
+// keeps its islanded setpoints (and reports it), since a share computed over
+// part of a cluster would not sum to the cluster total.
 #include <cstddef>
 #include <optional>
 #include <vector>
