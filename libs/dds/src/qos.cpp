@@ -1,5 +1,7 @@
 #include "nmg/dds/qos.h"
 
+#include <cstdint>
+
 #include "nmg/dds/duration.h"
 
 namespace nmg::dds {
@@ -12,6 +14,12 @@ namespace {
 // room for consensus samples held back by latency without blocking a writer.
 constexpr int kTickStreamDepth = 64;
 constexpr int kStateDepth = 16;
+// Fast DDS re-arms a reliable writer's per-reader NACK-suppression timer on
+// every write; with the default of 0 it has always fired by the next write, so
+// each write wakes the event thread (measured: 107 -> 83 context switches per
+// tick in the 15-process run). While armed it only delays the resend of a
+// NACKed sample, which same-host transports practically never lose.
+constexpr std::int64_t kNackSuppressionNs = 50'000'000;
 // Keyed topics hold one instance per process (Fast DDS's default limit is
 // 10 instances: a 15-process run would lose samples past the tenth).
 constexpr int kMaxInstances = 256;
@@ -58,6 +66,7 @@ fdds::DataWriterQos writer_qos(QosClass c, const DdsConfig& cfg) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   common(q, c, cfg);
   if (c == QosClass::Heartbeat) q.liveliness().announcement_period = duration_of(cfg.heartbeat_ns);
+  if (c == QosClass::TickStream) q.reliable_writer_qos().times.nackSupressionDuration = duration_of(kNackSuppressionNs);
   return q;
 }
 
