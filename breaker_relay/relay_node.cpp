@@ -22,8 +22,7 @@ RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
       recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
                 args.restarted) {
   for (auto j : core_.sources()) {
-    sync_readers_.push_back(ctx_.reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), QosClass::TickStream, 1));
-    attach_neighbour_input(sync_readers_.back().condition());
+    sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), 1));
   }
   command_msg_.breaker_id(args.id);
 }

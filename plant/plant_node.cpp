@@ -1,6 +1,7 @@
 #include "plant_node.h"
 
 #include <algorithm>
+#include <bit>
 #include <fstream>
 #include <thread>
 
@@ -54,13 +55,13 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
   for (const auto& i : s.ibrs) {
     measurement_writers_.push_back(
         ctx_.writer<msg::MeasurementPubSubType>(dds::measurement_topic(i.id), QosClass::TickStream, 1));
-    command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(dds::command_topic(i.id), QosClass::TickStream, 1));
-    waiter_.attach(command_readers_.back().condition());
+    command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(dds::command_topic(i.id), QosClass::TickStream, 1,
+                                                                   &answers_, dds::fdds::StatusMask::data_available()));
   }
   for (const auto& b : s.breakers) {
     breaker_command_readers_.push_back(
-        ctx_.reader<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(b.id), QosClass::TickStream, 1));
-    waiter_.attach(breaker_command_readers_.back().condition());
+        ctx_.reader<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(b.id), QosClass::TickStream, 1,
+                                                   &answers_, dds::fdds::StatusMask::data_available()));
   }
   // Run control and heartbeats are polled every kHousekeepingPeriod rather
   // than waking the plant.
@@ -126,6 +127,10 @@ void PlantNode::take_answers() {
   }
 }
 
+int PlantNode::answers_missing() const {
+  return std::popcount(core_.barrier().waiting_agents()) + std::popcount(core_.barrier().waiting_relays());
+}
+
 void PlantNode::drop(ProcessId who, const std::string& reason) {
   const sim::ClockData before = core_.clock();
   core_.drop(who, reason);
@@ -184,6 +189,7 @@ bool PlantNode::wait_for_answers() {
                                          static_cast<double>(scenario_.clock().time_of(core_.tick() + 1)) /
                                          scenario_.time.realtime_scale));
   while (true) {
+    const std::uint64_t arrived = answers_.arrived();  // before taking: see ArrivalSignal
     take_answers();
     if (housekeeping_.due()) {
       if (!handle_control_and_liveness()) return false;
@@ -193,7 +199,9 @@ bool PlantNode::wait_for_answers() {
     if (realtime) {
       // Real time: no barrier; use what came in by the deadline.
       if (SteadyClock::now() >= deadline) return true;
-      waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(deadline - SteadyClock::now()));
+      // With every answer in, sleep to the deadline (or the next housekeeping).
+      answers_.wait_until(arrived + static_cast<std::uint64_t>(std::max(answers_missing(), 1)),
+                          std::min(deadline, SteadyClock::now() + dds::kHousekeepingPeriod));
       continue;
     }
     if (core_.tick_complete()) return true;
@@ -204,7 +212,8 @@ bool PlantNode::wait_for_answers() {
       }
       continue;
     }
-    waiter_.wait(dds::kHousekeepingPeriod);
+    answers_.wait_until(arrived + static_cast<std::uint64_t>(answers_missing()),
+                        SteadyClock::now() + dds::kHousekeepingPeriod);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "nmg/dds/arrival_signal.h"
 #include "nmg/dds/every.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
@@ -31,6 +32,8 @@ class PlantNode {
   // Waits until the tick's barrier completes; false if the run must stop.
   bool wait_for_answers();
   void take_answers();
+  // Answers still owed for the current tick.
+  int answers_missing() const;
   bool handle_control_and_liveness();
   void resend_to_joiners();
   void drop(ProcessId who, const std::string& reason);
@@ -41,13 +44,13 @@ class PlantNode {
   const Scenario& scenario_;
   dds::NodeArgs args_;
   Wiring wiring_;
+  dds::ArrivalSignal answers_;  // before ctx_: it outlives the readers that call it
   dds::DdsContext ctx_;
   sim::EventLog events_;
   dds::HeartbeatPublisher heartbeat_;
   dds::StatusWriter status_;
   dds::RunControlReader control_;
   dds::LivenessWatch watch_;
-  dds::Waiter waiter_;
   dds::Every housekeeping_{dds::kHousekeepingPeriod};
   dds::Every resend_{std::chrono::milliseconds(200)};  // to processes that joined this tick
   sim::PlantCore core_;

@@ -72,7 +72,6 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
 
 DdsContext::~DdsContext() {
   if (!participant_) return;
-  for (auto [reader, condition] : conditions_) reader->delete_readcondition(condition);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

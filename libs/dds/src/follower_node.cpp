@@ -15,25 +15,19 @@ namespace nmg::dds {
 FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId self)
     : scenario_(s),
       self_(self),
+      runner_([this] { step(); }),
+      input_listener_(*this),
       ctx_(participant_spec(args, s, self), s.dds),
       events_(sim::events_path(args.out_dir, self), to_string(self), args.run_epoch_ns, s.clock(), args.restarted),
       heartbeat_(ctx_),
       status_(ctx_),
       control_(ctx_),
       plant_watch_(ctx_, {ProcessId{Role::Plant, 0}}),
-      clock_reader_(ctx_.reader<msg::ClockPubSubType>(kClockTopic, QosClass::TickStream, 1)),
+      clock_reader_(input_reader<msg::ClockPubSubType>(kClockTopic, 1)),
       restarted_(args.restarted) {
-  attach_tick_input(clock_reader_.condition());
   // Run control and heartbeats are polled (kHousekeepingPeriod), not waited
   // on: heartbeats would wake every follower for every process's heartbeat.
 }
-
-void FollowerNode::attach_tick_input(fdds::Condition* c) {
-  tick_waiter_.attach(c);
-  any_waiter_.attach(c);
-}
-
-void FollowerNode::attach_neighbour_input(fdds::Condition* c) { any_waiter_.attach(c); }
 
 bool FollowerNode::in_run(const sim::ClockData& c) const {
   const IdMask live = self_.role == Role::Agent ? c.live_agents : c.live_relays;
@@ -74,85 +68,91 @@ int FollowerNode::run() {
     return 1;
   }
   status_.publish(msg::PROCESS_READY, "");
-  auto last_progress = std::chrono::steady_clock::now();
-  const auto stall = std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns);
-  const auto startup = std::chrono::nanoseconds(scenario_.dds.startup_timeout_ns);
-  Every housekeeping(kHousekeepingPeriod);
+  {
+    std::lock_guard<std::mutex> lock(runner_.mutex());
+    last_progress_ = std::chrono::steady_clock::now();
+    active_ = true;
+  }
   while (true) {
-    // Blocked on the inputs of a tick whose clock is in: wake on anything.
-    Waiter& waiter = clocks_.count(next_tick_) ? any_waiter_ : tick_waiter_;
-    waiter.wait(kHousekeepingPeriod);
-    if (housekeeping.due()) {
-      if (stop_requested()) {
-        events_.log(next_tick_, "stopped", "stop signal");
-        finish();
-        return 1;
-      }
-      for (const auto& rc : control_.poll()) {
-        if (rc.verb() == msg::CONTROL_STOP) {
-          events_.log(next_tick_, "stopped", "stop command: " + rc.reason().to_string());
-          finish();
-          return 0;
-        }
-      }
-      // A lost lease alone may be a starved plant: it must also have sent no
-      // clock for a lease. A dead plant is the launcher's to report anyway.
-      if (!plant_watch_.poll_lost().empty() && !plant_lost_since_) plant_lost_since_ = std::chrono::steady_clock::now();
-      if (plant_lost_since_ && last_clock_ < *plant_lost_since_ &&
-          std::chrono::steady_clock::now() - *plant_lost_since_ > std::chrono::nanoseconds(scenario_.dds.lease_ns)) {
-        events_.log(next_tick_, "plant_lost", "plant liveliness lost and no clock for a lease");
-        finish();
-        return 1;
-      }
+    runner_.poke();  // samples that came before the start, or while this thread held the lock
+    std::unique_lock<std::mutex> lock(runner_.mutex());
+    leave_signal_.wait_for(lock, kHousekeepingPeriod, [&] { return exit_code_.has_value(); });
+    if (!exit_code_) keep_house();
+    if (exit_code_) {
+      active_ = false;  // under the lock: no step runs after this
+      return *exit_code_;
     }
-    bool aborted = false;
-    // A clock for a tick not yet handled replaces an earlier one of the same
-    // tick: the plant republishes it when it drops a process mid-tick.
-    clock_reader_.take_all([&](const msg::Clock& c, const fdds::SampleInfo&) {
-      aborted = aborted || c.state() == msg::RUN_ABORTED;
-      last_clock_ = std::chrono::steady_clock::now();
-      plant_lost_since_.reset();
-      if (restarted_) {
-        next_tick_ = c.header().tick();  // a restarted process starts where the run is
-        restarted_ = false;
-      }
-      if (c.header().tick() >= next_tick_) clocks_[c.header().tick()] = from_msg(c);
-    });
-    if (aborted) {
-      events_.log(next_tick_, "stopped", "the plant aborted the run");
+  }
+}
+
+void FollowerNode::leave(int code, const std::string& kind, const std::string& detail) {
+  events_.log(next_tick_, kind, detail);
+  finish();
+  exit_code_ = code;
+  leave_signal_.notify_one();
+}
+
+void FollowerNode::keep_house() {
+  if (stop_requested()) return leave(1, "stopped", "stop signal");
+  for (const auto& rc : control_.poll()) {
+    if (rc.verb() == msg::CONTROL_STOP) return leave(0, "stopped", "stop command: " + rc.reason().to_string());
+  }
+  const auto now = std::chrono::steady_clock::now();
+  // A lost lease alone may be a starved plant: it must also have sent no
+  // clock for a lease. A dead plant is the launcher's to report anyway.
+  if (!plant_watch_.poll_lost().empty() && !plant_lost_since_) plant_lost_since_ = now;
+  if (plant_lost_since_ && last_clock_ < *plant_lost_since_ &&
+      now - *plant_lost_since_ > std::chrono::nanoseconds(scenario_.dds.lease_ns)) {
+    return leave(1, "plant_lost", "plant liveliness lost and no clock for a lease");
+  }
+  // Before tick 0 the plant may still be waiting for slower processes to start.
+  const auto limit = next_tick_ == 0 ? scenario_.dds.startup_timeout_ns : scenario_.dds.stall_timeout_ns;
+  if (now - last_progress_ > std::chrono::nanoseconds(limit)) {
+    leave(1, "stalled", "no progress within the stall timeout");
+  }
+}
+
+void FollowerNode::step() {
+  if (!active_ || exit_code_) return;
+  bool aborted = false;
+  // A clock for a tick not yet handled replaces an earlier one of the same
+  // tick: the plant republishes it when it drops a process mid-tick.
+  clock_reader_.take_all([&](const msg::Clock& c, const fdds::SampleInfo&) {
+    aborted = aborted || c.state() == msg::RUN_ABORTED;
+    last_clock_ = std::chrono::steady_clock::now();
+    plant_lost_since_.reset();
+    if (restarted_) {
+      next_tick_ = c.header().tick();  // a restarted process starts where the run is
+      restarted_ = false;
+    }
+    if (c.header().tick() >= next_tick_) clocks_[c.header().tick()] = from_msg(c);
+  });
+  if (aborted) return leave(1, "stopped", "the plant aborted the run");
+  drain_inputs();
+  // Clocks come in order: a gap means the reader's history overflowed while
+  // this process was stopped. In lockstep the plant got past those ticks
+  // only without this process (it was out); in real time they are gone.
+  // Either way it goes on from the oldest clock it has.
+  if (!clocks_.empty() && !clocks_.count(next_tick_) && clocks_.begin()->first > next_tick_) {
+    next_tick_ = clocks_.begin()->first;
+  }
+  for (auto it = clocks_.find(next_tick_); it != clocks_.end(); it = clocks_.find(next_tick_)) {
+    const sim::ClockData clock = it->second;
+    if (clock.finished()) {
       finish();
-      return 1;
+      exit_code_ = 0;
+      leave_signal_.notify_one();
+      return;
     }
-    drain_inputs();
-    // Clocks come in order: a gap means the reader's history overflowed while
-    // this process was stopped. In lockstep the plant got past those ticks
-    // only without this process (it was out); in real time they are gone.
-    // Either way it goes on from the oldest clock it has.
-    if (!clocks_.empty() && !clocks_.count(next_tick_) && clocks_.begin()->first > next_tick_) {
-      next_tick_ = clocks_.begin()->first;
+    if (!in_run(clock)) {
+      out_of_run(clock);  // the live set only grows at a new tick: this clock is final for us
+    } else {
+      announced_drop_ = false;
+      if (!try_handle(clock)) break;
     }
-    for (auto it = clocks_.find(next_tick_); it != clocks_.end(); it = clocks_.find(next_tick_)) {
-      const sim::ClockData clock = it->second;
-      if (clock.finished()) {
-        finish();
-        return 0;
-      }
-      if (!in_run(clock)) {
-        out_of_run(clock);  // the live set only grows at a new tick: this clock is final for us
-      } else {
-        announced_drop_ = false;
-        if (!try_handle(clock)) break;
-      }
-      clocks_.erase(it);
-      ++next_tick_;
-      last_progress = std::chrono::steady_clock::now();
-    }
-    // Before tick 0 the plant may still be waiting for slower processes to start.
-    if (std::chrono::steady_clock::now() - last_progress > (next_tick_ == 0 ? startup : stall)) {
-      events_.log(next_tick_, "stalled", "no progress within the stall timeout");
-      finish();
-      return 1;
-    }
+    clocks_.erase(it);
+    ++next_tick_;
+    last_progress_ = std::chrono::steady_clock::now();
   }
 }
 

@@ -10,7 +10,6 @@
 #include <spdlog/spdlog.h>
 
 #include "nmg/core/input_error.h"
-#include "nmg/dds/duration.h"
 #include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/topics.h"
 #include "nmg/scenario/scenario_loader.h"
@@ -105,12 +104,6 @@ int node_main(int argc, char** argv, Role role,
   }
   clean_up_after_a_dead_launcher(args.domain_id);
   return code;
-}
-
-void Waiter::attach(fdds::Condition* c) { waitset_.attach_condition(*c); }
-
-void Waiter::wait(std::chrono::microseconds timeout) {
-  waitset_.wait(active_, duration_of(timeout.count() * 1000));
 }
 
 StatusWriter::StatusWriter(DdsContext& ctx)

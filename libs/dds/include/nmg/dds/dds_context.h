@@ -47,11 +47,7 @@ class DdsContext {
                                            fdds::StatusMask mask = fdds::StatusMask::none()) {
     fdds::DataReader* r = subscriber_->create_datareader(topic_of<PubSubType>(topic), reader_qos(c, cfg_), listener, mask);
     check(r, "reader", topic);
-    fdds::ReadCondition* unread =
-        r->create_readcondition(fdds::NOT_READ_SAMPLE_STATE, fdds::ANY_VIEW_STATE, fdds::ANY_INSTANCE_STATE);
-    check(unread, "read condition", topic);
-    conditions_.emplace_back(r, unread);
-    return Reader<typename PubSubType::type>(r, unread, expected_writers);
+    return Reader<typename PubSubType::type>(r, expected_writers);
   }
 
   ProcessId self() const { return self_; }
@@ -79,8 +75,6 @@ class DdsContext {
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, fdds::Topic*> topics_;
-  // Fast DDS asserts that read conditions are gone before their reader.
-  std::vector<std::pair<fdds::DataReader*, fdds::ReadCondition*>> conditions_;
 };
 
 }  // namespace nmg::dds

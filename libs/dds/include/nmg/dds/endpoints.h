@@ -7,7 +7,6 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/ReadCondition.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDescription.hpp>
@@ -66,9 +65,9 @@ template <class T>
 class Reader {
  public:
   Reader() = default;
-  // The condition belongs to the reader; DdsContext deletes both.
-  Reader(fdds::DataReader* r, fdds::ReadCondition* unread, int expected_writers)
-      : reader_(r), condition_(unread), expected_(expected_writers) {}
+  // Readers are polled, or call a listener: no read conditions, which Fast
+  // DDS would update at every sample.
+  Reader(fdds::DataReader* r, int expected_writers) : reader_(r), expected_(expected_writers) {}
 
   bool valid() const { return reader_ != nullptr; }
   int matched() const {
@@ -79,7 +78,6 @@ class Reader {
   bool ready() const { return matched() >= expected_; }
   int expected() const { return expected_; }
   std::string topic() const { return reader_->get_topicdescription()->get_name(); }
-  fdds::ReadCondition* condition() const { return condition_; }
 
   // Takes every sample waiting, in arrival order.
   template <class F>
@@ -98,7 +96,6 @@ class Reader {
 
  private:
   fdds::DataReader* reader_ = nullptr;
-  fdds::ReadCondition* condition_ = nullptr;
   int expected_ = 0;
   T scratch_;
 };

@@ -6,12 +6,24 @@
 // fault schedule (a scheduled kill crashes it, a scheduled pause stops it
 // until the launcher resumes it) or, dropped otherwise, asks to rejoin; it
 // skips the ticks it is out and its core resumes safely when it is back.
+//
+// Ticks are handled in the DDS receive thread, as the last input of a tick
+// arrives (a CoalescingRunner step per sample): a hand-over to the main thread
+// cost a wake-up per tick per process, on 2 cores the largest share of the
+// exchange. The main thread only keeps house every kHousekeepingPeriod (stop
+// commands and signals, the plant's liveliness, the stall timeout) and steps
+// once more then, in case a sample came while it held the lock.
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
 
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include "nmg/core/coalescing_runner.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
 #include "nmg/sim/event_log.h"
@@ -39,11 +51,13 @@ class FollowerNode {
   virtual bool try_handle(const sim::ClockData& clock) = 0;
   virtual void finish() {}
 
-  // Inputs that start a tick (clock, own measurement) wake the follower;
-  // neighbour samples, which normally arrive before the next clock, wake it
-  // only while a tick is waiting for them. Fewer wake-ups per tick on 2 cores.
-  void attach_tick_input(fdds::Condition* c);
-  void attach_neighbour_input(fdds::Condition* c);
+  // A reader of a per-tick input (clock, measurement, neighbour samples):
+  // each sample that arrives runs a step.
+  template <class PubSubType>
+  Reader<typename PubSubType::type> input_reader(const std::string& topic, int expected_writers) {
+    return ctx_.reader<PubSubType>(topic, QosClass::TickStream, expected_writers, &input_listener_,
+                                   fdds::StatusMask::data_available());
+  }
   // The core's events go to this process's event log.
   sim::EventSink event_sink() {
     return [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); };
@@ -51,6 +65,24 @@ class FollowerNode {
 
   const Scenario& scenario_;
   ProcessId self_;
+
+ private:
+  class PokeOnData : public fdds::DataReaderListener {
+   public:
+    explicit PokeOnData(FollowerNode& owner) : owner_(owner) {}
+    void on_data_available(fdds::DataReader*) override {
+      if (owner_.active_.load()) owner_.runner_.poke();
+    }
+
+   private:
+    FollowerNode& owner_;
+  };
+  // Before ctx_: they must outlive the readers that call back into them.
+  std::atomic<bool> active_{false};  // between the ready handshake and the exit; changed under the runner's lock
+  CoalescingRunner runner_;
+  PokeOnData input_listener_;
+
+ protected:
   DdsContext ctx_;
   sim::EventLog events_;
 
@@ -58,9 +90,15 @@ class FollowerNode {
   bool in_run(const sim::ClockData& c) const;
   // A clock that leaves this process out: acts on it, then the tick is skipped.
   void out_of_run(const sim::ClockData& c);
+  // Under the runner's lock. Takes every input and handles every tick it can.
+  void step();
+  // Under the runner's lock, in the main thread: stop, plant lost, stall.
+  void keep_house();
+  // Under the runner's lock: logs why, flushes, and ends run() with this code.
+  void leave(int code, const std::string& kind, const std::string& detail);
 
-  Waiter tick_waiter_;  // tick inputs only
-  Waiter any_waiter_;   // tick and neighbour inputs
+  std::condition_variable leave_signal_;  // wakes run() when a step left
+  std::optional<int> exit_code_;
   HeartbeatPublisher heartbeat_;
   StatusWriter status_;
   RunControlReader control_;
@@ -68,6 +106,7 @@ class FollowerNode {
   Reader<msg::Clock> clock_reader_;
   std::map<Tick, sim::ClockData> clocks_;
   Tick next_tick_ = 0;
+  std::chrono::steady_clock::time_point last_progress_{};
   bool restarted_ = false;          // joins at the first clock seen
   bool announced_drop_ = false;     // the current absence is logged and a rejoin asked
   std::chrono::steady_clock::time_point last_rejoin_request_{};

@@ -49,7 +49,6 @@ class LivenessWatch : public fdds::DataReaderListener {
   // `who` was killed on schedule: the lease of its current writer running out
   // is expected and must not count against the process that replaces it.
   void forget(ProcessId who);
-  fdds::ReadCondition* condition() const { return reader_.condition(); }
 
   void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override;
 

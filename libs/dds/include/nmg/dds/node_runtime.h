@@ -1,14 +1,11 @@
 #pragma once
 // The common life of a node process (plant, agent, relay): arguments from the
-// launcher, dying with the launcher, stop signals, a wait set, the ready
+// launcher, dying with the launcher, stop signals, the ready
 // handshake and the process status. A node's main is wiring only.
 #include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
-#include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include "nmg/dds/dds_context.h"
 #include "nmg/scenario/scenario.h"
@@ -38,19 +35,6 @@ int node_main(int argc, char** argv, Role role,
 // Set by SIGINT/SIGTERM, or when the parent died.
 bool stop_requested();
 
-// A wait set over read conditions. Every reader attached must be drained
-// after each wake-up, or the next wait returns at once.
-class Waiter {
- public:
-  void attach(fdds::Condition* c);
-  // Waits until a condition triggers or the timeout passes.
-  void wait(std::chrono::microseconds timeout);
-
- private:
-  fdds::WaitSet waitset_;
-  fdds::ConditionSeq active_;
-};
-
 // Announces this process's state to the launcher and the plant.
 class StatusWriter {
  public:
@@ -66,7 +50,6 @@ class StatusWriter {
 class RunControlReader {
  public:
   explicit RunControlReader(DdsContext& ctx);
-  fdds::ReadCondition* condition() const { return reader_.condition(); }
   // Returns the new commands.
   std::vector<msg::RunControl> poll();
 
