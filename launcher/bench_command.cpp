@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -18,12 +19,24 @@ namespace {
 
 double percentile_us(const std::vector<std::int64_t>& v, double q) { return static_cast<double>(percentile(v, q)) * 1e-3; }
 
+// The scenario with its duration replaced, as a variant file that extends it
+// (every process of the run loads the same file).
+std::string with_duration(const BenchOptions& opt) {
+  if (opt.duration_s <= 0.0) return opt.scenario_path;
+  std::filesystem::create_directories(opt.work_dir);
+  const std::string path = opt.work_dir + "/bench_scenario.yaml";
+  std::ofstream(path) << "extends: " << std::filesystem::absolute(opt.scenario_path).string() << "\n"
+                      << "time: {duration_s: " << opt.duration_s << "}\n";
+  return path;
+}
+
 }  // namespace
 
 int bench_lockstep(const BenchOptions& opt) {
-  const Scenario s = load_scenario(opt.scenario_path);
+  const std::string scenario_path = with_duration(opt);
+  const Scenario s = load_scenario(scenario_path);
   RunOptions run;
-  run.scenario_path = opt.scenario_path;
+  run.scenario_path = scenario_path;
   run.out_dir = opt.work_dir;
   run.bin_dir = opt.bin_dir;
   run.quiet = true;

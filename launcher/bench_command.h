@@ -9,6 +9,10 @@ struct BenchOptions {
   std::string scenario_path;
   std::string bin_dir;
   std::string work_dir;  // where the DDS run writes its outputs
+  // Simulated seconds of both runs; 0 keeps the scenario's. Long enough by
+  // default that the first few hundred ticks after start-up, measured about
+  // 30 % slower per tick (cause not pinned down), weigh little in the median.
+  double duration_s = 30.0;
 };
 
 int bench_lockstep(const BenchOptions& opt);

@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
                                        "and its ratio to the same run in one process without DDS");
   bench_cmd->add_option("scenario", bench.scenario_path, "scenario (default: configs/standin_7mg.yaml)");
   bench_cmd->add_option("--work-dir", bench.work_dir, "output folder of the DDS run");
+  bench_cmd->add_option("--duration-s", bench.duration_s,
+                        "simulated seconds of both runs, 0 for the scenario's own (default 30: the first few "
+                        "hundred ticks after start-up are slower)")
+      ->check(CLI::NonNegativeNumber);
 
   nmg::launcher::FeederOptions pf;
   auto* pf_cmd = app.add_subcommand("powerflow", "Solve the feeder in phasor steady state (grid-connected, regulators "
