@@ -13,7 +13,7 @@ namespace nmg {
 using dds::QosClass;
 
 RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
-    : FollowerNode(args, s, ProcessId{Role::Relay, args.id}),
+    : FollowerNode(args, s, ProcessId{Role::Relay, args.id}, ClockSource::ClockTopic),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
       core_(s, wiring_, link_, args.id, models::make_relay_logic(s, args.id), event_sink()),

@@ -17,7 +17,7 @@ int as_int(std::size_t n) { return static_cast<int>(n); }
 }  // namespace
 
 AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
-    : FollowerNode(args, s, ProcessId{Role::Agent, args.id}),
+    : FollowerNode(args, s, ProcessId{Role::Agent, args.id}, ClockSource::OwnInput),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
       core_(s, wiring_, link_, args.id, models::make_agent_logic(s, args.id), event_sink()),
@@ -53,7 +53,10 @@ std::string AgentNode::unmatched_endpoints() const {
 void AgentNode::drain_inputs() {
   measurement_reader_.take_all([&](const msg::Measurement& m, const dds::fdds::SampleInfo&) {
     measurements_[m.header().tick()] = dds::from_msg(m);
+    clock_arrived(dds::clock_from_msg(m));  // the measurement carries the tick's clock
   });
+  // They come also for ticks this agent is out of the run, which it skips.
+  measurements_.erase(measurements_.begin(), measurements_.lower_bound(next_tick()));
   for (auto& r : consensus_readers_) {
     r.take_all([&](const msg::Consensus& c, const dds::fdds::SampleInfo&) {
       core_.on_consensus(c.header().tick(), dds::from_msg(c));

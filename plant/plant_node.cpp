@@ -32,6 +32,7 @@ std::vector<ProcessId> watched_processes(const Scenario& s) {
 }
 
 int follower_count(const Scenario& s) { return static_cast<int>(s.ibrs.size() + s.breakers.size()); }
+int relay_count(const Scenario& s) { return static_cast<int>(s.breakers.size()); }
 
 }  // namespace
 
@@ -47,7 +48,7 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       watch_(ctx_, watched_processes(s)),
       core_(s, wiring_, models::make_plant_model(s),
             [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); }),
-      clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, follower_count(s))),
+      clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, relay_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
       status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
       recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
@@ -102,15 +103,20 @@ void PlantNode::publish_tick() {
       watch_.forget(who);
     }
   }
+  publish_clock(wiring_.all_agents, stop_);
+}
+
+void PlantNode::publish_clock(IdMask to_agents, bool aborted) {
+  const Tick k = core_.tick();
+  // Every agent, in the run or not: one out learns it from its clock.
   const auto& ms = core_.measurements();
   for (std::size_t i = 0; i < ms.size(); ++i) {
-    // Nothing to a dropped agent: a dead reader must not slow the writer.
-    if (!mask_has(core_.clock().live_agents, ms[i].ibr_id)) continue;
+    if (!mask_has(to_agents, ms[i].ibr_id)) continue;
     dds::to_msg(ms[i], measurement_msg_);
+    dds::clock_to_msg(core_.clock(), aborted, measurement_msg_);
     measurement_writers_[i].publish(measurement_msg_, k);
   }
-  // The clock goes after the measurements; followers wait for both anyway.
-  dds::to_msg(core_.clock(), stop_, clock_msg_);
+  dds::clock_to_msg(core_.clock(), aborted, clock_msg_);
   clock_writer_.publish(clock_msg_, k);
 }
 
@@ -137,8 +143,7 @@ void PlantNode::drop(ProcessId who, const std::string& reason) {
   // Republish this tick's clock with the smaller live set: a follower still
   // waiting for a sample the dropped process owed it stops waiting.
   if (before.live_agents != core_.clock().live_agents || before.live_relays != core_.clock().live_relays) {
-    dds::to_msg(core_.clock(), false, clock_msg_);
-    clock_writer_.publish(clock_msg_, core_.tick());
+    publish_clock(wiring_.all_agents, false);
   }
 }
 
@@ -172,14 +177,7 @@ void PlantNode::resend_to_joiners() {
   const IdMask agents = core_.joined_agents() & core_.barrier().waiting_agents();
   const IdMask relays = core_.joined_relays() & core_.barrier().waiting_relays();
   if (agents == 0 && relays == 0) return;
-  const auto& ms = core_.measurements();
-  for (std::size_t i = 0; i < ms.size(); ++i) {
-    if (!mask_has(agents, ms[i].ibr_id)) continue;
-    dds::to_msg(ms[i], measurement_msg_);
-    measurement_writers_[i].publish(measurement_msg_, core_.tick());
-  }
-  dds::to_msg(core_.clock(), stop_, clock_msg_);
-  clock_writer_.publish(clock_msg_, core_.tick());
+  publish_clock(agents, stop_);
 }
 
 bool PlantNode::wait_for_answers() {

@@ -29,6 +29,9 @@ class PlantNode {
  private:
   bool start();
   void publish_tick();
+  // The tick's clock: to the relays on the clock topic, and inside their
+  // measurements to the agents in `to_agents`.
+  void publish_clock(IdMask to_agents, bool aborted);
   // Waits until the tick's barrier completes; false if the run must stop.
   bool wait_for_answers();
   void take_answers();

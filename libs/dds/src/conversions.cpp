@@ -2,19 +2,6 @@
 
 namespace nmg::dds {
 
-sim::ClockData from_msg(const msg::Clock& m) {
-  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick(),
-                        m.state() == msg::RUN_ABORTED};
-}
-
-void to_msg(const sim::ClockData& d, bool aborted, msg::Clock& m) {
-  m.state(aborted ? msg::RUN_ABORTED : d.finished() ? msg::RUN_FINISHED : msg::RUN_RUNNING);
-  m.live_agents(d.live_agents);
-  m.live_relays(d.live_relays);
-  m.breakers_closed(d.breakers_closed);
-  m.last_tick(d.last_tick);
-}
-
 sim::MeasurementData from_msg(const msg::Measurement& m) {
   return sim::MeasurementData{m.ibr_id(), m.p_w(), m.q_var(), m.v_peak_v(), m.omega_rad_s(), m.theta_rad()};
 }

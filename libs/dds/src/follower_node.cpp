@@ -12,7 +12,7 @@
 
 namespace nmg::dds {
 
-FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId self)
+FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId self, ClockSource clocks)
     : scenario_(s),
       self_(self),
       runner_([this] { step(); }),
@@ -23,8 +23,8 @@ FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId se
       status_(ctx_),
       control_(ctx_),
       plant_watch_(ctx_, {ProcessId{Role::Plant, 0}}),
-      clock_reader_(input_reader<msg::ClockPubSubType>(kClockTopic, 1)),
       restarted_(args.restarted) {
+  if (clocks == ClockSource::ClockTopic) clock_reader_ = input_reader<msg::ClockPubSubType>(kClockTopic, 1);
   // Run control and heartbeats are polled (kHousekeepingPeriod), not waited
   // on: heartbeats would wake every follower for every process's heartbeat.
 }
@@ -61,9 +61,10 @@ void FollowerNode::out_of_run(const sim::ClockData& c) {
 }
 
 int FollowerNode::run() {
-  if (!wait_for([&] { return clock_reader_.ready() && endpoints_ready(); }, scenario_.dds.startup_timeout_ns)) {
+  auto clock_ready = [&] { return !clock_reader_ || clock_reader_->ready(); };
+  if (!wait_for([&] { return clock_ready() && endpoints_ready(); }, scenario_.dds.startup_timeout_ns)) {
     events_.log(0, "startup_failed", "endpoints did not match within the startup timeout: " + unmatched_endpoints() +
-                                         (clock_reader_.ready() ? "" : " clock"));
+                                         (clock_ready() ? "" : " clock"));
     status_.publish(msg::PROCESS_FAILED, "startup timeout");
     return 1;
   }
@@ -112,23 +113,27 @@ void FollowerNode::keep_house() {
   }
 }
 
-void FollowerNode::step() {
-  if (!active_ || exit_code_) return;
-  bool aborted = false;
+void FollowerNode::clock_arrived(const sim::ClockData& c) {
+  aborted_ = aborted_ || c.aborted;
+  last_clock_ = std::chrono::steady_clock::now();
+  plant_lost_since_.reset();
+  if (restarted_) {
+    next_tick_ = c.tick;  // a restarted process starts where the run is
+    restarted_ = false;
+  }
   // A clock for a tick not yet handled replaces an earlier one of the same
   // tick: the plant republishes it when it drops a process mid-tick.
-  clock_reader_.take_all([&](const msg::Clock& c, const fdds::SampleInfo&) {
-    aborted = aborted || c.state() == msg::RUN_ABORTED;
-    last_clock_ = std::chrono::steady_clock::now();
-    plant_lost_since_.reset();
-    if (restarted_) {
-      next_tick_ = c.header().tick();  // a restarted process starts where the run is
-      restarted_ = false;
-    }
-    if (c.header().tick() >= next_tick_) clocks_[c.header().tick()] = from_msg(c);
-  });
-  if (aborted) return leave(1, "stopped", "the plant aborted the run");
+  if (c.tick >= next_tick_) clocks_[c.tick] = c;
+}
+
+void FollowerNode::step() {
+  if (!active_ || exit_code_) return;
+  aborted_ = false;
+  if (clock_reader_) {
+    clock_reader_->take_all([&](const msg::Clock& c, const fdds::SampleInfo&) { clock_arrived(clock_from_msg(c)); });
+  }
   drain_inputs();
+  if (aborted_) return leave(1, "stopped", "the plant aborted the run");
   // Clocks come in order: a gap means the reader's history overflowed while
   // this process was stopped. In lockstep the plant got past those ticks
   // only without this process (it was out); in real time they are gone.

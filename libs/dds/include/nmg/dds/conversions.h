@@ -5,8 +5,20 @@
 
 namespace nmg::dds {
 
-sim::ClockData from_msg(const msg::Clock& m);
-void to_msg(const sim::ClockData& d, bool aborted, msg::Clock& m);
+// The clock's fields, in a Clock or in the Measurement that carries it to an agent.
+template <class ClockFields>
+sim::ClockData clock_from_msg(const ClockFields& m) {
+  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick(),
+                        m.state() == msg::RUN_ABORTED};
+}
+template <class ClockFields>
+void clock_to_msg(const sim::ClockData& d, bool aborted, ClockFields& m) {
+  m.state(aborted ? msg::RUN_ABORTED : d.finished() ? msg::RUN_FINISHED : msg::RUN_RUNNING);
+  m.live_agents(d.live_agents);
+  m.live_relays(d.live_relays);
+  m.breakers_closed(d.breakers_closed);
+  m.last_tick(d.last_tick);
+}
 
 sim::MeasurementData from_msg(const msg::Measurement& m);
 void to_msg(const sim::MeasurementData& d, msg::Measurement& m);

@@ -34,7 +34,11 @@ namespace nmg::dds {
 
 class FollowerNode {
  public:
-  FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId self);
+  // Where the clock comes from: the clock topic (relays), or the subclass's
+  // own tick input (an agent's measurement carries it), which drain_inputs()
+  // hands to clock_arrived().
+  enum class ClockSource { ClockTopic, OwnInput };
+  FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId self, ClockSource clocks);
   virtual ~FollowerNode() = default;
 
   // Exit code: 0 finished or stopped by the launcher, 1 otherwise.
@@ -47,6 +51,10 @@ class FollowerNode {
   virtual std::string unmatched_endpoints() const = 0;
   // Takes every waiting input sample into the core.
   virtual void drain_inputs() = 0;
+  // A clock from the subclass's own input (ClockSource::OwnInput).
+  void clock_arrived(const sim::ClockData& c);
+  // The first tick not yet handled or skipped: inputs for earlier ticks are done with.
+  Tick next_tick() const { return next_tick_; }
   // Handles tick `clock.tick` if all its inputs are in; false to wait.
   virtual bool try_handle(const sim::ClockData& clock) = 0;
   virtual void finish() {}
@@ -103,7 +111,8 @@ class FollowerNode {
   StatusWriter status_;
   RunControlReader control_;
   LivenessWatch plant_watch_;
-  Reader<msg::Clock> clock_reader_;
+  std::optional<Reader<msg::Clock>> clock_reader_;  // ClockSource::ClockTopic only
+  bool aborted_ = false;                            // a clock of this step said the run is aborted
   std::map<Tick, sim::ClockData> clocks_;
   Tick next_tick_ = 0;
   std::chrono::steady_clock::time_point last_progress_{};
