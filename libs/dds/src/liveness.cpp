@@ -1,13 +1,20 @@
 #include "nmg/dds/liveness.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "nmg/dds/topics.h"
 
 namespace nmg::dds {
 
+namespace {
+const std::string& watched_topic(const std::vector<ProcessId>& watched) {
+  return watched.empty() ? kHeartbeatTopic : heartbeat_topic(watched.front().role);
+}
+}  // namespace
+
 HeartbeatPublisher::HeartbeatPublisher(DdsContext& ctx)
-    : writer_(ctx.writer<msg::HeartbeatPubSubType>(kHeartbeatTopic, QosClass::Heartbeat, 0)),
+    : writer_(ctx.writer<msg::HeartbeatPubSubType>(heartbeat_topic(ctx.self().role), QosClass::Heartbeat, 0)),
       self_(ctx.self()),
       period_ns_(ctx.config().heartbeat_ns),
       thread_([this] { run(); }) {}
@@ -35,8 +42,14 @@ void HeartbeatPublisher::run() {
 
 LivenessWatch::LivenessWatch(DdsContext& ctx, std::vector<ProcessId> watched)
     : watched_(std::move(watched)),
-      reader_(ctx.reader<msg::HeartbeatPubSubType>(kHeartbeatTopic, QosClass::Heartbeat, 0, this,
-                                                   fdds::StatusMask::liveliness_changed())) {}
+      reader_(ctx.reader<msg::HeartbeatPubSubType>(watched_topic(watched_), QosClass::Heartbeat, 0, this,
+                                                   fdds::StatusMask::liveliness_changed())) {
+  for (const auto& p : watched_) {
+    if (heartbeat_topic(p.role) != watched_topic(watched_)) {
+      throw std::logic_error("a LivenessWatch watches processes of one heartbeat topic");
+    }
+  }
+}
 
 void LivenessWatch::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) {
   if (status.not_alive_count_change > 0) {

@@ -17,9 +17,11 @@ constexpr int kStateDepth = 16;
 // Fast DDS re-arms a reliable writer's per-reader NACK-suppression timer on
 // every write; with the default of 0 it has always fired by the next write, so
 // each write wakes the event thread (measured: 107 -> 83 context switches per
-// tick in the 15-process run). While armed it only delays the resend of a
-// NACKed sample, which same-host transports practically never lose.
-constexpr std::int64_t kNackSuppressionNs = 50'000'000;
+// tick in the 15-process run; 200 ms instead of 50: another wake-up per tick
+// fewer). While armed it only delays the resend of a NACKed sample, which
+// same-host transports practically never lose, and a resend waits for the
+// reader's NACK, answering a heartbeat, every 3 s anyway.
+constexpr std::int64_t kNackSuppressionNs = 200'000'000;
 // Keyed topics hold one instance per process (Fast DDS's default limit is
 // 10 instances: a 15-process run would lose samples past the tenth).
 constexpr int kMaxInstances = 256;
