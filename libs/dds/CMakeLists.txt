@@ -13,3 +13,9 @@ target_include_directories(nmg_dds PUBLIC include)
 target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
   PRIVATE spdlog::spdlog)
 nmg_set_warnings(nmg_dds)
+
+# Linked into each node executable (an object library: nothing references it,
+# the dynamic linker binds Fast DDS's calls to it). See the file for why.
+add_library(nmg_gettid_cache OBJECT src/gettid_cache.cpp)
+target_link_libraries(nmg_gettid_cache PRIVATE ${CMAKE_DL_LIBS})
+nmg_set_warnings(nmg_gettid_cache)
