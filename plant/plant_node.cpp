@@ -250,6 +250,7 @@ int PlantNode::run() {
   int code = 0;
   while (true) {
     recorder_.record(core_.tick());  // outside the timed exchange
+    heartbeat_.set_tick(core_.tick());
     const auto t0 = SteadyClock::now();
     publish_tick();
     if (core_.finished()) break;
@@ -270,9 +271,26 @@ int PlantNode::run() {
   write_timing();
   events_.log(core_.tick(), code == 0 ? "run_finished" : "run_incomplete", "");
   status_.publish(code == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED, "");
-  // The participant must not go before every follower has the final clock.
-  clock_writer_.raw()->wait_for_acknowledgments(dds::duration_of(scenario_.dds.lease_ns));
+  wait_until_the_final_clock_is_delivered();
   return code;
+}
+
+void PlantNode::wait_until_the_final_clock_is_delivered() {
+  // The participant must not go before every follower has the final clock:
+  // the relays on the clock topic, the agents in their measurements. Agents
+  // out of the run are left out (a dead one would never acknowledge); a dead
+  // relay, still matched, makes this last the lease.
+  const auto deadline = SteadyClock::now() + std::chrono::nanoseconds(scenario_.dds.lease_ns);
+  auto left = [&] {
+    return dds::duration_of(std::max<std::int64_t>(
+        0, std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - SteadyClock::now()).count()));
+  };
+  clock_writer_.raw()->wait_for_acknowledgments(left());
+  for (std::size_t i = 0; i < scenario_.ibrs.size(); ++i) {
+    if (mask_has(core_.clock().live_agents, scenario_.ibrs[i].id)) {
+      measurement_writers_[i].raw()->wait_for_acknowledgments(left());
+    }
+  }
 }
 
 }  // namespace nmg

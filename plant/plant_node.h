@@ -42,6 +42,7 @@ class PlantNode {
   void drop(ProcessId who, const std::string& reason);
   void publish_breaker_changes(const std::vector<sim::BreakerChange>& changes);
   void write_timing() const;
+  void wait_until_the_final_clock_is_delivered();
   void report_progress(bool force);
 
   const Scenario& scenario_;

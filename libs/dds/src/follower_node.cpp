@@ -157,6 +157,7 @@ void FollowerNode::step() {
     }
     clocks_.erase(it);
     ++next_tick_;
+    heartbeat_.set_tick(next_tick_);
     last_progress_ = std::chrono::steady_clock::now();
   }
 }

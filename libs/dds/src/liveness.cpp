@@ -34,8 +34,7 @@ void HeartbeatPublisher::run() {
   hb.id(self_.id);
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stop_) {
-    hb.seq(hb.seq() + 1);
-    writer_.publish(hb, 0);
+    writer_.publish(hb, tick_.load());
     wake_.wait_for(lock, std::chrono::nanoseconds(period_ns_), [this] { return stop_; });
   }
 }

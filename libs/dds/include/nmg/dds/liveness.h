@@ -22,9 +22,12 @@ class HeartbeatPublisher {
   ~HeartbeatPublisher();
   HeartbeatPublisher(const HeartbeatPublisher&) = delete;
   HeartbeatPublisher& operator=(const HeartbeatPublisher&) = delete;
+  // The owner's progress, stamped into each heartbeat's header (any thread).
+  void set_tick(Tick k) { tick_.store(k); }
 
  private:
   void run();
+  std::atomic<Tick> tick_{0};
   Writer<msg::Heartbeat> writer_;
   ProcessId self_;
   std::int64_t period_ns_;
