@@ -64,8 +64,10 @@ TEST(Failures, SigkillOfOneAgentMidRunCompletesTheRunAndLogsTheLoss) {
 // Resumed, it finds itself out of the run, asks to rejoin and is let back in.
 TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
   const std::string out = fresh_dir("pause_agent");
+  // 60 s (5400 ticks): after the drop the run goes on at full speed, and it
+  // must outlast the pause left and the rejoin (at 1 ms a tick, 20 s did not).
   const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "pause_7mg.yaml",
-                                                "duration_s: 6.0", "duration_s: 20.0");
+                                                "duration_s: 6.0", "duration_s: 60.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
   const auto shm_files = shm_files_of(child_pids(out));
@@ -91,16 +93,17 @@ TEST(Failures, APausedAgentPastItsLeaseIsDroppedAndRejoinsAfterResume) {
 // `nmg fault` from another shell: a killed agent is restarted on demand and rejoins.
 TEST(Failures, AnAgentKilledAndRestartedOnDemandRejoinsTheRun) {
   const std::string out = fresh_dir("fault_on_demand");
+  // 60 s (5400 ticks): the run must outlast the restart and the rejoin.
   const std::string scenario = scenario_variant(source_path("configs/standin_7mg.yaml"), "on_demand_7mg.yaml",
-                                                "duration_s: 6.0", "duration_s: 20.0");
+                                                "duration_s: 6.0", "duration_s: 60.0");
   NmgProcess nmg({"run", scenario, "--out", out, "--quiet"});
   ASSERT_TRUE(wait_for_tick(out, 150, 60s));
   auto shm_files = shm_files_of(child_pids(out));
   ASSERT_EQ(run_nmg({"fault", out, "kill", "agent3"}).exit_code, 0);
   std::this_thread::sleep_for(1s);
   ASSERT_EQ(run_nmg({"fault", out, "restart", "agent3"}).exit_code, 0);
-  // The replacement's own shared-memory files too, once it is in the run (20 s run: tick 1801).
-  ASSERT_TRUE(wait_for_tick(out, 1000, 60s));
+  // The replacement's own shared-memory files too, once it is in the run (60 s run: tick 5405).
+  ASSERT_TRUE(wait_for_tick(out, 3000, 60s));
   for (const auto& f : shm_files_of(child_pids(out))) shm_files.insert(f);
   const Finished f = nmg.wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
