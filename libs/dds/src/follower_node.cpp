@@ -88,6 +88,10 @@ int FollowerNode::run() {
 
 void FollowerNode::leave(int code, const std::string& kind, const std::string& detail) {
   events_.log(next_tick_, kind, detail);
+  end_run(code);
+}
+
+void FollowerNode::end_run(int code) {
   finish();
   exit_code_ = code;
   leave_signal_.notify_one();
@@ -143,12 +147,7 @@ void FollowerNode::step() {
   }
   for (auto it = clocks_.find(next_tick_); it != clocks_.end(); it = clocks_.find(next_tick_)) {
     const sim::ClockData clock = it->second;
-    if (clock.finished()) {
-      finish();
-      exit_code_ = 0;
-      leave_signal_.notify_one();
-      return;
-    }
+    if (clock.finished()) return end_run(0);
     if (!in_run(clock)) {
       out_of_run(clock);  // the live set only grows at a new tick: this clock is final for us
     } else {

@@ -102,8 +102,10 @@ class FollowerNode {
   void step();
   // Under the runner's lock, in the main thread: stop, plant lost, stall.
   void keep_house();
-  // Under the runner's lock: logs why, flushes, and ends run() with this code.
+  // Under the runner's lock: logs why, then end_run(code).
   void leave(int code, const std::string& kind, const std::string& detail);
+  // Under the runner's lock: flushes, and ends run() with this code.
+  void end_run(int code);
 
   std::condition_variable leave_signal_;  // wakes run() when a step left
   std::optional<int> exit_code_;
