@@ -2,7 +2,9 @@
 // The physics behind the plant process, advanced one control period at a
 // time with the commands held over the period.
 #include <cstdint>
+#include <vector>
 
+#include "nmg/sim/closing_measurement.h"
 #include "nmg/sim/recordable.h"
 #include "nmg/sim/sample_data.h"
 #include "nmg/sim/waveform_source.h"
@@ -18,6 +20,14 @@ class PlantModel : public Recordable {
   virtual MeasurementData measure(std::uint16_t ibr_id) const = 0;
   // Raw waveforms of the last advance, when the model records any.
   virtual const WaveformSource* waveforms() const { return nullptr; }
+  // The closings whose window after closing has run since the last call
+  // (closing_measurement.h); with run_ending, also those still open, cut short.
+  // A model that measures nothing returns none, and the core records the
+  // closing without electrical figures.
+  virtual std::vector<ClosingMeasurement> take_closing_measurements(bool run_ending) {
+    (void)run_ending;
+    return {};
+  }
 };
 
 }  // namespace nmg::sim
