@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "nmg/results/deviation_metrics.h"
+#include "nmg/results/metrics.h"
 #include "nmg/results/share_metrics.h"
 #include "synthetic_run.h"
 
@@ -94,13 +95,13 @@ TEST(ShareMetrics, AnAgentWithoutARowAtATickIsLeftOutOfThatTick) {
   EXPECT_NEAR(*e, (1.0 - 200.0 / 210) / ((1.0 + 200.0 / 210) / 2), kTol);  // tick 3 only
 }
 
-TEST(ShareMetrics, QShareSkipsIbrsWithoutReactiveSetpoint) {
+TEST(ShareMetrics, SkipsIbrsWithoutSetpoint) {
   RunTables t;
-  t.plant = series({"ibr1_q_var", "ibr2_q_var", "ibr3_q_var"}, {{55, 45, 5}});
-  t.agents.emplace(1, series({"q_star_var"}, {{50}}));
-  t.agents.emplace(2, series({"q_star_var"}, {{50}}));
-  t.agents.emplace(3, series({"q_star_var"}, {{0}}));  // Q3* = 0: Q3 / Q3* would be inf
-  const auto e = share_error(t, {1, 2, 3}, Quantity::ReactivePower, "q_star_var", 1.0, {0, 1});
+  t.plant = series({"ibr1_p_w", "ibr2_p_w", "ibr3_p_w"}, {{55, 45, 5}});
+  t.agents.emplace(1, series({"p_star_w"}, {{50}}));
+  t.agents.emplace(2, series({"p_star_w"}, {{50}}));
+  t.agents.emplace(3, series({"p_star_w"}, {{0}}));  // P3* = 0: P3 / P3* would be inf
+  const auto e = share_error(t, {1, 2, 3}, Quantity::ActivePower, "p_star_w", 1.0, {0, 1});
   EXPECT_NEAR(*e, 0.2, kTol);  // ratios 1.1 and 0.9
 }
 
@@ -119,6 +120,73 @@ TEST(ShareMetrics, NanPowerMakesTheErrorNan) {
   t.plant = series({"ibr1_p_w", "ibr2_p_w"}, {{0, 0}, {0, 0}, {0, 0}, {100, 200}, {std::nan(""), 200}, {100, 200}});
   EXPECT_TRUE(std::isnan(
       *share_error(t, {1, 2}, Quantity::ActivePower, "p_star_w", 1.0, final_rows(t.plant, 1.0))));
+}
+
+// Ratings 1 MVA, 0.5 MVA and 0.25 MVA: the per-unit figures below are exact in binary.
+std::vector<IbrConfig> rated_ibrs() {
+  std::vector<IbrConfig> ibrs = testing::scenario(3, 0).ibrs;
+  ibrs[0].rating_va = 1e6;
+  ibrs[1].rating_va = 0.5e6;
+  ibrs[2].rating_va = 0.25e6;
+  return ibrs;
+}
+
+TEST(RatedShare, EqualReactivePowerPerRatingGivesZero) {
+  const Table plant = series({"ibr1_q_var", "ibr2_q_var", "ibr3_q_var"}, {{200e3, 100e3, 50e3}, {-80e3, -40e3, -20e3}});
+  EXPECT_EQ(*rated_share_error(plant, rated_ibrs(), Quantity::ReactivePower, {0, 2}), 0.0);
+}
+
+TEST(RatedShare, IsTheMeanSpreadInPerUnitOfRatingOverTheFinalWindow) {
+  // Final 1 s = rows 3, 4, 5. Per unit (Q / S): row 3 (0.2, 0.2, 0.2): 0; row 4 (0.25, 0.1, 0.2): 0.15;
+  // row 5 (0.1, 0.2, 0.4): 0.3. Mean 0.15. Row 0's wild spread is before the window.
+  const Table plant = series({"ibr1_q_var", "ibr2_q_var", "ibr3_q_var"}, {{900e3, 0, 0},
+                                                                          {0, 0, 0},
+                                                                          {0, 0, 0},
+                                                                          {200e3, 100e3, 50e3},
+                                                                          {250e3, 50e3, 50e3},
+                                                                          {100e3, 100e3, 100e3}});
+  const auto e = rated_share_error(plant, rated_ibrs(), Quantity::ReactivePower, final_rows(plant, 1.0));
+  EXPECT_NEAR(*e, 0.15, kTol);
+  EXPECT_NEAR(per_unit_spread({0.25, 0.1, 0.2}), 0.15, kTol);
+}
+
+TEST(RatedShare, NullWithoutTheColumnOrRowsAndNanWithANan) {
+  const Table plant = series({"ibr1_q_var", "ibr2_q_var"}, {{1, std::nan("")}});
+  EXPECT_FALSE(rated_share_error(plant, rated_ibrs(), Quantity::ReactivePower, {0, 1}).has_value());  // no ibr3
+  EXPECT_FALSE(circulating_power(plant, {1, 2}, Quantity::ReactivePower, {1, 1}).has_value());
+  EXPECT_TRUE(std::isnan(*circulating_power(plant, {1, 2}, Quantity::ReactivePower, {0, 1})));
+  EXPECT_TRUE(std::isnan(per_unit_spread({0.1, std::nan("")})));
+}
+
+TEST(CirculatingPower, OneIbrExportingWhatTheOtherAbsorbsCirculatesAllOfIt) {
+  const Table plant = series({"ibr1_q_var", "ibr2_q_var"}, {{100e3, -100e3}});
+  EXPECT_NEAR(*circulating_power(plant, {1, 2}, Quantity::ReactivePower, {0, 1}), 100e3, kTol);
+}
+
+TEST(CirculatingPower, IsWhatTheAbsorbersTakeMeanOverTheWindow) {
+  // (300, -100, -50): 150 delivered to the loads, 150 pushed into IBRs 2 and 3. All of one sign: 0.
+  EXPECT_EQ(circulating({300, -100, -50}), 150.0);
+  EXPECT_EQ(circulating({300, 100, 50}), 0.0);
+  EXPECT_EQ(circulating({-300, -100}), 0.0);
+  const Table plant = series({"ibr1_p_w", "ibr2_p_w"}, {{300, -100}, {200, 200}});  // 100, then 0
+  EXPECT_EQ(*circulating_power(plant, {1, 2}, Quantity::ActivePower, {0, 2}), 50.0);
+}
+
+// The old Q share error divided by the setpoint (and by a mean near zero): an
+// IBR told to absorb reactive power made it meaningless. Now nothing divides by Q*.
+TEST(RatedShare, ANegativeReactiveSetpointLeavesEveryMetricDefined) {
+  const Scenario s = testing::scenario(2, 0);  // ratings 1 MVA
+  RunTables t;
+  t.plant = series({"ibr1_p_w", "ibr1_q_var", "ibr2_p_w", "ibr2_q_var"}, {{100e3, 60e3, 100e3, -40e3}});
+  t.agents.emplace(1, series({"p_star_w", "q_star_var"}, {{100e3, 50e3}}, 0.5, "agent1.csv"));
+  t.agents.emplace(2, series({"p_star_w", "q_star_var"}, {{100e3, -50e3}}, 0.5, "agent2.csv"));
+  const Metrics m = compute_metrics(t, s, MetricParams{}, true);
+  ASSERT_TRUE(m.q_share_error && m.q_circulating_var && m.p_share_error && m.p_share_error_rated);
+  EXPECT_NEAR(*m.q_share_error, 0.1, kTol);      // 0.06 - (-0.04) pu
+  EXPECT_NEAR(*m.q_circulating_var, 40e3, kTol);  // (100k - 20k) / 2
+  EXPECT_EQ(*m.p_share_error, 0.0);
+  EXPECT_EQ(*m.p_share_error_rated, 0.0);
+  EXPECT_EQ(*m.p_circulating_w, 0.0);
 }
 
 }  // namespace

@@ -28,7 +28,10 @@ Metrics compute_metrics(const RunTables& t, const Scenario& s, const MetricParam
   m.all_breakers_closed_time_s = all_breakers_closed_time(t.plant, breakers);
   m.freq_dev_hz_final = max_deviation(t.plant, ibrs, Quantity::Frequency, p.f_star_hz, 1.0, final_window);
   m.p_share_error = share_error(t, ibrs, Quantity::ActivePower, "p_star_w", p.share_min_setpoint, final_window);
-  m.q_share_error = share_error(t, ibrs, Quantity::ReactivePower, "q_star_var", p.share_min_setpoint, final_window);
+  m.p_share_error_rated = rated_share_error(t.plant, s.ibrs, Quantity::ActivePower, final_window);
+  m.q_share_error = rated_share_error(t.plant, s.ibrs, Quantity::ReactivePower, final_window);
+  m.p_circulating_w = circulating_power(t.plant, ibrs, Quantity::ActivePower, final_window);
+  m.q_circulating_var = circulating_power(t.plant, ibrs, Quantity::ReactivePower, final_window);
   m.v_dev_pu_max_after_connection = v_dev_after_connection(t.plant, ibrs, m.all_breakers_closed_time_s, p);
   m.v_dev_pu_max_final = max_deviation(t.plant, ibrs, Quantity::Voltage, p.v_star_v, p.v_star_v, final_window);
   m.verdict = judge_stability(completed, t, m.freq_dev_hz_final, m.v_dev_pu_max_final, p);

@@ -28,10 +28,11 @@ nlohmann::json params_to_json(const MetricParams& p) {
 }
 
 constexpr const char* kResultsFields[] = {
-    "sync_time_s",       "sync_local_time_s",  "breaker_close_time_s", "all_breakers_closed_time_s",
-    "freq_dev_hz_final", "p_share_error",      "q_share_error",        "v_dev_pu_max_after_connection",
+    "sync_time_s",        "sync_local_time_s", "breaker_close_time_s", "all_breakers_closed_time_s",
+    "freq_dev_hz_final",  "p_share_error",     "p_share_error_rated",  "q_share_error",
+    "p_circulating_w",    "q_circulating_var", "v_dev_pu_max_after_connection",
     "v_dev_pu_max_final", "stable",            "stable_reasons",       "metric_parameters",
-    "plot_error",        "results_error"};
+    "plot_error",         "results_error"};
 
 }  // namespace
 
@@ -43,7 +44,10 @@ nlohmann::json metrics_to_json(const Metrics& m, const MetricParams& p) {
   j["all_breakers_closed_time_s"] = number_or_null(m.all_breakers_closed_time_s);
   j["freq_dev_hz_final"] = number_or_null(m.freq_dev_hz_final);
   j["p_share_error"] = number_or_null(m.p_share_error);
+  j["p_share_error_rated"] = number_or_null(m.p_share_error_rated);
   j["q_share_error"] = number_or_null(m.q_share_error);
+  j["p_circulating_w"] = number_or_null(m.p_circulating_w);
+  j["q_circulating_var"] = number_or_null(m.q_circulating_var);
   j["v_dev_pu_max_after_connection"] = number_or_null(m.v_dev_pu_max_after_connection);
   j["v_dev_pu_max_final"] = number_or_null(m.v_dev_pu_max_final);
   j["stable"] = m.verdict.stable ? nlohmann::json(*m.verdict.stable) : nlohmann::json(nullptr);

@@ -44,7 +44,9 @@ std::string report_text(const Scenario& s, const Metrics& m, const std::string& 
   out << "  all breakers closed: " << value_or_na(m.all_breakers_closed_time_s, "s") << "\n";
   out << "  final window: freq_dev " << value_or_na(m.freq_dev_hz_final, "Hz") << ", v_dev "
       << value_or_na(m.v_dev_pu_max_final, "pu") << ", p_share_error " << value_or_na(m.p_share_error, "")
-      << ", q_share_error " << value_or_na(m.q_share_error, "") << "\n";
+      << ", q_share_error " << value_or_na(m.q_share_error, "pu") << "\n";
+  out << "  final window: p_share_error_rated " << value_or_na(m.p_share_error_rated, "pu") << ", circulating "
+      << value_or_na(m.p_circulating_w, "W") << ", " << value_or_na(m.q_circulating_var, "var") << "\n";
   out << "  v_dev after connection: " << value_or_na(m.v_dev_pu_max_after_connection, "pu") << "\n";
   std::string files;
   for (const std::string& f : written) files += (files.empty() ? "" : ", ") + f;

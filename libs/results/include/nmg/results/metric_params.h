@@ -18,9 +18,8 @@ struct MetricParams {
   // `stable` needs freq_dev_hz_final and v_dev_pu_max_final within these.
   double stable_max_freq_dev_hz = 0.1;
   double stable_max_v_dev_pu = 0.10;
-  // Power sharing: IBRs whose setpoint |P*| or |Q*| is below this (W or var)
-  // at a tick are left out of that tick's ratio spread (a ratio to ~0 means
-  // nothing; e.g. an IBR told to carry no reactive power).
+  // p_share_error: IBRs whose setpoint |P*| is below this (W) at a tick are
+  // left out of that tick's ratio spread (a ratio to ~0 means nothing).
   double share_min_setpoint = 1.0;
 };
 

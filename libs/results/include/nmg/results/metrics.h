@@ -19,7 +19,10 @@ struct Metrics {
   std::optional<double> all_breakers_closed_time_s;
   std::optional<double> freq_dev_hz_final;              // max |f - f*| in the final window
   std::optional<double> p_share_error;                  // max spread of P_i / P_i* in the final window
-  std::optional<double> q_share_error;                  // same with Q_i / Q_i*
+  std::optional<double> p_share_error_rated;            // mean spread of P_i / S_i in the final window
+  std::optional<double> q_share_error;                  // same with Q_i / S_i
+  std::optional<double> p_circulating_w;                // mean (sum |P_i| - |sum P_i|) / 2 in the final window
+  std::optional<double> q_circulating_var;              // same with Q_i
   std::optional<double> v_dev_pu_max_after_connection;  // max |V - V*| / V* from all closed + settle
   std::optional<double> v_dev_pu_max_final;             // same in the final window
   Verdict verdict;

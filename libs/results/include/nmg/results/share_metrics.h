@@ -1,6 +1,7 @@
 #pragma once
 // Power sharing: how far the IBRs are from carrying their setpoints in the
-// same proportion.
+// same proportion, how far apart they are in per unit of their ratings, and
+// how much power they push around among themselves (docs/outputs.md).
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include "nmg/results/channels.h"
 #include "nmg/results/row_window.h"
 #include "nmg/results/run_tables.h"
+#include "nmg/scenario/scenario.h"
 
 namespace nmg::results {
 
@@ -23,5 +25,24 @@ std::optional<double> share_error(const RunTables& t, const std::vector<std::uin
 
 // The spread of one row's ratios (exposed for tests); ratios not empty.
 double ratio_spread(const std::vector<double>& ratios);
+
+// For each plant row in `rows`: max_i X_i / S_i - min_i X_i / S_i over every
+// IBR of `ibrs` (X_i from the plant, S_i its rating_va); the mean over the
+// rows. No setpoint divides it, so a setpoint near zero or negative changes
+// nothing. Null if there are no rows or an IBR's quantity is not recorded;
+// NaN if any value is NaN.
+std::optional<double> rated_share_error(const Table& plant, const std::vector<IbrConfig>& ibrs, Quantity measured,
+                                        RowRange rows);
+
+// For each plant row in `rows`: (sum_i |X_i| - |sum_i X_i|) / 2, the power
+// the IBRs exchange among themselves rather than deliver (what those pushing
+// it out give to those taking it in); the mean over the rows, in W or var.
+// Null and NaN as rated_share_error.
+std::optional<double> circulating_power(const Table& plant, const std::vector<std::uint16_t>& ibr_ids,
+                                        Quantity measured, RowRange rows);
+
+// One row's figures (exposed for tests); values not empty.
+double per_unit_spread(const std::vector<double>& per_unit);
+double circulating(const std::vector<double>& values);
 
 }  // namespace nmg::results
