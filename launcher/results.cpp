@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/results/event_order.h"
 #include "nmg/results/metrics_json.h"
 #include "nmg/results/run_results.h"
 
@@ -23,28 +24,30 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 void merge_events(const std::string& out_dir) {
-  std::vector<nlohmann::json> events;
+  std::vector<std::pair<results::EventPlace, nlohmann::json>> events;
   for (const auto& e : std::filesystem::directory_iterator(out_dir)) {
     const std::string name = e.path().filename().string();
     if (name.rfind("events_", 0) != 0 || e.path().extension() != ".jsonl") continue;
     std::ifstream in(e.path());
     std::string line;
-    while (std::getline(in, line)) {
+    for (std::size_t index = 0; std::getline(in, line); ++index) {
       if (line.empty()) continue;
       try {
-        events.push_back(nlohmann::json::parse(line));
+        nlohmann::json j = nlohmann::json::parse(line);
+        results::EventPlace place{j.value("tick", Tick{0}), j.value("source", ""), name, index};
+        events.emplace_back(std::move(place), std::move(j));
       } catch (const std::exception&) {
         // A process killed mid-write leaves a partial last line; skip it.
       }
     }
   }
-  std::stable_sort(events.begin(), events.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return std::make_tuple(a.value("tick", 0LL), a.value("wall_time_s", 0.0)) <
-           std::make_tuple(b.value("tick", 0LL), b.value("wall_time_s", 0.0));
-  });
+  // By content only (tick, source rank, file order), not wall time: equal runs list equal events alike.
+  std::sort(events.begin(), events.end(),
+            [](const auto& a, const auto& b) { return results::canonical_event_before(a.first, b.first); });
   std::ofstream out(out_dir + "/events.csv");
   out << "sim_time_s,tick,wall_time_s,source,kind,detail\n";
-  for (const auto& e : events) {
+  for (const auto& entry : events) {
+    const nlohmann::json& e = entry.second;
     char times[64];
     std::snprintf(times, sizeof times, "%.6f,%lld,%.3f", e.value("sim_time_s", 0.0),
                   static_cast<long long>(e.value("tick", 0LL)), e.value("wall_time_s", 0.0));

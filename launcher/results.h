@@ -28,7 +28,8 @@ struct RunOutcome {
   std::vector<std::string> shm_files_removed;
 };
 
-// Merges every events_*.jsonl into events.csv, ordered by simulated time.
+// Merges every events_*.jsonl into events.csv, in the canonical order of
+// nmg/results/event_order.h (by tick, then source, then each file's order).
 void merge_events(const std::string& out_dir);
 // summary.json with the run facts, after the results stage (metrics,
 // timeseries.csv, fig6.gp/png, comtrade/). A failing results stage never
