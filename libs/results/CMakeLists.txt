@@ -5,6 +5,7 @@
 # program_runner.cpp and run_results.cpp, which touch files and processes.
 add_library(nmg_results STATIC
   src/table.cpp
+  src/csv_lines.cpp
   src/csv_table.cpp
   src/channels.cpp
   src/row_window.cpp
