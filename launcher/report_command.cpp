@@ -59,7 +59,7 @@ int report_command(const ReportOptions& opt) {
   write_json_file((dir / "summary.json").string(), summary);
   std::vector<std::string> written = res.written;
   written.push_back("summary.json");
-  std::fputs(results::report_text(s, res.metrics, facts_line(summary), written, res.warnings).c_str(), stdout);
+  std::fputs(results::report_text(s, res.metrics, res.closings, facts_line(summary), written, res.warnings).c_str(), stdout);
   return 0;
 }
 

@@ -25,7 +25,8 @@ add_library(nmg_results STATIC
   src/run_folder.cpp
   src/program_runner.cpp
   src/run_results.cpp
-  src/event_order.cpp)
+  src/event_order.cpp
+  src/closings.cpp)
 target_include_directories(nmg_results PUBLIC include)
 target_link_libraries(nmg_results PUBLIC nmg_scenario nmg_core nlohmann_json::nlohmann_json PRIVATE nmg_sim)
 nmg_set_warnings(nmg_results)

@@ -115,7 +115,7 @@ Dat read_dat(const std::string& text, const Cfg& cfg) {
 
 // Plant rows every 11.1 ms: IBR 1 as the EMT plant records it (a NaN in Q),
 // IBR 2 as the stand-in does; breaker 1 closes at tick 2; agent 1 syncs at
-// tick 1 and has no row at tick 3.
+// tick 1 and has no row at tick 3; closings.csv flags breaker 1's closing.
 RunTables comtrade_run() {
   RunTables t;
   t.plant = series({"ibr1_p_w", "ibr1_q_var", "ibr1_v_peak_v", "ibr1_f_hz", "ibr1_theta_rad", "ibr2_p_w",
@@ -126,6 +126,11 @@ RunTables comtrade_run() {
                     {300e3, 5e3, 405.1, 60.002, 1.0, 1e5, 377.0, 0.0, 1}},
                    0.0111);
   t.agents.emplace(1, series({"sync_local", "sync"}, {{1, 0}, {1, 1}, {1, 1}}, 0.0111, "agent1.csv"));
+  ClosingRecord closing;  // breaker 1's closing at tick 2, flagged
+  closing.breaker_id = 1;
+  closing.tick = 2;
+  closing.ieee1547_ok = false;
+  t.closings.push_back(closing);
   return t;
 }
 
@@ -176,7 +181,8 @@ TEST(Comtrade, ChannelsAreTheRecordedQuantitiesAndFlags) {
   EXPECT_EQ(ids, (std::vector<std::string>{"IBR1 P", "IBR1 f", "IBR1 Q", "IBR1 V", "IBR1 theta", "IBR2 P", "IBR2 f",
                                            "IBR2 theta"}));
   EXPECT_EQ(units, (std::vector<std::string>{"W", "Hz", "var", "V", "rad", "W", "Hz", "rad"}));
-  EXPECT_EQ(w.cfg.digital_ids, (std::vector<std::string>{"BRK1 closed", "IBR1 sync", "IBR1 sync_local"}));
+  EXPECT_EQ(w.cfg.digital_ids,
+            (std::vector<std::string>{"BRK1 closed", "b1_closing_flagged", "IBR1 sync", "IBR1 sync_local"}));
 }
 
 TEST(Comtrade, ValuesRebuiltFromTheCfgMatchTheInputWithinOneQuantizationStep) {
@@ -217,8 +223,51 @@ TEST(Comtrade, SampleNumbersTimestampsAndDigitalStates) {
   EXPECT_EQ(w.dat.n, (std::vector<long>{1, 2, 3, 4}));
   EXPECT_EQ(w.dat.timestamp, (std::vector<long>{0, 11100, 22200, 33300}));  // us, timemult 1
   EXPECT_EQ(w.dat.digital[0], (std::vector<int>{0, 0, 1, 1}));  // breaker 1
-  EXPECT_EQ(w.dat.digital[1], (std::vector<int>{0, 1, 1, 0}));  // sync; tick 3 not recorded reads 0
-  EXPECT_EQ(w.dat.digital[2], (std::vector<int>{1, 1, 1, 0}));  // sync_local
+  EXPECT_EQ(w.dat.digital[1], (std::vector<int>{0, 0, 1, 1}));  // its closing at tick 2 was flagged
+  EXPECT_EQ(w.dat.digital[2], (std::vector<int>{0, 1, 1, 0}));  // sync; tick 3 not recorded reads 0
+  EXPECT_EQ(w.dat.digital[3], (std::vector<int>{1, 1, 1, 0}));  // sync_local
+}
+
+ClosingRecord closing_of(std::uint16_t breaker_id, Tick tick, bool flagged) {
+  ClosingRecord c;
+  c.breaker_id = breaker_id;
+  c.tick = tick;
+  c.table1_ok = !flagged;
+  c.flags = flagged ? std::vector<std::string>{"table1:slip"} : std::vector<std::string>{};
+  return c;
+}
+
+// The digital channel of each breaker's closing flag over the given mask rows.
+std::vector<std::vector<int>> closing_flag_channels(const std::vector<double>& masks,
+                                                    const std::vector<ClosingRecord>& closings) {
+  RunTables t;
+  std::vector<std::vector<double>> rows;
+  for (double m : masks) rows.push_back({m});
+  t.plant = series({"breakers_closed_mask"}, rows);
+  t.closings = closings;
+  const ComtradeRecord rec = comtrade_record(t, testing::scenario(0, 2), {}, 60.0);
+  std::vector<std::vector<int>> out;
+  for (const ComtradeDigital& d : rec.digital) {
+    if (d.id.ends_with("_closing_flagged")) out.push_back(d.values);
+  }
+  return out;
+}
+
+TEST(Comtrade, ClosingFlaggedHoldsFromTheFlaggedClosingUntilTheBreakerOpens) {
+  // Breaker 1 closes at tick 2 (flagged), opens at tick 4, closes again at 6 (not flagged).
+  // Breaker 2 closes at tick 1, flagged, but the plant row of tick 1 still reads it open;
+  // it stays closed to the end.
+  const auto ch = closing_flag_channels({0, 0, 1 | 2, 1 | 2, 2, 2, 1 | 2, 1 | 2},
+                                        {closing_of(1, 2, true), closing_of(2, 1, true), closing_of(1, 6, false)});
+  ASSERT_EQ(ch.size(), 2u);
+  EXPECT_EQ(ch[0], (std::vector<int>{0, 0, 1, 1, 0, 0, 0, 0}));
+  EXPECT_EQ(ch[1], (std::vector<int>{0, 1, 1, 1, 1, 1, 1, 1}));
+}
+
+TEST(Comtrade, ClosingFlaggedIsZeroWithoutClosingRecords) {
+  // An old run without closings.csv: the channels exist, all 0.
+  const auto ch = closing_flag_channels({0, 1, 1}, {});
+  EXPECT_EQ(ch, (std::vector<std::vector<int>>{{0, 0, 0}, {0, 0, 0}}));
 }
 
 TEST(Comtrade, IrregularSamplingLeavesTheRateToTheTimestamps) {

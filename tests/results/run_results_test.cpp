@@ -70,6 +70,9 @@ TEST(RunResults, WritesEveryOutputAndReportsAMissingGnuplotAsPlotError) {
   EXPECT_EQ(r.summary_fields["sync_time_s"]["1"], 0.0111);
   EXPECT_EQ(r.summary_fields["sync_time_s"]["2"], 0.0111);  // before agent 2's cut line
   EXPECT_TRUE(r.summary_fields["stable"].is_null());        // the stand-in records no voltage
+  EXPECT_EQ(r.summary_fields["closings"], nlohmann::json::array());  // a run without closings.csv
+  EXPECT_EQ(r.summary_fields["closings_total"], 0);
+  EXPECT_EQ(r.summary_fields["closings_flagged"], 0);
 }
 
 TEST(RunResults, MergedTimeseriesHasEveryPlantRow) {
@@ -121,7 +124,7 @@ TEST(ReportText, ShowsVerdictTimesAndFiles) {
   const StandinFolder folder("report");
   const std::string& dir = folder.tmp.path();
   const RunResults r = write_run_results(dir, standin_scenario(), true, without_gnuplot());
-  const std::string text = report_text(standin_scenario(), r.metrics, "completed", r.written, r.warnings);
+  const std::string text = report_text(standin_scenario(), r.metrics, r.closings, "completed", r.written, r.warnings);
   EXPECT_NE(text.find("two MGs: completed\n"), std::string::npos) << text;
   EXPECT_NE(text.find("stable: cannot be judged; v_dev_pu_max_final is not available"), std::string::npos) << text;
   EXPECT_NE(text.find("sync (s):  IBR1 0.0111  IBR2 0.0111"), std::string::npos) << text;

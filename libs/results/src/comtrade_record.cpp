@@ -42,6 +42,42 @@ void add_breakers(ComtradeRecord& rec, const Table& plant, const Scenario& s) {
   }
 }
 
+// b<id>_closing_flagged: 1 from the tick of a flagged closing of the breaker
+// (closings.csv) until the breaker next reads open in breakers_closed_mask
+// after it has read closed (the row of the closing tick may still read open).
+std::vector<int> closing_flagged(const Table& plant, std::size_t mask, std::uint16_t breaker_id,
+                                 const std::vector<ClosingRecord>& closings) {
+  std::vector<Tick> flagged_ticks;
+  for (const ClosingRecord& c : closings) {
+    if (c.breaker_id == breaker_id && c.flagged()) flagged_ticks.push_back(c.tick);
+  }
+  std::sort(flagged_ticks.begin(), flagged_ticks.end());
+  std::vector<int> values;
+  std::size_t next = 0;
+  bool on = false, seen_closed = false;
+  for (std::size_t r = 0; r < plant.row_count(); ++r) {
+    const bool closed = mask_has_all(plant.at(r, mask), {breaker_id});
+    for (; next < flagged_ticks.size() && plant.tick(r) >= flagged_ticks[next]; ++next) {
+      on = true;
+      seen_closed = false;
+    }
+    if (on && closed) seen_closed = true;
+    if (on && !closed && seen_closed) on = false;
+    values.push_back(on);
+  }
+  return values;
+}
+
+void add_closing_flags(ComtradeRecord& rec, const Table& plant, const Scenario& s,
+                       const std::vector<ClosingRecord>& closings) {
+  const auto mask = plant.column("breakers_closed_mask");
+  if (!mask) return;
+  for (const BreakerConfig& b : s.breakers) {
+    rec.digital.push_back({"b" + std::to_string(b.id) + "_closing_flagged", "", breaker_label(b),
+                           closing_flagged(plant, *mask, b.id, closings), 0});
+  }
+}
+
 // The agent's flag at each plant row's tick (0 where the agent has no row).
 void add_agent_flag(ComtradeRecord& rec, const Table& plant, const Table& agent, const IbrConfig& ibr,
                     const char* flag) {
@@ -76,6 +112,7 @@ ComtradeRecord comtrade_record(const RunTables& t, const Scenario& s, const Time
   rec.trigger_us = trigger_us(breaker_close_time_s, rec.time_us.empty() ? 0 : rec.time_us.front());
   for (const IbrConfig& i : s.ibrs) add_analog(rec, t.plant, i);
   add_breakers(rec, t.plant, s);
+  add_closing_flags(rec, t.plant, s, t.closings);
   for (const IbrConfig& i : s.ibrs) {
     if (const Table* agent = t.agent(i.id)) {
       add_agent_flag(rec, t.plant, *agent, i, "sync");

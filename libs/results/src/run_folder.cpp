@@ -33,6 +33,8 @@ RunTables load_run_tables(const std::string& dir, const Scenario& s) {
   };
   for (const IbrConfig& i : s.ibrs) load_if_present(t.agents, Role::Agent, i.id);
   for (const BreakerConfig& b : s.breakers) load_if_present(t.relays, Role::Relay, b.id);
+  const std::string closings = dir + "/" + kClosingsFile;
+  if (std::filesystem::exists(closings)) t.closings = parse_closings(read_text_file(closings), closings);
   return t;
 }
 

@@ -90,6 +90,8 @@ RunResults write_run_results(const std::string& dir, const Scenario& s, bool com
   RunResults r;
   r.metrics = compute_metrics(tables, s, options.metrics, completed);
   r.summary_fields = metrics_to_json(r.metrics, options.metrics);
+  r.summary_fields.update(closings_to_json(tables.closings));
+  r.closings = tables.closings;
   write_file(fs::path(dir) / "timeseries.csv", [&](std::ostream& o) { write_merged_timeseries(o, tables, s); });
   write_comtrade(dir, tables, s, r, options.metrics.f_star_hz);
   r.written = {"timeseries.csv", "comtrade/nmg.cfg", "comtrade/nmg.dat"};

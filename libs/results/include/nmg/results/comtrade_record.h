@@ -2,8 +2,9 @@
 // The run as a COMTRADE record (IEEE C37.111-1999): the plant's analog
 // channels (P, Q, f, V, theta of each IBR, in SI units: whatever the plant
 // records) and digital channels (each breaker's state from the plant's
-// breakers_closed_mask; each agent's sync and sync_local where recorded; a
-// tick an agent did not record reads 0), one sample per plant row.
+// breakers_closed_mask; whether its last closing was flagged in
+// closings.csv, until it opens; each agent's sync and sync_local where
+// recorded; a tick an agent did not record reads 0), one sample per plant row.
 #include <cstdint>
 #include <string>
 #include <vector>

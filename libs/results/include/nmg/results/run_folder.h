@@ -13,7 +13,8 @@ std::string read_text_file(const std::string& path);
 Table read_csv_table(const std::string& path);
 
 // plant.csv (required: InputError if missing) and every agent<i>.csv and
-// relay<b>.csv of the scenario's IBRs and breakers that exists.
+// relay<b>.csv of the scenario's IBRs and breakers that exists, and
+// closings.csv if it exists (older runs have none).
 RunTables load_run_tables(const std::string& dir, const Scenario& s);
 
 }  // namespace nmg::results

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/results/closings.h"
 #include "nmg/results/metrics.h"
 
 namespace nmg::results {
@@ -18,7 +19,8 @@ struct ResultsOptions {
 
 struct RunResults {
   Metrics metrics;
-  nlohmann::json summary_fields;      // the metrics, metric_parameters and plot_error if the plot failed
+  std::vector<ClosingRecord> closings;  // closings.csv, as read
+  nlohmann::json summary_fields;      // the metrics, the closings, metric_parameters and plot_error if the plot failed
   std::vector<std::string> written;   // files written, relative to the run folder
   std::vector<std::string> warnings;  // e.g. the plot's failure
 };
