@@ -14,6 +14,7 @@
 #include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
 #include "nmg/models/model_factory.h"
+#include "nmg/models/paper_params.h"
 #include "nmg/sim/output_files.h"
 #include "nmg/sim/progress_file.h"
 
@@ -47,12 +48,14 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       control_(ctx_),
       watch_(ctx_, watched_processes(s)),
       core_(s, wiring_, models::make_plant_model(s),
-            [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); }),
+            [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); },
+            models::table1_closing_limits(s)),
       clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, relay_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
       status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
       recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
-      waveform_recorder_(sim::open_waveform_recorder(args.out_dir, core_.waveforms())) {
+      waveform_recorder_(sim::open_waveform_recorder(args.out_dir, core_.waveforms())),
+      closings_(sim::closings_path(args.out_dir), s.clock()) {
   for (const auto& i : s.ibrs) {
     measurement_writers_.push_back(
         ctx_.writer<msg::MeasurementPubSubType>(dds::measurement_topic(i.id), QosClass::TickStream, 1));
@@ -262,6 +265,7 @@ int PlantNode::run() {
     }
     exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
     publish_breaker_changes(core_.advance());
+    closings_.write(core_.take_closing_records());
     if (waveform_recorder_) waveform_recorder_->record();
     report_progress(false);
   }

@@ -14,6 +14,7 @@
 #include "nmg/dds/node_runtime.h"
 #include "nmg/sim/csv_recorder.h"
 #include "nmg/sim/event_log.h"
+#include "nmg/sim/closings_file.h"
 #include "nmg/sim/plant_core.h"
 #include "nmg/sim/waveform_recorder.h"
 #include "nmgPubSubTypes.h"
@@ -66,6 +67,7 @@ class PlantNode {
   dds::Reader<msg::ProcessStatus> status_reader_;
   sim::CsvRecorder recorder_;
   std::unique_ptr<sim::WaveformRecorder> waveform_recorder_;  // only when the plant records waveforms
+  sim::ClosingsFile closings_;
   IdMask ready_agents_ = 0, ready_relays_ = 0;
   bool stop_ = false;
   std::vector<std::int64_t> exchange_ns_;

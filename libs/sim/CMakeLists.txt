@@ -6,6 +6,8 @@ add_library(nmg_sim STATIC
   src/agent_core.cpp
   src/relay_core.cpp
   src/plant_core.cpp
+  src/closing_record.cpp
+  src/closings_file.cpp
   src/standin.cpp
   src/csv_recorder.cpp
   src/waveform_recorder.cpp

@@ -90,6 +90,16 @@ cases:
   - {name: PaperAgentWithoutSetpoints, file: scenarios/paper_agent_without_setpoint.yaml,
      expect: ["ibrs[3]", "needs p_star_kw and q_star_kvar"]}
 
+  # Paper agent parameters that would silently break the scheme
+  - {name: ConsensusAgeLimitWithinTcom, file: scenarios/consensus_age_within_tcom.yaml,
+     expect: ["agents.paper.consensus_max_age_ms", "must exceed T_com", "1000 ms", "is 900 ms"]}
+  - {name: FStarOtherThanThePlantsNominal, file: scenarios/f_star_not_plant_nominal.yaml,
+     expect: ["agents.paper.droop.f_star_hz", "is 50", "built for 60", "plant's nominal frequency"]}
+  - {name: NegativeDapiGain, file: scenarios/negative_dapi_gain.yaml, expect: ["agents.paper.dapi.xi", "must be between 0 and 1000"]}
+  - {name: DapiGainPastItsRange, file: scenarios/dapi_gain_unit_slip.yaml, expect: ["agents.paper.dapi.b_gain_v", "must be between 0 and 1000"]}
+  - {name: UnknownQRatioBase, file: scenarios/unknown_q_ratio_base.yaml,
+     expect: ["agents.paper.dapi.q_ratio_base", "must be connected_share or rated, not 'islanded'"]}
+
   # Inverter buses
   - {name: IbrOnUnknownBus, file: scenarios/ibr_unknown_bus.yaml,
      expect: ["ibrs[6].bus", "PCC bus 1055 is not a bus of the feeder"]}

@@ -83,7 +83,7 @@ Eigen::MatrixXd closed_loop_jacobian(const ReferenceNmgSpec& spec, const Eigen::
     j(W(i), P(i)) = g.eta * m / g.k_s;
     for (Eigen::Index k = 0; k < n; ++k) {
       j(W(i), W(k)) += -g.a_gain * lap(i, k) / g.k_s;
-      const double qr = spec.ibrs[static_cast<std::size_t>(k)].q_rated_var;
+      const double qr = spec.ibrs[static_cast<std::size_t>(k)].q_ratio_base_var;
       j(E(i), Q(k)) += -g.b_gain_v * lap(i, k) / (qr * g.kappa_s);
     }
     j(W(i), W(i)) += -g.eta / g.k_s;
@@ -185,7 +185,7 @@ TEST_F(ControlDapi, ReactiveRatiosMeetTheVoltageTradeoffOfEquationSeven) {
   const Eigen::MatrixXd lap = testing::laplacian(kN, kChain);
   Eigen::VectorXd r(kN), dv(kN);
   for (std::size_t i = 0; i < kN; ++i) {
-    r(static_cast<Eigen::Index>(i)) = ibrs[i].measured.q_var / spec_.ibrs[i].q_rated_var;
+    r(static_cast<Eigen::Index>(i)) = ibrs[i].measured.q_var / spec_.ibrs[i].q_ratio_base_var;
     dv(static_cast<Eigen::Index>(i)) = ibrs[i].outputs.droop.v_error_v;
   }
   const Eigen::VectorXd residual = paper::kXi * dv + lap * r;  // b = 1 V

@@ -15,7 +15,7 @@ reference::ReferenceNmgSpec make_nmg(const std::vector<MgData>& mgs,
     IbrControllerParams p;
     p.id = static_cast<MgId>(k + 1);
     p.islanded = {mgs[k].load_p_w, mgs[k].load_q_var, mgs[k].s_rated_va};
-    p.q_rated_var = mgs[k].s_rated_va;
+    p.q_ratio_base_var = mgs[k].s_rated_va;
     spec.ibrs.push_back(p);
   }
   for (std::size_t b = 0; b < ties.size(); ++b) {

@@ -120,7 +120,8 @@ TEST(ControlParticipation, ControllerHandsOverSetpointsAtConnection) {
   params.soft_start.ramp_ns = 0;
   IbrController controller(params, 2);
   NeighbourConsensus neighbour{2, SampleAge{true, false, 0}, {}};
-  neighbour.last = {2, 0.0, 0.0, 0.0, kMg[2].p_star_w, kMg[2].q_star_var, kMg[2].s_rated_va};
+  neighbour.last = {.ibr_id = 2, .p_star_islanded_w = kMg[2].p_star_w, .q_star_islanded_var = kMg[2].q_star_var,
+                   .s_rated_va = kMg[2].s_rated_va};
   const IbrControllerInputs in{kNsPerSecond, {}, {&neighbour, 1}, {}};
 
   IbrControllerOutputs out = controller.step(in, map);

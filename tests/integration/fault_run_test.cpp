@@ -8,6 +8,9 @@
 #include <csignal>
 #include <cstdio>
 #include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include "nmg_process.h"
@@ -97,6 +100,83 @@ TEST(ScheduledFaults, AfterAnAgentDiesPostConnectionTheSurvivorsHold60HzAndShare
   const std::string events = read_text(out + "/events.csv");
   EXPECT_NE(events.find("plant,breaker_tripped,breaker 3"), std::string::npos) << events;
   EXPECT_NE(events.find("plant,process_dropped,agent3: scheduled kill"), std::string::npos) << events;
+}
+
+// One row of events.csv: simulated time, source, kind, detail (the details
+// the plant writes have no commas).
+struct EventRow {
+  double t_s;
+  std::string source, kind, detail;
+};
+
+std::vector<EventRow> event_rows(const std::string& out) {
+  std::vector<EventRow> rows;
+  for (const std::string& row : csv_rows(out + "/events.csv")) {
+    std::vector<std::string> f;
+    std::stringstream line(row);
+    for (std::string cell; std::getline(line, cell, ',');) f.push_back(cell);
+    if (f.size() < 5 || f[0] == "sim_time_s") continue;
+    rows.push_back({std::stod(f[0]), f[3], f[4], f.size() > 5 ? f[5] : ""});
+  }
+  return rows;
+}
+
+// The first event of `kind` from `source` whose detail starts with `detail`, at or after `from_s`.
+double first_event(const std::vector<EventRow>& rows, const std::string& source, const std::string& kind,
+                   const std::string& detail, double from_s) {
+  for (const EventRow& e : rows) {
+    if (e.t_s >= from_s && e.source == source && e.kind == kind && e.detail.rfind(detail, 0) == 0) return e.t_s;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// Issue 12's case: agent 3 is killed after every closing and restarted half
+// a second later, with trip_breakers. Breaker 3 (18-135, MG2-MG3) trips and
+// may close again only on a fresh sync of both its sides: after agent 3's
+// IBR_SYNC rises anew (its dwell served after the restart) and after agent
+// 2's, whose dwell the trip restarted. Before the fix it closed at the
+// restart tick, 1.8 s before agent 3 was synchronized.
+TEST(ScheduledFaults, ATrippedBreakerClosesAgainOnlyAfterAFreshSyncOfBothSides) {
+  const std::string yaml =
+      "time: {duration_s: 12.0}\n"
+      "faults: [{kill: agent3, at_s: 8.0}, {restart: agent3, at_s: 8.5}]\n"
+      "policies: {lost_agent: trip_breakers}";
+  const std::string scenario = paper_with("trip_rejoin", yaml);
+  const std::string dds = fresh_dir("trip_rejoin_dds"), ref = fresh_dir("trip_rejoin_ref");
+  const Finished f = run_nmg({"run", scenario, "--out", dds, "--quiet"}, 200s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  ASSERT_EQ(run_nmg({"run", scenario, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
+  for (const std::string p : {"plant", "agent2", "agent3", "relay3"}) {
+    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", ref + "/" + p + ".csv"), "") << p << ".csv";
+  }
+  for (const std::string& out : {dds, ref}) {
+    const std::vector<EventRow> ev = event_rows(out);
+    const double tripped = first_event(ev, "plant", "breaker_tripped", "breaker 3", 0.0);
+    EXPECT_NEAR(tripped, 8.0, 0.0111) << out;
+    const double agent3_synced = first_event(ev, "agent3", "sync_rose", "", 8.5);
+    const double agent2_synced = first_event(ev, "agent2", "sync_rose", "", tripped);
+    const double reclosed = first_event(ev, "plant", "breaker_closed", "breaker 3", tripped);
+    ASSERT_LT(reclosed, 12.0) << out << ": breaker 3 never closed again";
+    EXPECT_GE(agent3_synced, 8.5 + 1.0) << out;  // the 1 s dwell, served after the restart
+    EXPECT_GT(reclosed, agent3_synced) << out;
+    EXPECT_GT(reclosed, agent2_synced) << out;
+    // Its relay reset at the trip and commanded the close anew.
+    EXPECT_LT(first_event(ev, "relay3", "open_commanded", "breaker 3", tripped), reclosed) << out;
+  }
+}
+
+TEST(ScheduledFaults, ABreakerWhoseRelayDiesWhileItIsOpenStaysOpen) {
+  const std::string yaml =
+      "time: {duration_s: 12.0}\n"
+      "faults: [{kill: agent3, at_s: 8.0}, {kill: relay3, at_s: 8.2}, {restart: agent3, at_s: 8.5}]\n"
+      "policies: {lost_agent: trip_breakers}";
+  const std::string out = fresh_dir("trip_dead_relay");
+  ASSERT_EQ(run_nmg({"run", paper_with("trip_dead_relay", yaml), "--out", out, "--in-process", "--quiet"}).exit_code, 0);
+  const std::vector<EventRow> ev = event_rows(out);
+  const double tripped = first_event(ev, "plant", "breaker_tripped", "breaker 3", 0.0);
+  ASSERT_LT(tripped, 8.1);
+  EXPECT_EQ(first_event(ev, "plant", "breaker_closed", "breaker 3", tripped), std::numeric_limits<double>::infinity());
+  EXPECT_LT(first_event(ev, "agent3", "sync_rose", "", 8.5), 12.0);  // its side synchronized: only the relay is missing
 }
 
 TEST(ScheduledFaults, ABreakerWhoseSideLostItsAgentBeforeSyncNeverCloses) {

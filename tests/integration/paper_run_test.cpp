@@ -114,7 +114,7 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
     if (f[4] == "soft_start_done") soft_start_done[f[3]] = t;
     if (f[4] == "sync_rose") sync_rose.insert(f[5]);
     if (f[4] == "close_commanded") close_commanded[f[5]] = t;
-    if (f[4] == "breaker_closed") closed[f[5]] = t;
+    if (f[4] == "breaker_closed") closed[f[5].substr(0, f[5].find(':'))] = t;  // "breaker 3: <record>"
   }
   EXPECT_EQ(soft_start_done.size(), 7u);
   for (const auto& [agent, t] : soft_start_done) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "nmg/control/paper_parameters.h"
 #include "nmg/models/paper_agent.h"
 #include "nmg/scenario/scenario_loader.h"
 
@@ -68,7 +69,8 @@ TEST(PaperAgent, SetpointsRelayedHopByHopCompleteTheClusterShareFromConsensusAlo
   const Scenario s = load_scenario(path);
   // IBR 2 (a neighbour) sends its own setpoints and relays MG3's, two hops from IBR 1.
   sim::AgentTickInput in = joined_input();
-  sim::ConsensusData from2{2, 0, 0, 0, *ibr(s, 2).p_star_w, *ibr(s, 2).q_star_var, 1e6, {}};
+  sim::ConsensusData from2{.ibr_id = 2, .p_star_islanded_w = *ibr(s, 2).p_star_w,
+                          .q_star_islanded_var = *ibr(s, 2).q_star_var, .s_rated_va = 1e6, .relayed = {}};
   from2.relayed.push_back({3, *ibr(s, 3).p_star_w, *ibr(s, 3).q_star_var, 1e6});
   in.consensus[0].latest = HeldSample<sim::ConsensusData>{99, from2};
   PaperAgent agent(s, 1);
@@ -81,6 +83,43 @@ TEST(PaperAgent, SetpointsRelayedHopByHopCompleteTheClusterShareFromConsensusAlo
   EXPECT_EQ(out.consensus.relayed[0].mg_id, 2);
   EXPECT_EQ(out.consensus.relayed[1].mg_id, 3);
   EXPECT_DOUBLE_EQ(out.consensus.relayed[1].p_star_islanded_w, *ibr(s, 3).p_star_w);
+}
+
+// IBR 1 with its MG joined to both neighbours' (breakers 1, 13-18, and 2,
+// 13-152, closed: no phase term), at f* and V*: every Fig. 2 condition holds.
+sim::AgentTickInput steady_input(Tick k, IdMask breakers_reset) {
+  sim::AgentTickInput in = joined_input();
+  in.clock.tick = k;
+  in.clock.breakers_closed = id_bit(1) | id_bit(2);
+  in.clock.breakers_reset = breakers_reset;
+  in.measurement = {1, 4.0e5, 2.0e5, control::paper::kVStarPeakV, control::paper::kOmegaStarRadS, 0.0};
+  return in;
+}
+
+// The dwell of 1 s counts from the first tick the conditions hold: it is
+// served after ceil(1 s / 11.1 ms) = 91 more ticks.
+constexpr int kDwellTicks = 91;
+
+// Ticks of 11.1 ms until sync_local first rises, stepping from tick `from`.
+int ticks_to_sync(PaperAgent& agent, Tick from, IdMask first_reset) {
+  for (int n = 0; n < 200; ++n) {
+    if (agent.step(steady_input(from + n, n == 0 ? first_reset : 0)).sync.sync_local) return n;
+  }
+  return -1;
+}
+
+TEST(PaperAgent, APlantOpeningOfItsOwnBreakerStartsTheSyncDwellOver) {
+  const Scenario s = load_scenario(kScenario);
+  PaperAgent agent(s, 1);
+  ASSERT_EQ(ticks_to_sync(agent, 100, 0), kDwellTicks);
+  EXPECT_EQ(ticks_to_sync(agent, 300, id_bit(1)), kDwellTicks);  // MG1's breaker 13-18 tripped: from scratch
+}
+
+TEST(PaperAgent, AnotherMicrogridsBreakerOpeningLeavesItsSyncAlone) {
+  const Scenario s = load_scenario(kScenario);
+  PaperAgent agent(s, 1);
+  ASSERT_EQ(ticks_to_sync(agent, 100, 0), kDwellTicks);
+  EXPECT_EQ(ticks_to_sync(agent, 300, id_bit(4)), 0);  // breaker 60-160 (MG4-MG5) is not MG1's
 }
 
 }  // namespace

@@ -40,5 +40,27 @@ TEST_F(PaperRelayTest, NeverClosesOnStaleMissingOrLostData) {
   EXPECT_TRUE(relay.step(at_tick(203, {side(1, true, 203), side(2, true, 203 - 45)})));  // 499.5 ms: fresh
 }
 
+// Fig. 4's reset end to end: the plant says it opened the breaker (a trip);
+// the relay opens its latch at once, and closes again only after it has seen
+// the sides' sync low and then high again, never on the sync it had before.
+TEST_F(PaperRelayTest, APlantOpeningResetsTheLatchAndOnlyAFreshRisingSyncClosesAgain) {
+  EXPECT_TRUE(relay.step(at_tick(300, {side(1, true, 300), side(2, true, 300)})));
+  sim::RelayTickInput opened = at_tick(301, {side(1, true, 301), side(2, true, 301)});
+  opened.breaker_id = 1;
+  opened.clock.breakers_reset = id_bit(1);
+  EXPECT_FALSE(relay.step(opened));  // reset dominates, though both sides still say synced
+  EXPECT_FALSE(relay.step(at_tick(302, {side(1, true, 302), side(2, true, 302)})));  // the old sync
+  EXPECT_FALSE(relay.step(at_tick(303, {side(1, false, 303), side(2, true, 303)})));  // it falls: re-armed
+  EXPECT_TRUE(relay.step(at_tick(304, {side(1, true, 304), side(2, true, 304)})));   // and rises anew
+}
+
+TEST_F(PaperRelayTest, AnotherBreakersResetLeavesThisLatchAlone) {
+  EXPECT_TRUE(relay.step(at_tick(400, {side(1, true, 400), side(2, true, 400)})));
+  sim::RelayTickInput other = at_tick(401, {side(1, true, 401), side(2, true, 401)});
+  other.breaker_id = 1;
+  other.clock.breakers_reset = id_bit(2);
+  EXPECT_TRUE(relay.step(other));
+}
+
 }  // namespace
 }  // namespace nmg::models

@@ -1,7 +1,11 @@
 // The plant core under scheduled faults: who is in each tick's clock, what the
-// lost-agent policy does to the breakers, and when a delayed command lands.
+// lost-agent policy does to the breakers (Fig. 4's reset end to end), and
+// when a delayed command lands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
 #include <map>
 
 #include "nmg/sim/plant_core.h"
@@ -48,16 +52,19 @@ struct Plant {
         core(s, w, std::make_unique<RecordingModel>(&breakers, &omega),
              [this](Tick k, const std::string& kind, const std::string& d) {
                events.push_back(std::to_string(k) + " " + kind + " " + d);
-             }) {}
+             },
+             ClosingLimits{0.02, 2.0, 2.5}) {}
 
-  // Every live process answers: agents command omega = 100 + tick, relays close.
-  void answer_all(bool close = true) {
+  // Every live process answers: agents command omega = 100 + tick; relays
+  // close, or answer as `relay_close` says for their breaker.
+  std::function<bool(std::uint16_t breaker)> relay_close = [](std::uint16_t) { return true; };
+  void answer_all() {
     const Tick k = core.tick();
     for (auto id : s.ibr_ids()) {
       if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, 100.0 + static_cast<double>(k), 0, 0});
     }
     for (auto id : s.breaker_ids()) {
-      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, close);
+      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, relay_close(id));
     }
     ASSERT_TRUE(core.tick_complete()) << "tick " << k;
     core.advance();
@@ -65,7 +72,16 @@ struct Plant {
   void run_to(Tick k) {
     while (core.tick() < k) answer_all();
   }
+  bool logged(const std::string& event) const {
+    return std::find(events.begin(), events.end(), event) != events.end();
+  }
 };
+
+// A relay that follows Fig. 4's reset: it answers open while the clock says
+// the plant opened its breaker, and otherwise closes.
+bool resetting_relay(const PlantCore& core, std::uint16_t breaker) {
+  return !mask_has(core.clock().breakers_reset, breaker);
+}
 
 const ProcessId kAgent2{Role::Agent, 2};
 
@@ -100,22 +116,77 @@ TEST(PlantCoreFaults, APausedAgentIsBackAtItsResumeTickAndMarkedJoined) {
   EXPECT_EQ(p.core.joined_agents(), 0u);
 }
 
-TEST(PlantCoreFaults, TripBreakersOpensTheLostAgentsMicrogridUntilItIsBack) {
+Scenario trip_and_restart_agent3(Tick kill, Tick restart) {
   Scenario s = three_mgs();
   s.policies.lost_agent = LostAgentPolicy::TripBreakers;
-  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, {Role::Agent, 3}, 10, 0},
-                                      {ProcessFaultKind::Restart, {Role::Agent, 3}, 20, 0}});
-  Plant p(std::move(s));
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, {Role::Agent, 3}, kill, 0},
+                                      {ProcessFaultKind::Restart, {Role::Agent, 3}, restart, 0}});
+  return s;
+}
+
+TEST(PlantCoreFaults, TripBreakersOpensTheLostAgentsMicrogridAndTellsItsRelay) {
+  Plant p(trip_and_restart_agent3(10, 20));
   p.run_to(10);
   EXPECT_TRUE(p.breakers[1] && p.breakers[2]);  // the relays closed both at tick 0
+  EXPECT_EQ(p.core.clock().breakers_reset, 0u);
   p.run_to(11);
   EXPECT_TRUE(p.breakers[1]);   // MG1-MG2: not MG3's
-  EXPECT_FALSE(p.breakers[2]);  // MG2-MG3: tripped, though its relay keeps asking to close
-  p.run_to(20);
+  EXPECT_FALSE(p.breakers[2]);  // MG2-MG3: tripped
+  EXPECT_TRUE(p.logged("10 breaker_tripped breaker 2"));
+  EXPECT_EQ(p.core.clock().breakers_reset, id_bit(2));  // relay 2 must reset its latch
+}
+
+// The bug of issue 12: the relay's latch, never reset, kept asking to close,
+// and the plant closed the breaker the tick the agent was back, with no sync.
+TEST(PlantCoreFaults, ALatchedCloseFromBeforeATripNeverClosesTheBreakerAgain) {
+  Plant p(trip_and_restart_agent3(10, 20));
+  p.run_to(40);  // the relays never stop asking to close
   EXPECT_FALSE(p.breakers[2]);
-  p.run_to(21);  // agent 3 restarted at 20: its relay closes it again
+  EXPECT_TRUE(mask_has(p.core.clock().breakers_reset, 2));
+  EXPECT_TRUE(p.logged("11 close_refused breaker 2: opened by the plant, its relay has not reset since"));
+}
+
+TEST(PlantCoreFaults, AfterATripOnlyACloseSentAfterTheRelaysResetCounts) {
+  Plant p(trip_and_restart_agent3(10, 20));
+  p.relay_close = [&p](std::uint16_t b) { return resetting_relay(p.core, b); };
+  p.run_to(12);
+  EXPECT_EQ(p.core.clock().breakers_reset, 0u);  // relay 2 answered open at tick 11
+  p.run_to(20);
+  EXPECT_FALSE(p.breakers[2]);  // held open while agent 3 is away, though relay 2 closes again
+  // Agent 3 is back at tick 20: the hold ends with a fresh reset, so a close
+  // relay 2 latched while the agent was away does not count either.
+  EXPECT_TRUE(mask_has(p.core.clock().breakers_reset, 2));
+  p.run_to(21);
+  EXPECT_FALSE(p.breakers[2]);
+  p.run_to(23);  // answered open at 21 (the first clock that asked), closes at 22
   EXPECT_TRUE(p.breakers[2]);
-  EXPECT_NE(std::find(p.events.begin(), p.events.end(), "10 breaker_tripped breaker 2"), p.events.end());
+}
+
+TEST(PlantCoreFaults, ARelayThatDiesWhileItsBreakerIsOpenLeavesItOpen) {
+  Scenario s = trip_and_restart_agent3(10, 20);
+  s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, {Role::Agent, 3}, 10, 0},
+                                      {ProcessFaultKind::Restart, {Role::Agent, 3}, 20, 0},
+                                      {ProcessFaultKind::Kill, {Role::Relay, 2}, 15, 0}});
+  Plant p(std::move(s));
+  p.relay_close = [&p](std::uint16_t b) { return resetting_relay(p.core, b); };
+  p.run_to(60);
+  EXPECT_FALSE(mask_has(p.core.clock().live_relays, 2));
+  EXPECT_FALSE(p.breakers[2]);
+  EXPECT_TRUE(p.breakers[1]);
+}
+
+TEST(PlantCoreClosings, EveryClosingIsRecordedWithItsClusterEvenWithoutFigures) {
+  Plant p(three_mgs());
+  p.run_to(2);
+  const std::vector<ClosingRecord> records = p.core.take_closing_records();
+  ASSERT_EQ(records.size(), 2u);  // both breakers closed at tick 0
+  for (const ClosingRecord& r : records) {
+    EXPECT_EQ(r.tick, 0);
+    EXPECT_DOUBLE_EQ(r.cluster_rating_va, 3e6);  // all three MGs, 1 MVA each
+    EXPECT_TRUE(std::isnan(r.measured.slip_hz));  // this model measures nothing
+    EXPECT_FALSE(r.flagged());                     // and nothing unmeasured fails
+  }
+  EXPECT_TRUE(p.core.take_closing_records().empty());
 }
 
 TEST(PlantCoreFaults, ADelayedAgentsCommandsLandTheirDelayLateAndNeverRollBack) {

@@ -1,5 +1,6 @@
 #include "nmg/control/ibr_controller.h"
 
+#include "nmg/control/angle.h"
 #include "nmg/control/sync_check_stage2_fig3.h"
 
 namespace nmg::control {
@@ -38,9 +39,13 @@ void IbrController::build_neighbour_terms(const IbrControllerInputs& in,
     const Freshness freshness = classify_sample(n.age, params_.consensus_max_age_ns);
     const ConsensusGains gains =
         consensus_gains(true, clusters.connected(params_.id, n.ibr_id), soft_start_active);
+    // Theta is sent every T_com: brought to this tick with the sender's own
+    // frequency, so a 1-2.5 s old sample does not hide its slip (Fig. 2, eq. 8).
+    const double theta_now = angle_now(n.last.theta_rad, n.last.omega_rad_s, params_.droop.omega_star_rad_s,
+                                       to_seconds(n.age.age_ns));
     omega_terms_[j] = {n.last.omega_secondary_rad_s, gains.a, freshness};
     q_ratio_terms_[j] = {n.last.q_ratio, gains.b, freshness};
-    theta_terms_[j] = {n.last.theta_rad, gains.d, freshness};
+    theta_terms_[j] = {theta_now, gains.d, freshness};
   }
 }
 
@@ -103,11 +108,12 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   out.sync_local = out.local_check.sync_local;
   out.sync = sync_check_stage2(SyncStage2Inputs{out.sync_local, adjacent_flags_});
 
-  const double q_ratio = meas.q_var / params_.q_rated_var;
+  const double q_ratio = meas.q_var / params_.q_ratio_base_var;
   out.consensus = ConsensusSample{params_.id,
                                   state_.dapi.omega_secondary_rad_s,
                                   q_ratio,
                                   meas.theta_rad,
+                                  meas.omega_rad_s,
                                   params_.islanded.p_star_w,
                                   params_.islanded.q_star_var,
                                   params_.islanded.s_rated_va};

@@ -27,7 +27,7 @@ void to_msg(const sim::CommandData& d, msg::Command& m) {
 }
 
 sim::ConsensusData from_msg(const msg::Consensus& m) {
-  sim::ConsensusData d{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(),
+  sim::ConsensusData d{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(), m.omega_rad_s(),
                        m.p_star_islanded_w(), m.q_star_islanded_var(), m.s_rated_va(), {}};
   for (const msg::RelayedSetpoint& r : m.relayed()) {
     d.relayed.push_back({r.mg_id(), r.p_star_islanded_w(), r.q_star_islanded_var(), r.s_rated_va()});
@@ -40,6 +40,7 @@ void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
   m.omega_secondary_rad_s(d.omega_secondary_rad_s);
   m.q_ratio(d.q_ratio);
   m.theta_rad(d.theta_rad);
+  m.omega_rad_s(d.omega_rad_s);
   m.p_star_islanded_w(d.p_star_islanded_w);
   m.q_star_islanded_var(d.q_star_islanded_var);
   m.s_rated_va(d.s_rated_va);

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "nmg/models/model_factory.h"
+#include "nmg/models/paper_params.h"
+#include "nmg/sim/closings_file.h"
 #include "nmg/sim/agent_core.h"
 #include "nmg/sim/csv_recorder.h"
 #include "nmg/sim/waveform_recorder.h"
@@ -24,9 +26,14 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
   const ProcessId plant_id{Role::Plant, 0};
   std::unique_ptr<EventLog> plant_events;
   if (write) plant_events = std::make_unique<EventLog>(events_path(out_dir, plant_id), "plant", run_epoch_ns, s.clock());
-  PlantCore plant(s, wiring, make_plant_model(s), [&](Tick k, const std::string& kind, const std::string& detail) {
-    if (plant_events) plant_events->log(k, kind, detail);
-  });
+  PlantCore plant(
+      s, wiring, make_plant_model(s),
+      [&](Tick k, const std::string& kind, const std::string& detail) {
+        if (plant_events) plant_events->log(k, kind, detail);
+      },
+      table1_closing_limits(s));
+  std::unique_ptr<ClosingsFile> closings;
+  if (write) closings = std::make_unique<ClosingsFile>(closings_path(out_dir), s.clock());
 
   // One event log per process, as the DDS run writes them.
   std::vector<std::unique_ptr<EventLog>> logs;
@@ -96,6 +103,8 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     }
     if (!plant.tick_complete()) throw std::logic_error("in-process tick incomplete: protocol error");
     plant.advance();
+    const std::vector<ClosingRecord> records = plant.take_closing_records();
+    if (closings) closings->write(records);
     stats.tick_ns.push_back(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
     if (waveform_rec) waveform_rec->record();

@@ -1,6 +1,9 @@
 #include "nmg/models/model_checks.h"
 
+#include <cmath>
 #include <map>
+#include <numbers>
+#include <sstream>
 
 #include "nmg/core/input_error.h"
 #include "nmg/emt_plant/plant_circuit.hpp"
@@ -9,6 +12,7 @@
 #include "nmg/models/paper_params.h"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
+#include "nmg/sim/standin.h"
 
 namespace nmg::models {
 
@@ -73,12 +77,27 @@ void check_emt_plant(const Scenario& s) {
   }
 }
 
+// The droop's omega* must be the frequency the plant's inverters are built
+// for: the agents' references are deviations from it, and a different one
+// shifts every IBR's frequency and makes Table I's |f - f*| unreachable.
+void check_omega_star(const Scenario& s, const control::IbrControllerParams& p) {
+  const double plant_hz = s.plant_model == PlantModelKind::Emt ? emt_plant_config(s).inverter.rating.frequency_hz
+                                                               : sim::kNominalOmega / (2.0 * std::numbers::pi);
+  const double f_star_hz = p.droop.omega_star_rad_s / (2.0 * std::numbers::pi);
+  if (std::abs(f_star_hz - plant_hz) > 1e-9 * plant_hz) {
+    std::ostringstream problem;
+    problem << "is " << f_star_hz << " Hz, but the plant's inverters are built for " << plant_hz
+            << " Hz: f* must be the plant's nominal frequency";
+    throw InputError(s.source_file, "agents.paper.droop.f_star_hz", problem.str());
+  }
+}
+
 }  // namespace
 
 void check_models(const Scenario& s) {
   if (s.agent_model == AgentModelKind::Paper) {
     check_one_ibr_per_mg(s);
-    for (const IbrConfig& i : s.ibrs) (void)paper_controller_params(s, i.id);
+    for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));
     (void)paper_setpoint_source(s);
   }
   if (s.relay_model == RelayModelKind::Paper) (void)paper_relay_params(s);

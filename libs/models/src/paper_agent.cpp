@@ -14,6 +14,18 @@ std::vector<control::MgId> mg_of_ibr(const Scenario& s) {
   return mg;
 }
 
+// The breakers on this IBR's microgrid's boundary.
+IdMask breakers_of_mg(const Scenario& s, std::uint16_t ibr_id) {
+  IdMask out = 0;
+  for (const IbrConfig& i : s.ibrs) {
+    if (i.id != ibr_id) continue;
+    for (const BreakerConfig& b : s.breakers) {
+      if (b.mg_a == i.mg || b.mg_b == i.mg) out |= id_bit(b.id);
+    }
+  }
+  return out;
+}
+
 std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
   std::vector<control::BreakerLink> links;
   for (const BreakerConfig& b : s.breakers) links.push_back({b.mg_a, b.mg_b});
@@ -21,8 +33,14 @@ std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
 }
 
 control::ConsensusSample to_control(const sim::ConsensusData& c, control::MgId mg) {
-  return {mg, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w, c.q_star_islanded_var,
-          c.s_rated_va};
+  return {.ibr_id = mg,
+          .omega_secondary_rad_s = c.omega_secondary_rad_s,
+          .q_ratio = c.q_ratio,
+          .theta_rad = c.theta_rad,
+          .omega_rad_s = c.omega_rad_s,
+          .p_star_islanded_w = c.p_star_islanded_w,
+          .q_star_islanded_var = c.q_star_islanded_var,
+          .s_rated_va = c.s_rated_va};
 }
 
 }  // namespace
@@ -31,6 +49,7 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
     : clock_(s.clock()),
       mg_of_ibr_(mg_of_ibr(s)),
       breaker_ids_(s.breaker_ids()),
+      my_breakers_(breakers_of_mg(s, ibr_id)),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
   // Farther MGs: preloaded from the scenario, or learnt hop by hop (relayed_setpoints()).
@@ -94,13 +113,23 @@ control::IbrControllerInputs PaperAgent::controller_inputs(const sim::AgentTickI
 
 void PaperAgent::rejoin(const sim::AgentTickInput& in) {
   clusters_.update(cluster_mask(in.clock.breakers_closed));
+  seen_reset_ = in.clock.breakers_reset;  // resume_from starts the dwell over anyway
   convert_inputs(in);
   controller_.resume_from(controller_inputs(in), clusters_);
   was_ramping_ = false;  // a soft start done before it left is not reported again
 }
 
+// A breaker of this MG that the plant has just opened on its own (a trip)
+// needs a fresh synchronization: the Fig. 2 dwell starts over, so IBR_SYNC
+// falls and can only rise again after the conditions have held anew.
+void PaperAgent::follow_plant_openings(IdMask breakers_reset) {
+  if ((breakers_reset & ~seen_reset_ & my_breakers_) != 0) controller_.restart_sync_check();
+  seen_reset_ = breakers_reset;
+}
+
 sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   clusters_.update(cluster_mask(in.clock.breakers_closed));
+  follow_plant_openings(in.clock.breakers_reset);
   convert_inputs(in);
   const sim::MeasurementData& m = in.measurement;
   last_ = controller_.step(controller_inputs(in), clusters_);
@@ -108,8 +137,15 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   const control::ConsensusSample& c = last_.consensus;
   sim::AgentTickOutput out;
   out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad};
-  out.consensus = {m.ibr_id, c.omega_secondary_rad_s, c.q_ratio, c.theta_rad, c.p_star_islanded_w,
-                   c.q_star_islanded_var, c.s_rated_va, relayed_setpoints()};
+  out.consensus = {.ibr_id = m.ibr_id,
+                   .omega_secondary_rad_s = c.omega_secondary_rad_s,
+                   .q_ratio = c.q_ratio,
+                   .theta_rad = c.theta_rad,
+                   .omega_rad_s = c.omega_rad_s,
+                   .p_star_islanded_w = c.p_star_islanded_w,
+                   .q_star_islanded_var = c.q_star_islanded_var,
+                   .s_rated_va = c.s_rated_va,
+                   .relayed = relayed_setpoints()};
   out.sync = {m.ibr_id, last_.sync_local, last_.sync};
   if (was_ramping_ && !last_.soft_start_active) out.events.push_back({"soft_start_done", "V* at nominal"});
   was_ramping_ = last_.soft_start_active;

@@ -26,14 +26,24 @@ void read_droop(const YamlField& f, control::DroopParams& d) {
   if (f["f_star_hz"].present()) d.omega_star_rad_s = 2.0 * std::numbers::pi * f["f_star_hz"].as_double_in(1.0, 1000.0);
 }
 
+// A gain read in [lo, hi], or the default when absent.
+void read_gain(const YamlField& f, double lo, double hi, double& value) {
+  if (f.present()) value = f.as_double_in(lo, hi);
+}
+
+// Ranges (docs/scenario.md): the integrator time constants k_s and kappa_s
+// positive; every weight non-negative, as a negative one turns eqs. (6)-(7)
+// from restoring and averaging into diverging; the upper bounds are a
+// thousand times the defaults' order, far past where the scheme still
+// synchronizes (docs/results.md), to catch unit slips (kV for V, ms for s).
 void read_dapi(const YamlField& f, control::DapiParams& d) {
-  f.allow_keys({"enabled", "k_s", "eta", "kappa_s", "xi", "a_gain", "b_gain_v"});
-  if (f["k_s"].present()) d.k_s = f["k_s"].as_double_in(1.0e-6, 1.0e6);
-  d.eta = f["eta"].as_double_or(d.eta);
-  if (f["kappa_s"].present()) d.kappa_s = f["kappa_s"].as_double_in(1.0e-6, 1.0e6);
-  d.xi = f["xi"].as_double_or(d.xi);
-  d.a_gain = f["a_gain"].as_double_or(d.a_gain);
-  d.b_gain_v = f["b_gain_v"].as_double_or(d.b_gain_v);
+  f.allow_keys({"enabled", "k_s", "eta", "kappa_s", "xi", "a_gain", "b_gain_v", "q_ratio_base"});
+  read_gain(f["k_s"], 1.0e-6, 1.0e6, d.k_s);
+  read_gain(f["eta"], 0.0, 1.0e3, d.eta);
+  read_gain(f["kappa_s"], 1.0e-6, 1.0e6, d.kappa_s);
+  read_gain(f["xi"], 0.0, 1.0e3, d.xi);
+  read_gain(f["a_gain"], 0.0, 1.0e3, d.a_gain);
+  read_gain(f["b_gain_v"], 0.0, 1.0e3, d.b_gain_v);
   // Without DAPI (paper Sec. IV, last sentence) the secondary states stay 0:
   // primary droop alone, no frequency or voltage restoration, no Q consensus.
   if (!f["enabled"].as_bool_or(true)) d.eta = d.xi = d.a_gain = d.b_gain_v = 0.0;
@@ -49,6 +59,29 @@ void read_sync_check(const YamlField& f, control::SyncCheckLocalParams& c) {
     c.max_phase_sum_rad = control::degrees_to_radians(f["max_phase_sum_deg"].as_double_in(0.0, 360.0));
   }
   if (f["dwell_s"].present()) c.dwell_ns = f["dwell_s"].as_duration_ns(kNsPerS);
+}
+
+// Q_i* of eq. (7)'s b-term (dapi.q_ratio_base): `connected_share` (default,
+// the paper's Q_i/Q_i*) is the IBR's participation share of the whole NMG's
+// islanded Q*, alpha_i sum_j Q*_j with alpha_i = S_i / sum_j S_j, the Q it
+// carries once every MG is connected; `rated` is Q_rated = S_i (the earlier
+// reading of the brief). Constant either way (see ibr_controller.h).
+double q_ratio_base_var(const Scenario& s, const YamlField& dapi, const IbrConfig& ibr) {
+  const YamlField f = dapi["q_ratio_base"];
+  const std::string base = f.as_string_or("connected_share");
+  if (base == "rated") return ibr.rating_va;
+  if (base != "connected_share") f.fail("must be connected_share or rated, not '" + base + "'");
+  double q_total_var = 0.0, s_total_va = 0.0;
+  for (const IbrConfig& i : s.ibrs) {
+    q_total_var += i.q_star_var.value_or(0.0);
+    s_total_va += i.rating_va;
+  }
+  const double share_var = ibr.rating_va / s_total_va * q_total_var;
+  if (!(share_var > 0.0)) {
+    f.fail("IBR " + std::to_string(ibr.id) + "'s share of the islanded Q* of every MG is " +
+           std::to_string(share_var) + " var: Q_i/Q_i* needs Q_i* > 0; use q_ratio_base: rated");
+  }
+  return share_var;
 }
 
 // The scenario's agents.paper section, or an absent field (all defaults).
@@ -75,7 +108,6 @@ control::IbrControllerParams paper_controller_params(const Scenario& s, std::uin
   control::IbrControllerParams p;
   p.id = ibr.mg;
   p.islanded = {.p_star_w = *ibr.p_star_w, .q_star_var = *ibr.q_star_var, .s_rated_va = ibr.rating_va};
-  p.q_rated_var = ibr.rating_va;  // Q_i^r of eq. (7): rated reactive power (brief)
   p.control_period_ns = s.time.control_period_ns;
 
   const YamlField f = agents_section(s);
@@ -83,12 +115,22 @@ control::IbrControllerParams paper_controller_params(const Scenario& s, std::uin
                 "consensus_max_age_ms", "sync_flag_max_age_ms", "hand_over_setpoints", "setpoints_from"});
   read_droop(f["droop"], p.droop);
   read_dapi(f["dapi"], p.dapi);
+  p.q_ratio_base_var = q_ratio_base_var(s, f["dapi"], ibr);
   f["phase_consensus"].allow_keys({"d_gain_per_s"});
-  p.phase.d_gain_per_s = f["phase_consensus"]["d_gain_per_s"].as_double_or(p.phase.d_gain_per_s);
+  read_gain(f["phase_consensus"]["d_gain_per_s"], 0.0, 1.0e3, p.phase.d_gain_per_s);
   if (f["soft_start_s"].present()) p.soft_start.ramp_ns = f["soft_start_s"].as_duration_ns(kNsPerS);
   if (f["v_star_v"].present()) p.soft_start.v_nominal_v = f["v_star_v"].as_double_in(1.0, 1.0e6);
   read_sync_check(f["sync_check"], p.sync_local);
+  // Unset: 2.5 T_com, one lost sample plus half a period of latency (chosen).
+  p.consensus_max_age_ns = s.communication.t_com_ns * 5 / 2;
   if (f["consensus_max_age_ms"].present()) p.consensus_max_age_ns = f["consensus_max_age_ms"].as_duration_ns(kNsPerMs);
+  // Consensus comes every T_com: a limit at or below it makes every sample
+  // stale before the next arrives, and the sums silently drop their neighbours.
+  if (p.consensus_max_age_ns <= s.communication.t_com_ns) {
+    f["consensus_max_age_ms"].fail("must exceed T_com (communication.t_com_ms = " +
+                                   std::to_string(s.communication.t_com_ns / 1'000'000) + " ms), is " +
+                                   std::to_string(p.consensus_max_age_ns / 1'000'000) + " ms");
+  }
   if (f["sync_flag_max_age_ms"].present()) p.sync_flag_max_age_ns = f["sync_flag_max_age_ms"].as_duration_ns(kNsPerMs);
   p.hand_over_setpoints = f["hand_over_setpoints"].as_bool_or(p.hand_over_setpoints);
   return p;
@@ -100,6 +142,13 @@ SetpointSource paper_setpoint_source(const Scenario& s) {
   if (source == "consensus") return SetpointSource::consensus;
   if (source == "scenario") return SetpointSource::scenario;
   f.fail("must be consensus or scenario, not '" + source + "'");
+}
+
+sim::ClosingLimits table1_closing_limits(const Scenario& s) {
+  control::SyncCheckLocalParams c;
+  read_sync_check(agents_section(s)["sync_check"], c);
+  return sim::table1_limits_across_breaker(c.max_frequency_error_hz, 100.0 * c.max_voltage_error_fraction,
+                                           c.max_phase_sum_rad * 180.0 / std::numbers::pi);
 }
 
 control::RelayLogicParams paper_relay_params(const Scenario& s) {

@@ -14,7 +14,10 @@ bool PaperRelay::step(const sim::RelayTickInput& in) {
     const auto& view = in.sides[j];
     sides_[j] = {view.ibr_id, view.latest && view.latest->value.sync, sample_age(view, in.clock.tick, clock_)};
   }
-  last_ = control::relay_logic_step(params_, latch_, control::RelayLogicInputs{sides_, false});
+  // Fig. 4's reset: the plant opened this breaker on its own (a trip) and
+  // waits for the relay to answer open before it takes a close again.
+  const bool opened_by_plant = mask_has(in.clock.breakers_reset, in.breaker_id);
+  last_ = control::relay_logic_step(params_, latch_, control::RelayLogicInputs{sides_, opened_by_plant});
   latch_ = last_.latch;
   return last_.close_command;
 }

@@ -10,4 +10,6 @@ std::string events_path(const std::string& out_dir, ProcessId p) {
 
 std::string waveforms_path(const std::string& out_dir) { return out_dir + "/waveforms.csv"; }
 
+std::string closings_path(const std::string& out_dir) { return out_dir + "/closings.csv"; }
+
 }  // namespace nmg::sim

@@ -14,9 +14,11 @@ const char* why_out(ProcessFaultKind k) { return k == ProcessFaultKind::Kill ? "
 
 }  // namespace
 
-PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events)
+PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events,
+                     ClosingLimits table1)
     : scenario_(s), model_(std::move(model)), events_(std::move(events)), ibr_ids_(s.ibr_ids()),
-      breaker_ids_(s.breaker_ids()), applied_send_tick_(ibr_ids_.size(), -1) {
+      breaker_ids_(s.breaker_ids()), reset_since_(breaker_ids_.size(), 0), reset_acked_(breaker_ids_.size(), -1),
+      table1_(table1), applied_send_tick_(ibr_ids_.size(), -1) {
   clock_.tick = 0;
   clock_.last_tick = s.last_tick();
   clock_.live_agents = w.all_agents;
@@ -35,6 +37,7 @@ void PlantCore::open_tick() {
   measurements_.clear();
   for (auto id : ibr_ids_) measurements_.push_back(model_->measure(id));
   // The last tick is recorded but not answered: the run ends there.
+  clock_.breakers_reset = reset_pending_;
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
   else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
 }
@@ -64,8 +67,13 @@ void PlantCore::admit(ProcessId who, const std::string& reason) {
   if (mask_has(live, who.id)) return;
   live |= id_bit(who.id);
   (who.role == Role::Agent ? joined_agents_ : joined_relays_) |= id_bit(who.id);
-  // Its MG's breakers, tripped when it was lost, are the relays' again.
-  if (who.role == Role::Agent) tripped_ &= ~breakers_of_mg_of(who.id);
+  // Its MG's breakers, tripped when it was lost, are the relays' again, after
+  // a fresh reset: no close latched while it was away counts.
+  if (who.role == Role::Agent && (tripped_ & breakers_of_mg_of(who.id)) != 0) {
+    const IdMask held = tripped_ & breakers_of_mg_of(who.id);
+    tripped_ &= ~held;
+    require_relay_reset(held);
+  }
   if (events_) events_(clock_.tick, "process_joined", to_string(who) + ": " + reason);
 }
 
@@ -116,11 +124,40 @@ void PlantCore::apply_due_commands() {
   }
 }
 
+std::size_t PlantCore::breaker_index(std::uint16_t breaker_id) const { return index_of(breaker_ids_, breaker_id); }
+
+// Relays must reset these breakers' latches and answer open from the next
+// clock on before a close from them counts again.
+void PlantCore::require_relay_reset(IdMask breakers) {
+  for (std::size_t b = 0; b < breaker_ids_.size(); ++b) {
+    if (mask_has(breakers, breaker_ids_[b])) reset_since_[b] = clock_.tick + 1;
+  }
+  reset_pending_ |= breakers;
+}
+
 void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close) {
   if (!accepts(t) || !mask_has(clock_.live_relays, breaker_id)) return;
-  if (close && !mask_has(tripped_, breaker_id)) desired_closed_ |= id_bit(breaker_id);
-  if (!close) desired_closed_ &= ~id_bit(breaker_id);
   barrier_.answered({Role::Relay, breaker_id}, t);
+  const std::size_t b = breaker_index(breaker_id);
+  const IdMask bit = id_bit(breaker_id);
+  if (!close) {
+    desired_closed_ &= ~bit;
+    if (mask_has(reset_pending_, breaker_id) && t >= reset_since_[b]) {
+      reset_pending_ &= ~bit;
+      close_refused_logged_ &= ~bit;
+      reset_acked_[b] = t;
+    }
+    return;
+  }
+  if (mask_has(reset_pending_, breaker_id) || t <= reset_acked_[b]) {
+    if (!mask_has(close_refused_logged_, breaker_id) && events_) {
+      events_(clock_.tick, "close_refused", "breaker " + std::to_string(breaker_id) +
+                                               ": opened by the plant, its relay has not reset since");
+    }
+    close_refused_logged_ |= bit;
+    return;
+  }
+  if (!mask_has(tripped_, breaker_id)) desired_closed_ |= bit;
 }
 
 void PlantCore::drop(ProcessId who, const std::string& reason) {
@@ -150,6 +187,58 @@ void PlantCore::trip_breakers_of(std::uint16_t ibr_id) {
   const IdMask mine = breakers_of_mg_of(ibr_id);
   tripped_ |= mine;
   desired_closed_ &= ~mine;
+  // Open or not: a close its relay latched before the trip must not count.
+  require_relay_reset(mine);
+}
+
+// The cluster the closing formed (MGs joined through closed breakers), its
+// IBRs and their aggregate rating: what IEEE 1547 Table 5 is read for.
+void PlantCore::start_closing_record(std::uint16_t breaker_id) {
+  const auto& breakers = scenario_.breakers;
+  const auto it = std::find_if(breakers.begin(), breakers.end(), [&](const BreakerConfig& b) { return b.id == breaker_id; });
+  ClosingContext c{.breaker_id = breaker_id, .tick = clock_.tick, .mg_a = it->mg_a, .mg_b = it->mg_b,
+                   .cluster_rating_va = 0.0, .cluster_ibrs = {}, .table1 = table1_};
+  std::vector<std::uint16_t> mgs{it->mg_a};
+  for (std::size_t k = 0; k < mgs.size(); ++k) {
+    for (const BreakerConfig& b : breakers) {
+      if (!mask_has(clock_.breakers_closed, b.id) || (b.mg_a != mgs[k] && b.mg_b != mgs[k])) continue;
+      const std::uint16_t other = b.mg_a == mgs[k] ? b.mg_b : b.mg_a;
+      if (std::find(mgs.begin(), mgs.end(), other) == mgs.end()) mgs.push_back(other);
+    }
+  }
+  for (const IbrConfig& i : scenario_.ibrs) {
+    if (std::find(mgs.begin(), mgs.end(), i.mg) == mgs.end()) continue;
+    c.cluster_ibrs.push_back(i.id);
+    c.cluster_rating_va += i.rating_va;
+  }
+  open_closings_.push_back(std::move(c));
+}
+
+// Joins the model's figures to their closing's context, oldest first; a
+// closing the model has no figures for is recorded without them, at once or
+// when the run ends.
+void PlantCore::collect_closing_records() {
+  const bool run_ending = clock_.finished();
+  std::vector<ClosingMeasurement> measured;
+  if (model_->measures_closings()) measured = model_->take_closing_measurements(run_ending);
+  const auto finish = [&](std::vector<ClosingContext>::iterator c, const ClosingMeasurement& m) {
+    ClosingRecord r = judge_closing(m, *c);
+    if (events_) events_(c->tick, "breaker_closed", closing_summary(r));
+    finished_closings_.push_back(std::move(r));
+    open_closings_.erase(c);
+  };
+  for (const ClosingMeasurement& m : measured) {
+    const auto c = std::find_if(open_closings_.begin(), open_closings_.end(),
+                                [&](const ClosingContext& x) { return x.breaker_id == m.breaker_id; });
+    if (c != open_closings_.end()) finish(c, m);
+  }
+  if (model_->measures_closings() && !run_ending) return;
+  while (!open_closings_.empty()) {
+    ClosingMeasurement none;
+    none.breaker_id = open_closings_.front().breaker_id;
+    none.close_time_ns = scenario_.clock().time_of(open_closings_.front().tick);
+    finish(open_closings_.begin(), none);
+  }
 }
 
 std::vector<BreakerChange> PlantCore::advance() {
@@ -161,17 +250,19 @@ std::vector<BreakerChange> PlantCore::advance() {
       model_->set_breaker(id, want);
       changes.push_back({id, want});
       const bool trip = !want && mask_has(tripped_, id);
-      if (events_) {
-        events_(clock_.tick, want ? "breaker_closed" : trip ? "breaker_tripped" : "breaker_opened",
-                "breaker " + std::to_string(id));
-      }
+      // A closing's event waits for its record (collect_closing_records).
+      if (events_ && !want) events_(clock_.tick, trip ? "breaker_tripped" : "breaker_opened", "breaker " + std::to_string(id));
     }
   }
   clock_.breakers_closed = desired_closed_;
+  for (const BreakerChange& c : changes) {
+    if (c.closed) start_closing_record(c.breaker_id);
+  }
   const ControlClock cc = scenario_.clock();
   model_->advance(cc.time_of(clock_.tick), cc.time_of(clock_.tick + 1));
   ++clock_.tick;
   open_tick();
+  collect_closing_records();
   return changes;
 }
 

@@ -90,7 +90,9 @@ AgentTickOutput StandinAgent::step(const AgentTickInput& in) {
   sync_ = sync_local_ && neighbours_synced;
   AgentTickOutput out;
   out.command = CommandData{m.ibr_id, omega_cmd_, kNominalV, 0.0};
-  out.consensus = ConsensusData{m.ibr_id, omega_secondary_, 0.0, m.theta_rad, p_star_w_, 0.0, 1.0e6, {}};
+  out.consensus = ConsensusData{.ibr_id = m.ibr_id, .omega_secondary_rad_s = omega_secondary_, .q_ratio = 0.0,
+                                .theta_rad = m.theta_rad, .omega_rad_s = m.omega_rad_s, .p_star_islanded_w = p_star_w_,
+                                .q_star_islanded_var = 0.0, .s_rated_va = 1.0e6, .relayed = {}};
   out.sync = SyncData{m.ibr_id, sync_local_, sync_};
   return out;
 }
@@ -106,7 +108,10 @@ void StandinAgent::record_values(std::vector<double>& out) const {
 bool StandinRelay::step(const RelayTickInput& in) {
   bool all = !in.sides.empty();
   for (const auto& s : in.sides) all = all && s.live && s.latest && s.latest->value.sync;
-  closed_ = closed_ || all;  // latch: set once both sides are synced
+  // Latch: set once both sides are synced; reset when the plant opened the
+  // breaker on its own (a trip), as the Fig. 4 latch does.
+  if (mask_has(in.clock.breakers_reset, in.breaker_id)) closed_ = false;
+  else closed_ = closed_ || all;
   return closed_;
 }
 

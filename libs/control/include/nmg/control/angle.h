@@ -18,4 +18,12 @@ inline double phase_difference(double theta_i_rad, double theta_j_rad) {
   return wrap_to_pi(theta_i_rad - theta_j_rad);
 }
 
+// A neighbour's angle, taken age_s ago while it ran at omega_rad_s, brought
+// to now: it has advanced by (omega - omega*) age against the nominal frame.
+// Exact for a constant frequency; the error grows with the frequency change
+// over the sample's age (docs/control.md, "Neighbour angles brought to now").
+inline double angle_now(double theta_then_rad, double omega_rad_s, double omega_star_rad_s, double age_s) {
+  return wrap_to_pi(theta_then_rad + (omega_rad_s - omega_star_rad_s) * age_s);
+}
+
 }  // namespace nmg::control

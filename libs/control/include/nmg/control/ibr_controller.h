@@ -28,7 +28,12 @@ struct IbrControllerParams {
   MgId id = 1;
   IslandedSetpoint islanded{.p_star_w = 0.0, .q_star_var = 0.0,
                             .s_rated_va = brief::kRatedPowerVa};  // scenario: the MG's load
-  double q_rated_var = brief::kRatedPowerVa;  // Q_i* of the b-term of eq. (7): rated (brief)
+  // Q_i* of eq. (7)'s b-term, r_i = Q_i / Q_i*: by default the IBR's share of
+  // the whole NMG's islanded Q* once every MG is connected (paper; set by the
+  // scenario reader, paper_params.cpp), held constant so that the term never
+  // divides by a cluster setpoint that is zero or negative mid-cascade. The
+  // named variant `rated` puts the IBR's rating here.
+  double q_ratio_base_var = brief::kRatedPowerVa;
   DroopParams droop;
   DapiParams dapi;
   PhaseConsensusParams phase;
@@ -57,7 +62,8 @@ struct ConsensusSample {
   MgId ibr_id = 0;
   double omega_secondary_rad_s = 0.0;  // Omega_i
   double q_ratio = 0.0;                // Q_i / Q_i^r
-  double theta_rad = 0.0;              // PCC angle
+  double theta_rad = 0.0;              // PCC angle when sent
+  double omega_rad_s = 0.0;            // PCC frequency when sent (brings theta to now)
   double p_star_islanded_w = 0.0;
   double q_star_islanded_var = 0.0;
   double s_rated_va = 0.0;
@@ -119,6 +125,10 @@ class IbrController {
   void resume_from(const IbrControllerInputs& in, const ClusterMap& clusters);
 
   const IbrControllerParams& params() const { return params_; }
+  // The Fig. 2 dwell starts over: a breaker of this MG was opened by the
+  // plant (a trip), so the next closing needs the conditions held afresh.
+  void restart_sync_check() { state_.sync_dwell = DwellState{}; }
+
   const IbrControllerState& state() const { return state_; }
   // Preload entries here for MGs beyond one communication hop (participation.h).
   SetpointLedger& ledger() { return ledger_; }

@@ -8,7 +8,8 @@ namespace nmg::dds {
 // The clock's fields, in a Clock or in the Measurement that carries it to an agent.
 template <class ClockFields>
 sim::ClockData clock_from_msg(const ClockFields& m) {
-  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.last_tick(),
+  return sim::ClockData{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.breakers_reset(),
+                        m.last_tick(),
                         m.state() == msg::RUN_ABORTED};
 }
 template <class ClockFields>
@@ -17,6 +18,7 @@ void clock_to_msg(const sim::ClockData& d, bool aborted, ClockFields& m) {
   m.live_agents(d.live_agents);
   m.live_relays(d.live_relays);
   m.breakers_closed(d.breakers_closed);
+  m.breakers_reset(d.breakers_reset);
   m.last_tick(d.last_tick);
 }
 

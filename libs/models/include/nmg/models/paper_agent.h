@@ -32,10 +32,13 @@ class PaperAgent final : public sim::AgentLogic {
   std::vector<sim::RelayedSetpointData> relayed_setpoints() const;
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
+  void follow_plant_openings(IdMask breakers_reset);
 
   ControlClock clock_;
   std::vector<control::MgId> mg_of_ibr_;  // indexed by IBR id
   std::vector<std::uint16_t> breaker_ids_;  // breaker id of each ClusterMap link, in order
+  IdMask my_breakers_ = 0;  // the breakers of this IBR's MG
+  IdMask seen_reset_ = 0;   // the clock's breakers_reset at the previous tick
   control::ClusterMap clusters_;
   control::IbrController controller_;
   // Per-tick inputs, sized once.

@@ -8,6 +8,7 @@
 #include "nmg/control/ibr_controller.h"
 #include "nmg/control/relay_logic.h"
 #include "nmg/scenario/scenario.h"
+#include "nmg/sim/closing_record.h"
 
 namespace nmg::models {
 
@@ -23,6 +24,10 @@ enum class SetpointSource { consensus, scenario };
 SetpointSource paper_setpoint_source(const Scenario& s);
 
 control::RelayLogicParams paper_relay_params(const Scenario& s);
+
+// The scenario's Table I limits (agents.paper.sync_check, or the paper's when
+// absent) as limits across a breaker, for the closing records' verdict.
+sim::ClosingLimits table1_closing_limits(const Scenario& s);
 
 // Microgrid ids run 1..mg_count() in the control library's tables.
 std::size_t mg_count(const Scenario& s);

@@ -6,10 +6,12 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nmg/core/tick_barrier.h"
 #include "nmg/scenario/wiring.h"
+#include "nmg/sim/closing_record.h"
 #include "nmg/sim/event_sink.h"
 #include "nmg/sim/plant_model.h"
 
@@ -22,7 +24,10 @@ struct BreakerChange {
 
 class PlantCore : public Recordable {
  public:
-  PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events);
+  // table1: the scenario's Table I limits as seen across a breaker, for the
+  // closing records' verdict (closing_record.h).
+  PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantModel> model, EventSink events,
+            ClosingLimits table1);
 
   Tick tick() const { return clock_.tick; }
   bool finished() const { return clock_.finished(); }
@@ -47,6 +52,9 @@ class PlantCore : public Recordable {
   // Applies this tick's answers, advances the model one control period and
   // opens the next tick. Returns the breakers that changed state.
   std::vector<BreakerChange> advance();
+  // The closing records completed since the last call (each is also the
+  // detail of its breaker_closed event); at the last tick, every one still open.
+  std::vector<ClosingRecord> take_closing_records() { return std::exchange(finished_closings_, {}); }
 
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
@@ -61,6 +69,10 @@ class PlantCore : public Recordable {
   IdMask breakers_of_mg_of(std::uint16_t ibr_id) const;
   void apply_due_commands();
   bool accepts(Tick answer_tick) const;
+  void require_relay_reset(IdMask breakers);
+  void start_closing_record(std::uint16_t breaker_id);
+  void collect_closing_records();
+  std::size_t breaker_index(std::uint16_t breaker_id) const;
 
   const Scenario& scenario_;
   std::unique_ptr<PlantModel> model_;
@@ -72,6 +84,18 @@ class PlantCore : public Recordable {
   std::vector<std::uint16_t> breaker_ids_;
   IdMask desired_closed_ = 0;
   IdMask tripped_ = 0;  // opened by the lost-agent policy; relays cannot close them
+  // Fig. 4 end to end: a breaker the plant opened (or held open) on its own
+  // is published in clock.breakers_reset until its relay answers open for a
+  // tick at or after reset_since_; only a close sent after that answer
+  // (reset_acked_) counts. So no latched close from before an opening ever
+  // recloses a breaker (docs/protocol.md, "Breaker openings").
+  IdMask reset_pending_ = 0;
+  std::vector<Tick> reset_since_, reset_acked_;  // per breaker, in breaker_ids_ order
+  IdMask close_refused_logged_ = 0;
+  // Closing records: the context at the closing, until the model's figures come.
+  ClosingLimits table1_;
+  std::vector<ClosingContext> open_closings_;
+  std::vector<ClosingRecord> finished_closings_;
   IdMask rejoin_agents_ = 0, rejoin_relays_ = 0;  // admitted at the next tick
   IdMask joined_agents_ = 0, joined_relays_ = 0;
   // Commands the fault schedule delays, applied at their due tick; per IBR

@@ -24,6 +24,9 @@ class PlantModel : public Recordable {
   // (closing_measurement.h); with run_ending, also those still open, cut short.
   // A model that measures nothing returns none, and the core records the
   // closing without electrical figures.
+  // Whether take_closing_measurements ever hands out anything: if not, the
+  // core records each closing at once, without electrical figures.
+  virtual bool measures_closings() const { return false; }
   virtual std::vector<ClosingMeasurement> take_closing_measurements(bool run_ending) {
     (void)run_ending;
     return {};

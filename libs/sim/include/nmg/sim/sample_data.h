@@ -14,6 +14,9 @@ struct ClockData {
   IdMask live_agents = 0;
   IdMask live_relays = 0;
   IdMask breakers_closed = 0;
+  // Breakers the plant opened, or holds open, on its own (a trip): their
+  // relays reset the Fig. 4 latch and must answer open before a close counts.
+  IdMask breakers_reset = 0;
   Tick last_tick = 0;
   bool aborted = false;  // the plant stopped the run before its end
   bool finished() const { return tick >= last_tick; }
@@ -38,6 +41,7 @@ struct RelayedSetpointData {
 struct ConsensusData {
   std::uint16_t ibr_id = 0;
   double omega_secondary_rad_s = 0, q_ratio = 0, theta_rad = 0;
+  double omega_rad_s = 0;  // the sender's measured frequency when theta_rad was taken
   double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
   std::vector<RelayedSetpointData> relayed;  // every other MG's the sender knows
 };
