@@ -1,8 +1,10 @@
 # The EMT plant model against the phasor solver: islanded microgrids, breaker handling, all
-# seven microgrids energized; config and error handling.
+# seven microgrids energized; closing records; config and error handling.
 nmg_add_test(nmg_emt_plant_tests
   SOURCES
     breaker_test.cpp
+    closing_monitor_test.cpp
+    closing_record_test.cpp
     config_test.cpp
     islanded_microgrid_test.cpp
     plant_test_support.cpp

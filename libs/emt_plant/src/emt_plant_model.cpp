@@ -30,6 +30,10 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
         resolve_waveform_channels(plant_.circuit.description, config.waveforms.nodes), config.waveforms, step_ns_,
         config.control_period_ns);
   }
+  std::vector<PowerMeter> meters;
+  for (std::size_t k = 0; k < ibrs_.size(); ++k) meters.push_back({ibrs_[k].ibr_id, &inverters_[k]->measurements().p_w});
+  closings_ = std::make_unique<ClosingMonitor>(breaker_poles(plant_, config.breaker_ids), std::move(meters), step_ns_,
+                                               plant_.circuit.description.frequency_hz);
   for (std::size_t k = 0; k < ibrs_.size(); ++k) {
     const std::size_t id = ibrs_[k].ibr_id;
     if (index_of_ibr_.size() <= id) index_of_ibr_.resize(id + 1, -1);
@@ -54,7 +58,9 @@ emt::Switch& EmtPlantModel::breaker(std::uint16_t breaker_id) const {
 
 void EmtPlantModel::set_breaker(std::uint16_t breaker_id, bool closed) {
   emt::Switch& sw = breaker(breaker_id);
-  if (sw.closed() != closed) simulation_->set_switch(sw, closed);  // no refactor for a repeat
+  if (sw.closed() == closed) return;  // no refactor for a repeat
+  closings_->breaker_changed(breaker_id - 1u, closed, simulation_->step_index());
+  simulation_->set_switch(sw, closed);
 }
 
 bool EmtPlantModel::breaker_closed(std::uint16_t breaker_id) const { return breaker(breaker_id).closed(); }
@@ -89,6 +95,7 @@ void EmtPlantModel::run_steps(std::int64_t steps) {
     simulation_->step();
     for (inverter::GridFormingInverter* inv : inverters_) inv->after_step(*simulation_);
     if (waveforms_) waveforms_->sample(*simulation_);
+    closings_->after_step(*simulation_);
   }
 }
 

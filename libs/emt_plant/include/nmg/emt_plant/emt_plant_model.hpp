@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nmg/emt/simulation.hpp"
+#include "nmg/emt_plant/closing_monitor.hpp"
 #include "nmg/emt_plant/emt_plant_config.hpp"
 #include "nmg/emt_plant/plant_circuit.hpp"
 #include "nmg/sim/plant_model.h"
@@ -46,6 +47,11 @@ class EmtPlantModel final : public sim::PlantModel {
   sim::MeasurementData measure(std::uint16_t ibr_id) const override;
   // The requested node voltages of the last advance (EmtPlantConfig::waveforms), or null.
   const sim::WaveformSource* waveforms() const override { return waveforms_.get(); }
+  // Every closing's figures (closing_monitor.hpp): those whose 100 ms window has run since the
+  // last call; with run_ending also those still running, cut short.
+  std::vector<sim::ClosingMeasurement> take_closing_measurements(bool run_ending) override {
+    return closings_->take(run_ending);
+  }
 
   // ibr<i>_p_w, ibr<i>_q_var, ibr<i>_v_peak_v, ibr<i>_f_hz, ibr<i>_theta_rad per IBR.
   std::vector<std::string> record_columns() const override;
@@ -74,6 +80,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::vector<inverter::GridFormingInverter*> inverters_;  // the loop's view of plant_.inverters
   std::vector<int> index_of_ibr_;                         // ibr_id -> index, -1 if none
   std::unique_ptr<WaveformProbe> waveforms_;              // only when requested
+  std::unique_ptr<ClosingMonitor> closings_;
 };
 
 }  // namespace nmg::emt_plant
