@@ -1,5 +1,6 @@
 #include "nmg/sim/standin.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace nmg::sim {
@@ -17,7 +18,55 @@ StandinPlant::StandinPlant(const Scenario& s) : cfg_(s.standin), breakers_(s.bre
   }
 }
 
-void StandinPlant::set_breaker(std::uint16_t breaker_id, bool closed) { closed_[breaker_id] = closed; }
+void StandinPlant::set_breaker(std::uint16_t breaker_id, bool closed) {
+  const auto was = closed_.find(breaker_id);
+  const bool was_closed = was != closed_.end() && was->second;
+  if (closed && !was_closed) {
+    for (const auto& b : breakers_)
+      if (b.id == breaker_id) closings_.push_back(start_closing(b));  // P before closing
+  }
+  if (!closed && was_closed) {
+    for (auto& c : closings_) {
+      if (c.running && c.record.breaker_id == breaker_id) c.running = false;  // a reopening ends the window
+    }
+  }
+  closed_[breaker_id] = closed;
+}
+
+const StandinPlant::Ibr* StandinPlant::ibr_in(std::uint16_t mg) const {
+  const auto it = std::find_if(ibrs_.begin(), ibrs_.end(), [&](const Ibr& i) { return i.mg == mg; });
+  return it == ibrs_.end() ? nullptr : &*it;
+}
+
+StandinPlant::Closing StandinPlant::start_closing(const BreakerConfig& b) const {
+  Closing c;
+  c.record.breaker_id = b.id;
+  c.record.close_time_ns = t_ns_;
+  const Ibr* a = ibr_in(b.mg_a);
+  const Ibr* other = ibr_in(b.mg_b);
+  if (a && other) {
+    double deg = wrap(a->theta_rad - other->theta_rad) * 180.0 / 3.141592653589793;
+    if (deg <= -180.0) deg += 360.0;
+    c.record.angle_diff_deg.fill(deg);
+    c.record.voltage_diff_pct.fill((a->v_peak_v - other->v_peak_v) / kNominalV * 100.0);
+    c.record.slip_hz = (a->omega_rad_s - other->omega_rad_s) / (2.0 * 3.141592653589793);
+  }
+  for (const auto& i : ibrs_) {
+    c.record.p_swing_w.emplace_back(i.id, 0.0);
+    c.p_at_close_w.push_back(p_of(i));
+  }
+  return c;
+}
+
+std::vector<ClosingMeasurement> StandinPlant::take_closing_measurements(bool run_ending) {
+  std::vector<ClosingMeasurement> out;
+  std::erase_if(closings_, [&](const Closing& c) {
+    if (c.running && !run_ending) return false;
+    out.push_back(c.record);
+    return true;
+  });
+  return out;
+}
 
 void StandinPlant::apply_command(const CommandData& command) {
   for (auto& i : ibrs_) {
@@ -28,7 +77,8 @@ void StandinPlant::apply_command(const CommandData& command) {
 double StandinPlant::p_of(const Ibr& i) const {
   double p = i.load_w;
   for (const auto& b : breakers_) {
-    if (!closed_.at(b.id) || (b.mg_a != i.mg && b.mg_b != i.mg)) continue;
+    const auto closed = closed_.find(b.id);
+    if (closed == closed_.end() || !closed->second || (b.mg_a != i.mg && b.mg_b != i.mg)) continue;
     const auto other_mg = b.mg_a == i.mg ? b.mg_b : b.mg_a;
     for (const auto& j : ibrs_) {
       if (j.mg == other_mg) p += cfg_.coupling_w_per_rad * std::sin(i.theta_rad - j.theta_rad);
@@ -43,6 +93,16 @@ void StandinPlant::advance(SimTimeNs t_from, SimTimeNs t_to) {
     i.omega_rad_s = i.command.omega_rad_s;
     i.v_peak_v = i.command.v_peak_v;
     i.theta_rad = wrap(i.theta_rad + (i.omega_rad_s - kNominalOmega) * dt);
+  }
+  t_ns_ = t_to;
+  for (auto& c : closings_) {
+    if (!c.running) continue;
+    for (std::size_t k = 0; k < ibrs_.size(); ++k) {
+      double& swing = c.record.p_swing_w[k].second;
+      swing = std::max(swing, std::abs(p_of(ibrs_[k]) - c.p_at_close_w[k]));
+    }
+    c.record.window_ns = t_ns_ - c.record.close_time_ns;
+    c.running = c.record.window_ns < kClosingWindowNs;
   }
 }
 

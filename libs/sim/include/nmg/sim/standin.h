@@ -26,6 +26,9 @@ class StandinPlant : public PlantModel {
   MeasurementData measure(std::uint16_t ibr_id) const override;
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
+  // Angle (every pole alike) and slip from the two sides' IBRs, voltage difference from their
+  // v_peak, P swing from p_of(); no currents (NaN). Windows end at a control period's end.
+  std::vector<ClosingMeasurement> take_closing_measurements(bool run_ending) override;
 
  private:
   struct Ibr {
@@ -33,12 +36,21 @@ class StandinPlant : public PlantModel {
     double load_w, theta_rad, omega_rad_s, v_peak_v;
     CommandData command;
   };
+  struct Closing {
+    ClosingMeasurement record;
+    std::vector<double> p_at_close_w;  // per IBR
+    bool running = true;
+  };
   double p_of(const Ibr& i) const;
+  const Ibr* ibr_in(std::uint16_t mg) const;
+  Closing start_closing(const BreakerConfig& b) const;
 
   StandinConfig cfg_;
   std::vector<Ibr> ibrs_;
   std::vector<BreakerConfig> breakers_;
   std::map<std::uint16_t, bool> closed_;
+  SimTimeNs t_ns_ = 0;  // end of the last advance
+  std::vector<Closing> closings_;
 };
 
 class StandinAgent : public AgentLogic {
