@@ -9,7 +9,7 @@ namespace nmg::models {
 namespace {
 
 sim::NeighbourView<sim::SyncData> side(std::uint16_t ibr, bool sync, Tick sent, bool live = true) {
-  return {ibr, live, HeldSample<sim::SyncData>{sent, sim::SyncData{ibr, sync, sync}}};
+  return {ibr, live, HeldSample<sim::SyncData>{sent, sim::SyncData{ibr, sync, sync, 0.0, 0.0}}};
 }
 
 sim::RelayTickInput at_tick(Tick k, std::vector<sim::NeighbourView<sim::SyncData>> sides) {

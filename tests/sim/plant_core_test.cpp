@@ -126,31 +126,32 @@ Scenario trip_and_restart_agent3(Tick kill, Tick restart) {
 
 TEST(PlantCoreFaults, TripBreakersOpensTheLostAgentsMicrogridAndTellsItsRelay) {
   Plant p(trip_and_restart_agent3(10, 20));
-  p.run_to(10);
-  EXPECT_TRUE(p.breakers[1] && p.breakers[2]);  // the relays closed both at tick 0
+  p.run_to(9);
   EXPECT_EQ(p.core.clock().breakers_reset, 0u);
+  p.run_to(10);  // agent 3 is dropped as tick 10 opens: its clock already asks relay 2 to reset
+  EXPECT_EQ(p.core.clock().breakers_reset, id_bit(2));
+  EXPECT_TRUE(p.breakers[1] && p.breakers[2]);  // closed by the relays at tick 0; opens at tick 10's advance
   p.run_to(11);
   EXPECT_TRUE(p.breakers[1]);   // MG1-MG2: not MG3's
   EXPECT_FALSE(p.breakers[2]);  // MG2-MG3: tripped
   EXPECT_TRUE(p.logged("10 breaker_tripped breaker 2"));
-  EXPECT_EQ(p.core.clock().breakers_reset, id_bit(2));  // relay 2 must reset its latch
 }
 
 // The bug of issue 12: the relay's latch, never reset, kept asking to close,
 // and the plant closed the breaker the tick the agent was back, with no sync.
 TEST(PlantCoreFaults, ALatchedCloseFromBeforeATripNeverClosesTheBreakerAgain) {
   Plant p(trip_and_restart_agent3(10, 20));
-  p.run_to(40);  // the relays never stop asking to close
+  p.run_to(40);  // relay 2 never stops asking to close
   EXPECT_FALSE(p.breakers[2]);
   EXPECT_TRUE(mask_has(p.core.clock().breakers_reset, 2));
-  EXPECT_TRUE(p.logged("11 close_refused breaker 2: opened by the plant, its relay has not reset since"));
+  EXPECT_TRUE(p.logged("10 close_refused breaker 2: opened by the plant, its relay has not reset since"));
 }
 
 TEST(PlantCoreFaults, AfterATripOnlyACloseSentAfterTheRelaysResetCounts) {
   Plant p(trip_and_restart_agent3(10, 20));
   p.relay_close = [&p](std::uint16_t b) { return resetting_relay(p.core, b); };
-  p.run_to(12);
-  EXPECT_EQ(p.core.clock().breakers_reset, 0u);  // relay 2 answered open at tick 11
+  p.run_to(11);
+  EXPECT_EQ(p.core.clock().breakers_reset, 0u);  // relay 2 answered open at tick 10
   p.run_to(20);
   EXPECT_FALSE(p.breakers[2]);  // held open while agent 3 is away, though relay 2 closes again
   // Agent 3 is back at tick 20: the hold ends with a fresh reset, so a close
@@ -158,7 +159,7 @@ TEST(PlantCoreFaults, AfterATripOnlyACloseSentAfterTheRelaysResetCounts) {
   EXPECT_TRUE(mask_has(p.core.clock().breakers_reset, 2));
   p.run_to(21);
   EXPECT_FALSE(p.breakers[2]);
-  p.run_to(23);  // answered open at 21 (the first clock that asked), closes at 22
+  p.run_to(23);  // answered open at 20 (the first clock that asked), closed at 21
   EXPECT_TRUE(p.breakers[2]);
 }
 

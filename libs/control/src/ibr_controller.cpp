@@ -16,6 +16,7 @@ IbrController::IbrController(IbrControllerParams params, std::size_t mg_count,
   omega_terms_.reserve(kExpectedMaxNeighbours);
   q_ratio_terms_.reserve(kExpectedMaxNeighbours);
   theta_terms_.reserve(kExpectedMaxNeighbours);
+  theta_now_terms_.reserve(kExpectedMaxNeighbours);
   adjacent_flags_.reserve(kExpectedMaxNeighbours);
 }
 
@@ -34,19 +35,34 @@ void IbrController::build_neighbour_terms(const IbrControllerInputs& in,
   omega_terms_.resize(count);
   q_ratio_terms_.resize(count);
   theta_terms_.resize(count);
+  theta_now_terms_.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     const NeighbourConsensus& n = in.consensus[j];
     const Freshness freshness = classify_sample(n.age, params_.consensus_max_age_ns);
     const ConsensusGains gains =
         consensus_gains(true, clusters.connected(params_.id, n.ibr_id), soft_start_active);
-    // Theta is sent every T_com: brought to this tick with the sender's own
-    // frequency, so a 1-2.5 s old sample does not hide its slip (Fig. 2, eq. 8).
-    const double theta_now = angle_now(n.last.theta_rad, n.last.omega_rad_s, params_.droop.omega_star_rad_s,
-                                       to_seconds(n.age.age_ns));
     omega_terms_[j] = {n.last.omega_secondary_rad_s, gains.a, freshness};
     q_ratio_terms_[j] = {n.last.q_ratio, gains.b, freshness};
-    theta_terms_[j] = {theta_now, gains.d, freshness};
+    // Eq. (8) takes theta_j as sent, every T_com (the paper's consensus); the
+    // Fig. 2 check takes its current value (current_angle). Not both: in eq.
+    // (8) an extrapolated angle counts the neighbour's own consensus
+    // correction a second time and the loop overshoots (docs/control.md).
+    theta_terms_[j] = {n.last.theta_rad, gains.d, freshness};
+    theta_now_terms_[j] = {current_angle(n, in.adjacent), gains.d, freshness};
   }
+}
+
+// A neighbour's PCC angle now, for the Fig. 2 phase term: from its per-tick
+// sync sample when it is a physically adjacent MG's and fresh (one tick old:
+// 0.04 deg at 0.01 Hz), else from its consensus sample (up to 2.5 s old),
+// each brought to this tick with the sender's frequency.
+double IbrController::current_angle(const NeighbourConsensus& n, std::span<const AdjacentSync> adjacent) const {
+  const double omega_star = params_.droop.omega_star_rad_s;
+  for (const AdjacentSync& a : adjacent) {
+    if (a.ibr_id != n.ibr_id || classify_sample(a.age, params_.sync_flag_max_age_ns) != Freshness::fresh) continue;
+    return angle_now(a.theta_rad, a.omega_rad_s, omega_star, to_seconds(a.age.age_ns));
+  }
+  return angle_now(n.last.theta_rad, n.last.omega_rad_s, omega_star, to_seconds(n.age.age_ns));
 }
 
 void IbrController::build_adjacent_flags(std::span<const AdjacentSync> adjacent) {
@@ -103,7 +119,7 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   out.local_check = sync_check_local(
       params_.sync_local, state_.sync_dwell,
       SyncCheckLocalInputs{meas.omega_rad_s, params_.droop.omega_star_rad_s, meas.v_v,
-                           params_.soft_start.v_nominal_v, meas.theta_rad, theta_terms_,
+                           params_.soft_start.v_nominal_v, meas.theta_rad, theta_now_terms_,
                            !ramp.ramping, params_.control_period_ns});
   out.sync_local = out.local_check.sync_local;
   out.sync = sync_check_stage2(SyncStage2Inputs{out.sync_local, adjacent_flags_});

@@ -55,12 +55,16 @@ void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
   }
 }
 
-sim::SyncData from_msg(const msg::SyncStatus& m) { return sim::SyncData{m.ibr_id(), m.sync_local(), m.sync()}; }
+sim::SyncData from_msg(const msg::SyncStatus& m) {
+  return sim::SyncData{m.ibr_id(), m.sync_local(), m.sync(), m.theta_rad(), m.omega_rad_s()};
+}
 
 void to_msg(const sim::SyncData& d, msg::SyncStatus& m) {
   m.ibr_id(d.ibr_id);
   m.sync_local(d.sync_local);
   m.sync(d.sync);
+  m.theta_rad(d.theta_rad);
+  m.omega_rad_s(d.omega_rad_s);
 }
 
 }  // namespace nmg::dds

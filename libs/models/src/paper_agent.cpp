@@ -98,8 +98,9 @@ void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
   adjacent_.resize(in.sync.size());
   for (std::size_t j = 0; j < in.sync.size(); ++j) {
     const auto& view = in.sync[j];
-    adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_),
-                    view.latest && view.latest->value.sync_local};
+    const bool got = view.latest.has_value();
+    adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_), got && view.latest->value.sync_local,
+                    got ? view.latest->value.theta_rad : 0.0, got ? view.latest->value.omega_rad_s : 0.0};
   }
 }
 
@@ -146,7 +147,7 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
                    .q_star_islanded_var = c.q_star_islanded_var,
                    .s_rated_va = c.s_rated_va,
                    .relayed = relayed_setpoints()};
-  out.sync = {m.ibr_id, last_.sync_local, last_.sync};
+  out.sync = {m.ibr_id, last_.sync_local, last_.sync, m.theta_rad, m.omega_rad_s};
   if (was_ramping_ && !last_.soft_start_active) out.events.push_back({"soft_start_done", "V* at nominal"});
   was_ramping_ = last_.soft_start_active;
   return out;

@@ -37,7 +37,7 @@ void PlantCore::open_tick() {
   measurements_.clear();
   for (auto id : ibr_ids_) measurements_.push_back(model_->measure(id));
   // The last tick is recorded but not answered: the run ends there.
-  clock_.breakers_reset = reset_pending_;
+  publish_resets();
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
   else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
 }
@@ -133,6 +133,16 @@ void PlantCore::require_relay_reset(IdMask breakers) {
     if (mask_has(breakers, breaker_ids_[b])) reset_since_[b] = clock_.tick + 1;
   }
   reset_pending_ |= breakers;
+}
+
+// The clock of this tick carries every pending reset; one asked for while
+// the tick opened (a scheduled drop or rejoin) is already in it.
+void PlantCore::publish_resets() {
+  const IdMask newly = reset_pending_ & ~clock_.breakers_reset;
+  for (std::size_t b = 0; b < breaker_ids_.size(); ++b) {
+    if (mask_has(newly, breaker_ids_[b])) reset_since_[b] = clock_.tick;
+  }
+  clock_.breakers_reset = reset_pending_;
 }
 
 void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close) {

@@ -153,7 +153,7 @@ AgentTickOutput StandinAgent::step(const AgentTickInput& in) {
   out.consensus = ConsensusData{.ibr_id = m.ibr_id, .omega_secondary_rad_s = omega_secondary_, .q_ratio = 0.0,
                                 .theta_rad = m.theta_rad, .omega_rad_s = m.omega_rad_s, .p_star_islanded_w = p_star_w_,
                                 .q_star_islanded_var = 0.0, .s_rated_va = 1.0e6, .relayed = {}};
-  out.sync = SyncData{m.ibr_id, sync_local_, sync_};
+  out.sync = SyncData{m.ibr_id, sync_local_, sync_, m.theta_rad, m.omega_rad_s};
   return out;
 }
 

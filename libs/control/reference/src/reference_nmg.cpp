@@ -145,15 +145,16 @@ void ReferenceNmg::step_agents(std::int64_t tick) {
     for (std::size_t j = 0; j < agent.adjacent_mgs.size(); ++j) {
       const MgId id = agent.adjacent_mgs[j];
       const SyncPublished& s = sync_board_[id - 1u];
-      agent.adjacent_inputs[j] = {id, SampleAge{s.received, agents_[id - 1u].lost, period_ns_},
-                                  s.sync_local};
+      agent.adjacent_inputs[j] = {id, SampleAge{s.received, agents_[id - 1u].lost, period_ns_}, s.sync_local,
+                                  s.theta_rad, s.omega_rad_s};
     }
     const IbrControllerInputs in{time_ns, snapshot_.ibrs[k].measured, agent.consensus_inputs,
                                  agent.adjacent_inputs};
     agent.last_outputs = agent.controller.step(in, clusters_);
     agent.has_command = true;
     if (consensus_due) consensus_outbox_[k] = {true, tick, agent.last_outputs.consensus};
-    sync_outbox_[k] = {true, agent.last_outputs.sync_local, agent.last_outputs.sync};
+    sync_outbox_[k] = {true, agent.last_outputs.sync_local, agent.last_outputs.sync,
+                       snapshot_.ibrs[k].measured.theta_rad, snapshot_.ibrs[k].measured.omega_rad_s};
     snapshot_.ibrs[k].outputs = agent.last_outputs;
     snapshot_.ibrs[k].state = agent.controller.state();
   }

@@ -79,6 +79,8 @@ struct AdjacentSync {
   MgId ibr_id = 0;  // the IBR of a physically adjacent MG
   SampleAge age;
   bool sync_local = false;
+  double theta_rad = 0.0;    // its PCC angle when sent (every tick)
+  double omega_rad_s = 0.0;  // its PCC frequency when sent
 };
 
 struct IbrControllerInputs {
@@ -141,6 +143,7 @@ class IbrController {
   void build_neighbour_terms(const IbrControllerInputs& in, const ClusterMap& clusters,
                              bool soft_start_active);
   void build_adjacent_flags(std::span<const AdjacentSync> adjacent);
+  double current_angle(const NeighbourConsensus& n, std::span<const AdjacentSync> adjacent) const;
 
   IbrControllerParams params_;
   IbrControllerState state_;
@@ -148,7 +151,8 @@ class IbrController {
   // Per-tick scratch, sized once: a tick allocates nothing after the first.
   std::vector<NeighbourTerm> omega_terms_;
   std::vector<NeighbourTerm> q_ratio_terms_;
-  std::vector<NeighbourTerm> theta_terms_;
+  std::vector<NeighbourTerm> theta_terms_;      // as sent: eq. (8)
+  std::vector<NeighbourTerm> theta_now_terms_;  // brought to this tick: Fig. 2
   std::vector<PeerFlag> adjacent_flags_;
 };
 

@@ -49,6 +49,7 @@ class EmtPlantModel final : public sim::PlantModel {
   const sim::WaveformSource* waveforms() const override { return waveforms_.get(); }
   // Every closing's figures (closing_monitor.hpp): those whose 100 ms window has run since the
   // last call; with run_ending also those still running, cut short.
+  bool measures_closings() const override { return true; }
   std::vector<sim::ClosingMeasurement> take_closing_measurements(bool run_ending) override {
     return closings_->take(run_ending);
   }

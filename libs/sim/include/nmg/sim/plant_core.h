@@ -70,6 +70,7 @@ class PlantCore : public Recordable {
   void apply_due_commands();
   bool accepts(Tick answer_tick) const;
   void require_relay_reset(IdMask breakers);
+  void publish_resets();
   void start_closing_record(std::uint16_t breaker_id);
   void collect_closing_records();
   std::size_t breaker_index(std::uint16_t breaker_id) const;

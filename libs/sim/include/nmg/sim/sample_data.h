@@ -50,6 +50,7 @@ struct SyncData {
   std::uint16_t ibr_id = 0;
   bool sync_local = false;
   bool sync = false;
+  double theta_rad = 0, omega_rad_s = 0;  // PCC angle and frequency when sent
 };
 
 }  // namespace nmg::sim

@@ -28,6 +28,7 @@ class StandinPlant : public PlantModel {
   void record_values(std::vector<double>& out) const override;
   // Angle (every pole alike) and slip from the two sides' IBRs, voltage difference from their
   // v_peak, P swing from p_of(); no currents (NaN). Windows end at a control period's end.
+  bool measures_closings() const override { return true; }
   std::vector<ClosingMeasurement> take_closing_measurements(bool run_ending) override;
 
  private:

@@ -87,6 +87,7 @@ class ReferenceNmg {
     bool received = false;
     bool sync_local = false;
     bool sync = false;
+    double theta_rad = 0.0, omega_rad_s = 0.0;  // the sender's PCC angle and frequency
   };
   struct Agent {
     IbrController controller;
