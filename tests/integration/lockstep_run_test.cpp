@@ -20,6 +20,16 @@ void expect_same_outputs(const std::string& a, const std::string& b) {
   }
 }
 
+// events.csv without its wall-time column (the third: nothing before it has a comma).
+std::vector<std::string> events_without_wall_time(const std::string& out) {
+  std::vector<std::string> rows;
+  for (const std::string& row : csv_rows(out + "/events.csv")) {
+    const std::size_t second = row.find(',', row.find(',') + 1), third = row.find(',', second + 1);
+    rows.push_back(row.substr(0, second) + row.substr(third));
+  }
+  return rows;
+}
+
 TEST(LockstepRun, FifteenProcessesRunEveryTickToTheEnd) {
   const std::string out = fresh_dir("every_tick");
   NmgProcess nmg({"run", kStandin, "--out", out, "--quiet"});
@@ -62,6 +72,10 @@ TEST(LockstepRun, SameSeedGivesByteIdenticalOutputsEqualToTheInProcessRun) {
   ASSERT_EQ(run_nmg({"run", kLossy, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
   expect_same_outputs(a, b);
   expect_same_outputs(a, ref);
+  // The events too, in a canonical order within each tick, not arrival's.
+  const auto events_a = events_without_wall_time(a);
+  EXPECT_GT(events_a.size(), 20u);
+  EXPECT_EQ(events_a, events_without_wall_time(b));
 }
 
 TEST(LockstepRun, ADifferentSeedWithLossGivesDifferentOutputs) {

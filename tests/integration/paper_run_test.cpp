@@ -124,6 +124,18 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
   EXPECT_EQ(closed.size(), 6u);
   for (const auto& [breaker, t] : closed) EXPECT_EQ(close_commanded[breaker], t) << breaker;
   EXPECT_EQ(sync_rose.size(), 7u);  // every IBR's second-stage flag rose at least once
+
+  // Every closing is recorded, in phase and without slip by IEEE 1547-2018 Table 5
+  // (above 1500 kVA: 10 deg, 0.1 Hz); ClosingRecordRun shows such a check can fail.
+  // The per-pole voltage differences of this unbalanced feeder are not asserted:
+  // docs/results.md, "Closing records".
+  ASSERT_EQ(s["closings_total"].get<int>(), 6);
+  for (const auto& c : s["closings"]) {
+    for (const char* pole : {"angle_a_deg", "angle_b_deg", "angle_c_deg"}) {
+      EXPECT_LT(std::abs(c[pole].get<double>()), 10.0) << "breaker " << c["breaker_id"] << " " << pole;
+    }
+    EXPECT_LT(std::abs(c["slip_hz"].get<double>()), 0.1) << "breaker " << c["breaker_id"];
+  }
 }
 
 // Issue 4: the islanded setpoints learnt over the consensus topic alone, relayed hop by
