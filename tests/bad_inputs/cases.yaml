@@ -12,6 +12,7 @@ cases:
   # Files
   - {name: MissingScenarioFile, file: scenarios/no_such_scenario.yaml, absent: true,
      expect: ["(file)", "cannot be opened"]}
+  - {name: ScenarioIsAFolder, file: feeders, expect: ["(file)", "is a folder, not a scenario file"]}
   - {name: MissingBaseScenario, file: scenarios/missing_base.yaml,
      expect: ["extends", "standin_7mg_old.yaml does not exist"]}
   - {name: YamlSyntaxError, file: scenarios/yaml_syntax.yaml, expect: ["line 4", "YAML syntax"]}

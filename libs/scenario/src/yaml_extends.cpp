@@ -13,6 +13,9 @@ namespace {
 constexpr int kMaxDepth = 8;  // a longer chain is a mistake, not a design
 
 YAML::Node load_one(const std::string& file) {
+  // A folder opens as a stream on Linux and fails only on the first read.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file, "(file)", "is a folder, not a scenario file");
   std::ifstream probe(file);
   if (!probe) throw InputError(file, "(file)", "cannot be opened");
   try {
