@@ -151,5 +151,39 @@ TEST(PaperRun, WithNegativeSequenceRegulationTheAveragedCaseStillMeetsThePapersC
   expect_paper_criteria(read_json(out + "/summary.json"));
 }
 
+// Eq. (7)'s trade-off (docs/results.md, "Reactive power sharing"; scripts/q_tradeoff_sweep.sh):
+// a larger b-term weight shares Q more equally at the cost of voltages further from V*, and
+// no IBR absorbs reactive power in either case. Two 30 s in-process runs (about 15-25 s of
+// wall time each on the 2-core machine): the default b_gain_v = 1 and b_gain_v = 5 (xi = 0.05),
+// 30 s because at b = 5 the last breaker closes at 9.7 s. The runs are deterministic; the
+// tolerances leave room for model changes, sized from the sweep of 2026-12-17 (30 s):
+//   b = 1: q_share_error 0.224, v_dev_pu_max_final 0.0097, smallest IBR Q 76 kvar
+//   b = 5: q_share_error 0.095, v_dev_pu_max_final 0.0152, smallest IBR Q 139 kvar,
+//          v_dev_pu_max_after_connection 0.017, all breakers closed at 9.72 s
+// so q_share_error must at least fall by 40 % (measured: by 58 %), the last-second voltage
+// deviation must rise by at least 0.3 % of V* (measured: 0.55 %), and the circulating Q,
+// exactly 0 while every IBR exports, must stay below 1 kvar (0.1 % of a rating), which
+// any IBR absorbing as much as 2 kvar would break.
+TEST(PaperRun, ALargerEq7SharingGainSharesReactivePowerBetterAtTheCostOfVoltage) {
+  const std::string base = averaged_paper_scenario("q_tradeoff_b1", "30.0");
+  const std::string b5 = scenario_extending(base, "q_tradeoff_b5.yaml", "agents: {paper: {dapi: {b_gain_v: 5}}}");
+  const std::string out1 = fresh_dir("q_tradeoff_b1"), out5 = fresh_dir("q_tradeoff_b5");
+  const Finished run1 = run_nmg({"run", base, "--out", out1, "--in-process", "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run1.exit_code, 0) << run1.stderr_text;
+  const Finished run5 = run_nmg({"run", b5, "--out", out5, "--in-process", "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run5.exit_code, 0) << run5.stderr_text;
+  const auto s1 = read_json(out1 + "/summary.json"), s5 = read_json(out5 + "/summary.json");
+  expect_paper_criteria(s1);
+  for (const auto* s : {&s1, &s5}) {
+    ASSERT_TRUE((*s)["completed"].get<bool>());
+    ASSERT_FALSE((*s)["all_breakers_closed_time_s"].is_null());
+    EXPECT_TRUE((*s)["stable"].get<bool>());
+    EXPECT_LE((*s)["v_dev_pu_max_after_connection"].get<double>(), 0.05);  // the paper's +-5 %
+    EXPECT_LE((*s)["q_circulating_var"].get<double>(), 1e3);
+  }
+  EXPECT_LE(s5["q_share_error"].get<double>(), 0.6 * s1["q_share_error"].get<double>());
+  EXPECT_GE(s5["v_dev_pu_max_final"].get<double>(), s1["v_dev_pu_max_final"].get<double>() + 0.003);
+}
+
 }  // namespace
 }  // namespace nmg::test
