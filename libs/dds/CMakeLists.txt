@@ -8,7 +8,8 @@ add_library(nmg_dds STATIC
   src/liveness.cpp
   src/node_runtime.cpp
   src/follower_node.cpp
-  src/shm_cleanup.cpp)
+  src/shm_cleanup.cpp
+  src/writer_owner.cpp)
 target_include_directories(nmg_dds PUBLIC include)
 target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
   PRIVATE spdlog::spdlog)
