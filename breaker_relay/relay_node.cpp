@@ -22,7 +22,7 @@ RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
       recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
                 args.restarted) {
   for (auto j : core_.sources()) {
-    sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), 1));
+    sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), {Role::Agent, j}, 1));
   }
   command_msg_.breaker_id(args.id);
 }

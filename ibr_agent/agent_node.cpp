@@ -21,7 +21,7 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
       core_(s, wiring_, link_, args.id, models::make_agent_logic(s, args.id), event_sink()),
-      measurement_reader_(input_reader<msg::MeasurementPubSubType>(dds::measurement_topic(args.id), 1)),
+      measurement_reader_(input_reader<msg::MeasurementPubSubType>(dds::measurement_topic(args.id), {Role::Plant, 0}, 1)),
       command_writer_(ctx_.writer<msg::CommandPubSubType>(dds::command_topic(args.id), QosClass::TickStream, 1)),
       sync_writer_(ctx_.writer<msg::SyncStatusPubSubType>(
           dds::sync_topic(args.id), QosClass::TickStream,
@@ -31,10 +31,10 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
       recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
                 args.restarted) {
   for (auto j : core_.consensus_sources()) {
-    consensus_readers_.push_back(input_reader<msg::ConsensusPubSubType>(dds::consensus_topic(j), 1));
+    consensus_readers_.push_back(input_reader<msg::ConsensusPubSubType>(dds::consensus_topic(j), {Role::Agent, j}, 1));
   }
   for (auto j : core_.sync_sources()) {
-    sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), 1));
+    sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), {Role::Agent, j}, 1));
   }
 }
 

@@ -27,6 +27,7 @@
 #include "nmg/sim/progress_file.h"
 #include "results.h"
 #include "nmg/dds/shm_cleanup.h"
+#include "nmg/dds/writer_owner.h"
 #include "supervisor.h"
 
 namespace nmg::launcher {
@@ -60,9 +61,11 @@ void prepare_out_dir(const std::string& dir) {
 }
 
 std::vector<std::string> node_argv(const std::string& exe, const std::string& scenario, const std::string& out,
-                                   int domain, std::int64_t epoch, std::optional<std::uint16_t> id) {
+                                   int domain, std::int64_t epoch, const dds::RunToken& token,
+                                   std::optional<std::uint16_t> id) {
   std::vector<std::string> a{exe, "--scenario", scenario, "--out", out, "--domain", std::to_string(domain),
-                             "--run-epoch-ns", std::to_string(epoch), "--parent-pid", std::to_string(getpid())};
+                             "--run-epoch-ns", std::to_string(epoch), "--parent-pid", std::to_string(getpid()),
+                             "--run-token", dds::to_hex(token)};
   if (id) a.insert(a.end(), {"--id", std::to_string(*id)});
   return a;
 }
@@ -134,11 +137,13 @@ struct DdsRun {
     outcome.domain_id = lock.id();
     dds::ShmJanitor janitor(lock.id());
     ControlChannel channel(lock.id(), s);
+    // In every child's GUID prefix: readers take a per-sender topic only from its owner.
+    const dds::RunToken token = dds::random_run_token();
     Supervisor sup;
     ReplacementSlots replacement_slots(Wiring::kReplacementIds);  // each replacement's participant id
     const ProcessId plant{Role::Plant, 0};
     auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id) {
-      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, id),
+      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, token, id),
                 opt.out_dir + "/" + to_string(who) + ".log", false);
     };
     // A new process in place of a dead agent, or a restart_refused event when no participant id is free.
@@ -152,7 +157,7 @@ struct DdsRun {
       }
       const int participant = make_wiring(s).replacement_participant_index(*slot);
       std::vector<std::string> argv =
-          node_argv(opt.bin_dir + "/ibr_agent", scenario_abs, opt.out_dir, lock.id(), epoch, who.id);
+          node_argv(opt.bin_dir + "/ibr_agent", scenario_abs, opt.out_dir, lock.id(), epoch, token, who.id);
       argv.insert(argv.end(), {"--restarted", "--participant-id", std::to_string(participant)});
       sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", true);
       events.log(current_tick(), "process_restarted",

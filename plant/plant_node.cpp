@@ -56,16 +56,24 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
       waveform_recorder_(sim::open_waveform_recorder(args.out_dir, core_.waveforms())),
       closings_(sim::closings_path(args.out_dir), s.clock()) {
+  // Only agent i writes nmg/command/<i>, only relay b nmg/breaker_command/<b> (docs/protocol.md, "Who may write").
+  const dds::ForeignWriterSink foreign = [this](const std::string& detail) {
+    events_.log(core_.tick(), "foreign_writer", detail);
+    spdlog::warn("foreign writer ignored: {}", detail);
+  };
   for (const auto& i : s.ibrs) {
     measurement_writers_.push_back(
         ctx_.writer<msg::MeasurementPubSubType>(dds::measurement_topic(i.id), QosClass::TickStream, 1));
-    command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(dds::command_topic(i.id), QosClass::TickStream, 1,
-                                                                   &answers_, dds::fdds::StatusMask::data_available()));
+    const std::string topic = dds::command_topic(i.id);
+    command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(topic, QosClass::TickStream, 1, &answers_,
+                                                                   dds::fdds::StatusMask::data_available()));
+    command_readers_.back().only_from(ctx_.owner_check({Role::Agent, i.id}, topic, foreign));
   }
   for (const auto& b : s.breakers) {
-    breaker_command_readers_.push_back(
-        ctx_.reader<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(b.id), QosClass::TickStream, 1,
-                                                   &answers_, dds::fdds::StatusMask::data_available()));
+    const std::string topic = dds::breaker_command_topic(b.id);
+    breaker_command_readers_.push_back(ctx_.reader<msg::BreakerCommandPubSubType>(
+        topic, QosClass::TickStream, 1, &answers_, dds::fdds::StatusMask::data_available()));
+    breaker_command_readers_.back().only_from(ctx_.owner_check({Role::Relay, b.id}, topic, foreign));
   }
   // Run control and heartbeats are polled every kHousekeepingPeriod rather
   // than waking the plant.

@@ -43,7 +43,11 @@ void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int dis
 }  // namespace
 
 DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
-    : domain_id_(spec.domain_id), cfg_(cfg), self_(spec.self), period_ns_(spec.control_period_ns) {
+    : domain_id_(spec.domain_id),
+      cfg_(cfg),
+      self_(spec.self),
+      period_ns_(spec.control_period_ns),
+      run_token_(spec.run_token) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // NMG_DDS_LOG=warning|info shows Fast DDS's own diagnostics in the process logs.
   if (const char* level = std::getenv("NMG_DDS_LOG")) {
@@ -61,6 +65,7 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
     set_transports(q, cfg, spec.discovery_range);
   }
   q.wire_protocol().participant_id = spec.participant_id;
+  if (run_token_) q.wire_protocol().prefix = run_prefix(*run_token_, self_, spec.participant_id);
   q.name(to_string(self_));
   q.wire_protocol().builtin.discovery_config.initial_announcements.count = 5;
   participant_ = factory->create_participant(domain_id_, q, nullptr, fdds::StatusMask::none());

@@ -24,7 +24,7 @@ FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId se
       control_(ctx_),
       plant_watch_(ctx_, {ProcessId{Role::Plant, 0}}),
       restarted_(args.restarted) {
-  if (clocks == ClockSource::ClockTopic) clock_reader_ = input_reader<msg::ClockPubSubType>(kClockTopic, 1);
+  if (clocks == ClockSource::ClockTopic) clock_reader_ = input_reader<msg::ClockPubSubType>(kClockTopic, ProcessId{Role::Plant, 0}, 1);
   // Run control and heartbeats are polled (kHousekeepingPeriod), not waited
   // on: heartbeats would wake every follower for every process's heartbeat.
 }

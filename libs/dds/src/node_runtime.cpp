@@ -61,7 +61,9 @@ void clean_up_after_a_dead_launcher(int domain_id) {
 ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
   const Wiring w = make_wiring(s);
   const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
-  return ParticipantSpec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns};
+  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt};
+  if (!args.run_token.empty()) spec.run_token = parse_run_token(args.run_token);
+  return spec;
 }
 
 bool stop_requested() { return g_stop != 0 || (g_parent_pid > 0 && getppid() != g_parent_pid); }
@@ -84,6 +86,9 @@ int node_main(int argc, char** argv, Role role,
   app.add_option("--participant-id", args.participant_id,
                  "DDS participant id (default: the process's own in the run; the launcher gives a replacement a new one)")
       ->check(CLI::Range(0, 119));
+  app.add_option("--run-token", args.run_token,
+                 "12 hex digits: the run's token, in every participant's GUID prefix (only owners' writers count)")
+      ->check([](const std::string& t) { return parse_run_token(t) ? "" : "expected 12 lower-case hex digits"; });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

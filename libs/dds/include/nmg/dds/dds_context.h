@@ -3,6 +3,7 @@
 // deleting it (destructor) removes its shared-memory files.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct ParticipantSpec {
   int participant_id = -1;     // Wiring::participant_index
   int discovery_range = 0;     // Wiring::discovery_range: the participant ids unicast discovery probes
   std::int64_t control_period_ns = 1;
+  // From the launcher: the participant's GUID prefix is run_prefix(token, ...)
+  // and readers can tell the owners' writers (writer_owner.h). Without it
+  // Fast DDS picks the prefix and every writer counts.
+  std::optional<RunToken> run_token;
 };
 
 class DdsContext {
@@ -50,6 +55,14 @@ class DdsContext {
     return Reader<typename PubSubType::type>(r, expected_writers);
   }
 
+  // What a reader of a topic written by `owner` takes: only the owner's
+  // writer when the run has a token, else every writer. Foreign writers are
+  // told to `sink`.
+  OwnerCheck owner_check(ProcessId owner, const std::string& topic, ForeignWriterSink sink) const {
+    if (!run_token_) return OwnerCheck();
+    return OwnerCheck(run_prefix(*run_token_, owner, 0), topic, std::move(sink));
+  }
+
   ProcessId self() const { return self_; }
   const DdsConfig& config() const { return cfg_; }
 
@@ -71,6 +84,7 @@ class DdsContext {
   DdsConfig cfg_;
   ProcessId self_;
   std::int64_t period_ns_;
+  std::optional<RunToken> run_token_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -14,6 +14,7 @@
 #include "nmg.h"
 #include "nmg/core/process_id.h"
 #include "nmg/core/sim_time.h"
+#include "nmg/dds/writer_owner.h"
 
 namespace nmg::dds {
 
@@ -79,13 +80,18 @@ class Reader {
   int expected() const { return expected_; }
   std::string topic() const { return reader_->get_topicdescription()->get_name(); }
 
-  // Takes every sample waiting, in arrival order.
+  // From now on only the owner's writer counts (writer_owner.h).
+  void only_from(OwnerCheck check) { owner_ = std::move(check); }
+  const OwnerCheck& owner_check() const { return owner_; }
+
+  // Takes every sample waiting, in arrival order; samples of a writer other
+  // than the owner are dropped (and the writer reported once).
   template <class F>
   int take_all(F&& on_sample) {
     int n = 0;
     fdds::SampleInfo info;
     while (reader_->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) {
+      if (info.valid_data && owner_.accepts(info.sample_identity.writer_guid())) {
         on_sample(scratch_, info);
         ++n;
       }
@@ -97,6 +103,7 @@ class Reader {
  private:
   fdds::DataReader* reader_ = nullptr;
   int expected_ = 0;
+  OwnerCheck owner_;
   T scratch_;
 };
 

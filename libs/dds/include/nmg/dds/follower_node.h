@@ -59,12 +59,17 @@ class FollowerNode {
   virtual bool try_handle(const sim::ClockData& clock) = 0;
   virtual void finish() {}
 
-  // A reader of a per-tick input (clock, measurement, neighbour samples):
-  // each sample that arrives runs a step.
+  // A reader of a per-tick input (clock, measurement, neighbour samples),
+  // written by `owner` alone (docs/protocol.md, "Who may write"): each
+  // sample that arrives runs a step.
   template <class PubSubType>
-  Reader<typename PubSubType::type> input_reader(const std::string& topic, int expected_writers) {
-    return ctx_.reader<PubSubType>(topic, QosClass::TickStream, expected_writers, &input_listener_,
-                                   fdds::StatusMask::data_available());
+  Reader<typename PubSubType::type> input_reader(const std::string& topic, ProcessId owner, int expected_writers) {
+    Reader<typename PubSubType::type> r = ctx_.reader<PubSubType>(topic, QosClass::TickStream, expected_writers,
+                                                                   &input_listener_, fdds::StatusMask::data_available());
+    r.only_from(ctx_.owner_check(owner, topic, [this](const std::string& detail) {
+      events_.log(next_tick_, "foreign_writer", detail);
+    }));
+    return r;
   }
   // The core's events go to this process's event log.
   sim::EventSink event_sink() {

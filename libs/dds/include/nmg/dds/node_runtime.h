@@ -22,6 +22,7 @@ struct NodeArgs {
   int parent_pid = 0;             // exit when this process goes away
   bool restarted = false;         // started mid-run in place of a killed one: join at the first clock seen
   int participant_id = -1;        // -1: Wiring::participant_index of the process
+  std::string run_token;          // 12 hex digits from the launcher (writer_owner.h); "" none
 };
 
 // The participant of a node process of this run.
