@@ -9,6 +9,7 @@
 #include <map>
 
 #include "nmg/sim/plant_core.h"
+#include "nmg/sim/standin.h"
 
 namespace nmg::sim {
 namespace {
@@ -26,6 +27,9 @@ class RecordingModel : public PlantModel {
   std::vector<std::string> record_columns() const override { return {}; }
   void record_values(std::vector<double>&) const override {}
 };
+
+// What every agent commands at tick k (within plant.command_limits' band).
+double omega_sent_at(Tick k) { return kNominalOmega + 0.01 * static_cast<double>(k); }
 
 // Three MGs in a row, one IBR each: breaker 1 joins MG1-MG2, breaker 2 MG2-MG3.
 Scenario three_mgs() {
@@ -55,13 +59,13 @@ struct Plant {
              },
              ClosingLimits{0.02, 2.0, 2.5}) {}
 
-  // Every live process answers: agents command omega = 100 + tick; relays
+  // Every live process answers: agents command omega_sent_at(tick); relays
   // close, or answer as `relay_close` says for their breaker.
   std::function<bool(std::uint16_t breaker)> relay_close = [](std::uint16_t) { return true; };
   void answer_all() {
     const Tick k = core.tick();
     for (auto id : s.ibr_ids()) {
-      if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, 100.0 + static_cast<double>(k), 0, 0});
+      if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, omega_sent_at(k), kNominalVPeak, 0});
     }
     for (auto id : s.breaker_ids()) {
       if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, relay_close(id));
@@ -96,7 +100,7 @@ TEST(PlantCoreFaults, AScheduledKillLeavesTheClockAtItsTickAndTheBarrierStopsWai
   EXPECT_FALSE(mask_has(p.core.barrier().waiting_agents(), 2));
   p.run_to(50);  // never waits for it again
   EXPECT_FALSE(mask_has(p.core.clock().live_agents, 2));
-  EXPECT_EQ(p.omega[2], 104.0);  // hold_references: the last command it sent
+  EXPECT_EQ(p.omega[2], omega_sent_at(4));  // hold_references: the last command it sent
   EXPECT_NE(std::find(p.events.begin(), p.events.end(), "5 process_dropped agent2: scheduled kill"), p.events.end());
 }
 
@@ -176,6 +180,27 @@ TEST(PlantCoreFaults, ARelayThatDiesWhileItsBreakerIsOpenLeavesItOpen) {
   EXPECT_TRUE(p.breakers[1]);
 }
 
+TEST(PlantCoreCommands, ACommandNoControllerSendsNeverReachesTheInverter) {
+  Plant p(three_mgs());
+  p.run_to(3);
+  ASSERT_EQ(p.omega[1], omega_sent_at(2));
+  const Tick k = p.core.tick();
+  // The forged command of issue 20: omega = 400 rad/s, 6.1 % over nominal (band 5 %).
+  p.core.on_command(k, {1, 400.0, kNominalVPeak, 0});
+  p.core.on_command(k, {2, std::nan(""), kNominalVPeak, 0});
+  p.core.on_command(k, {3, kNominalOmega, 1.6 * kNominalVPeak, 0});
+  EXPECT_EQ(p.core.barrier().waiting_agents(), 0u);  // refused, but answered: the tick goes on
+  for (std::uint16_t ibr : {1, 2, 3}) EXPECT_EQ(p.omega[ibr], omega_sent_at(2)) << ibr;  // all hold their last
+  EXPECT_TRUE(p.logged("3 command_refused IBR 1: omega 400 rad/s is 6.1 % off nominal (limit 5 %)"));
+  EXPECT_EQ(std::count_if(p.events.begin(), p.events.end(),
+                          [](const std::string& e) { return e.rfind("3 command_refused IBR ", 0) == 0; }),
+            3);
+  // 4.9 % off is still a command: the band is not a tuning limit.
+  p.core.advance();
+  p.core.on_command(p.core.tick(), {1, 1.049 * kNominalOmega, kNominalVPeak, 0});
+  EXPECT_DOUBLE_EQ(p.omega[1], 1.049 * kNominalOmega);
+}
+
 TEST(PlantCoreClosings, EveryClosingIsRecordedWithItsClusterEvenWithoutFigures) {
   Plant p(three_mgs());
   p.run_to(2);
@@ -196,17 +221,17 @@ TEST(PlantCoreFaults, ADelayedAgentsCommandsLandTheirDelayLateAndNeverRollBack) 
   s.faults.command_delays.push_back({2, {50'000'000, 80'000'000}, 25'000'000});
   Plant p(std::move(s));
   p.run_to(5);
-  EXPECT_EQ(p.omega[2], 104.0);
+  EXPECT_EQ(p.omega[2], omega_sent_at(4));
   p.run_to(6);
-  EXPECT_EQ(p.omega[2], 104.0);  // tick 5's command is held back
+  EXPECT_EQ(p.omega[2], omega_sent_at(4));  // tick 5's command is held back
   p.run_to(8);
-  EXPECT_EQ(p.omega[2], 104.0);
-  EXPECT_EQ(p.omega[1], 107.0);  // the others are not delayed
+  EXPECT_EQ(p.omega[2], omega_sent_at(4));
+  EXPECT_EQ(p.omega[1], omega_sent_at(7));  // the others are not delayed
   // Tick 8: its own command (not delayed) and tick 5's (due at 8) compete; the newest wins.
   p.run_to(9);
-  EXPECT_EQ(p.omega[2], 108.0);
+  EXPECT_EQ(p.omega[2], omega_sent_at(8));
   p.run_to(12);
-  EXPECT_EQ(p.omega[2], 111.0);  // ticks 6 and 7, due at 9 and 10, were older: dropped
+  EXPECT_EQ(p.omega[2], omega_sent_at(11));  // ticks 6 and 7, due at 9 and 10, were older: dropped
 }
 
 TEST(PlantCoreFaults, ARejoinRequestIsGrantedAtTheNextTickUnlessTheScheduleKeepsItOut) {

@@ -169,7 +169,13 @@ void read_standin(const YamlField& st, StandinConfig& c) {
 
 void read_models(const YamlField& root, Scenario& s) {
   const YamlField plant = root["plant"];
-  plant.allow_keys({"model", "standin", "emt"});
+  plant.allow_keys({"model", "standin", "emt", "command_limits"});
+  const YamlField limits = plant["command_limits"];
+  limits.allow_keys({"max_frequency_deviation_pct", "max_voltage_pu"});
+  if (limits["max_frequency_deviation_pct"].present()) {
+    s.command_limits.max_frequency_deviation_pct = limits["max_frequency_deviation_pct"].as_double_in(0.01, 50.0);
+  }
+  if (limits["max_voltage_pu"].present()) s.command_limits.max_voltage_pu = limits["max_voltage_pu"].as_double_in(1.0, 10.0);
   s.plant_model = read_model_kind<PlantModelKind>(plant, {{"standin", PlantModelKind::Standin}, {"emt", PlantModelKind::Emt}});
   read_standin(plant["standin"], s.standin);
   s.plant_emt = section(plant["emt"]);

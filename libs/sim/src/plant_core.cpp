@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "nmg/sim/command_plausibility.h"
+
 namespace nmg::sim {
 
 namespace {
@@ -92,6 +94,7 @@ bool PlantCore::accepts(Tick t) const {
 void PlantCore::on_command(Tick t, const CommandData& c) {
   if (!accepts(t) || !mask_has(clock_.live_agents, c.ibr_id)) return;
   barrier_.answered({Role::Agent, c.ibr_id}, t);
+  if (refused(c)) return;
   const ControlClock cc = scenario_.clock();
   for (const CommandDelayConfig& d : scenario_.faults.command_delays) {
     if (d.ibr_id == c.ibr_id && d.window.contains(cc.time_of(t))) {
@@ -122,6 +125,19 @@ void PlantCore::apply_due_commands() {
     }
     it = pending_commands_.erase(it);
   }
+}
+
+// A command no working controller sends is answered but never reaches the
+// model; the first of each run of them is logged.
+bool PlantCore::refused(const CommandData& c) {
+  const std::optional<std::string> why = implausible(c, scenario_.command_limits);
+  if (!why) {
+    refusing_ &= ~id_bit(c.ibr_id);
+    return false;
+  }
+  if (!mask_has(refusing_, c.ibr_id) && events_) events_(clock_.tick, "command_refused", "IBR " + std::to_string(c.ibr_id) + ": " + *why);
+  refusing_ |= id_bit(c.ibr_id);
+  return true;
 }
 
 std::size_t PlantCore::breaker_index(std::uint16_t breaker_id) const { return index_of(breaker_ids_, breaker_id); }

@@ -6,7 +6,7 @@
 namespace nmg::sim {
 
 namespace {
-constexpr double kNominalV = 480.0 * 1.4142135623730951 / 1.7320508075688772;
+constexpr double kNominalV = kNominalVPeak;
 double wrap(double a) { return std::remainder(a, 2.0 * 3.141592653589793); }
 }  // namespace
 

@@ -124,6 +124,17 @@ struct StandinConfig {
   double sync_tolerance_rad_s = 0.02 * 2.0 * 3.141592653589793;
 };
 
+// Commands the plant refuses as not physical (plant.command_limits): the
+// inverters' references must stay within these bands around the plant's
+// nominal 60 Hz and V* (480 V line-to-line, peak phase). Chosen generously,
+// well past any operating point the scheme reaches (IEEE 1547's trip limits
+// are 56.5-62 Hz and 1.2 pu) and past the soft start's ramp from 0 V, so
+// they only catch what cannot come from a working controller.
+struct CommandLimits {
+  double max_frequency_deviation_pct = 5.0;  // |omega_ref / omega_nominal - 1|
+  double max_voltage_pu = 1.5;               // |v_ref| / V* (eq. 5 may go a few volts below 0 at t = 0)
+};
+
 struct Scenario {
   std::string source_file;
   std::string name;
@@ -138,6 +149,7 @@ struct Scenario {
   AgentModelKind agent_model = AgentModelKind::Standin;
   RelayModelKind relay_model = RelayModelKind::Standin;
   StandinConfig standin;
+  CommandLimits command_limits;
   // The model-specific sections (plant.emt, agents.paper, relays.paper) are
   // read by the models library (libs/models), next to the models and their
   // defaults, so each parameter is defined once. Unset: the section is absent.

@@ -69,6 +69,7 @@ class PlantCore : public Recordable {
   IdMask breakers_of_mg_of(std::uint16_t ibr_id) const;
   void apply_due_commands();
   bool accepts(Tick answer_tick) const;
+  bool refused(const CommandData& c);
   void require_relay_reset(IdMask breakers);
   void publish_resets();
   void start_closing_record(std::uint16_t breaker_id);
@@ -93,6 +94,7 @@ class PlantCore : public Recordable {
   IdMask reset_pending_ = 0;
   std::vector<Tick> reset_since_, reset_acked_;  // per breaker, in breaker_ids_ order
   IdMask close_refused_logged_ = 0;
+  IdMask refusing_ = 0;  // IBRs whose last command was refused (logged once per run of them)
   // Closing records: the context at the closing, until the model's figures come.
   ClosingLimits table1_;
   std::vector<ClosingContext> open_closings_;
