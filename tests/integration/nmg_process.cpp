@@ -1,6 +1,10 @@
 #include "nmg_process.h"
 
+#include <gtest/gtest.h>
+
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +25,22 @@ std::string test_root() {
   const char* t = std::getenv("TMPDIR");
   return std::string(t ? t : "/tmp") + "/nmg-tests-" + std::to_string(getpid());
 }
+
+// Every run folder of this test process lives under test_root(); it goes when
+// the tests end, passed or failed. NMG_KEEP_TEST_DIRS=1 keeps it to look at.
+class TestRootCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (std::getenv("NMG_KEEP_TEST_DIRS")) {
+      std::fprintf(stderr, "kept %s (NMG_KEEP_TEST_DIRS)\n", test_root().c_str());
+      return;
+    }
+    std::error_code ec;
+    fs::remove_all(test_root(), ec);
+  }
+};
+[[maybe_unused]] const ::testing::Environment* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new TestRootCleanup);
 }  // namespace
 
 NmgProcess::NmgProcess(const std::vector<std::string>& args) {
