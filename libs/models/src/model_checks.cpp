@@ -12,7 +12,7 @@
 #include "nmg/models/paper_params.h"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
-#include "nmg/sim/standin.h"
+#include "nmg/sim/plant_nominal.h"
 
 namespace nmg::models {
 

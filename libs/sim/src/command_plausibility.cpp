@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "nmg/sim/standin.h"
+#include "nmg/sim/plant_nominal.h"
 
 namespace nmg::sim {
 

@@ -6,15 +6,14 @@
 namespace nmg::sim {
 
 namespace {
-constexpr double kNominalV = kNominalVPeak;
 double wrap(double a) { return std::remainder(a, 2.0 * 3.141592653589793); }
 }  // namespace
 
 StandinPlant::StandinPlant(const Scenario& s) : cfg_(s.standin), breakers_(s.breakers) {
   for (const auto& i : s.ibrs) {
     const double load = cfg_.load_w_base * (1.0 + 0.1 * i.id);
-    ibrs_.push_back(Ibr{i.id, i.mg, load, 0.1 * i.id, kNominalOmega, kNominalV,
-                        CommandData{i.id, kNominalOmega, kNominalV, 0.0}});
+    ibrs_.push_back(Ibr{i.id, i.mg, load, 0.1 * i.id, kNominalOmega, kNominalVPeak,
+                        CommandData{i.id, kNominalOmega, kNominalVPeak, 0.0}});
   }
 }
 
@@ -48,7 +47,7 @@ StandinPlant::Closing StandinPlant::start_closing(const BreakerConfig& b) const 
     double deg = wrap(a->theta_rad - other->theta_rad) * 180.0 / 3.141592653589793;
     if (deg <= -180.0) deg += 360.0;
     c.record.angle_diff_deg.fill(deg);
-    c.record.voltage_diff_pct.fill((a->v_peak_v - other->v_peak_v) / kNominalV * 100.0);
+    c.record.voltage_diff_pct.fill((a->v_peak_v - other->v_peak_v) / kNominalVPeak * 100.0);
     c.record.slip_hz = (a->omega_rad_s - other->omega_rad_s) / (2.0 * 3.141592653589793);
   }
   for (const auto& i : ibrs_) {
@@ -149,7 +148,7 @@ AgentTickOutput StandinAgent::step(const AgentTickInput& in) {
   }
   sync_ = sync_local_ && neighbours_synced;
   AgentTickOutput out;
-  out.command = CommandData{m.ibr_id, omega_cmd_, kNominalV, 0.0};
+  out.command = CommandData{m.ibr_id, omega_cmd_, kNominalVPeak, 0.0};
   out.consensus = ConsensusData{.ibr_id = m.ibr_id, .omega_secondary_rad_s = omega_secondary_, .q_ratio = 0.0,
                                 .theta_rad = m.theta_rad, .omega_rad_s = m.omega_rad_s, .p_star_islanded_w = p_star_w_,
                                 .q_star_islanded_var = 0.0, .s_rated_va = 1.0e6, .relayed = {}};

@@ -10,14 +10,11 @@
 #include "nmg/scenario/scenario.h"
 #include "nmg/sim/agent_logic.h"
 #include "nmg/sim/plant_model.h"
+#include "nmg/sim/plant_nominal.h"
 #include "nmg/sim/relay_logic.h"
 
 namespace nmg::sim {
 
-// The plant's nominal frequency and V* (480 V line-to-line, peak phase): the
-// stand-in's and, through the inverters' rating, the EMT plant's.
-inline constexpr double kNominalOmega = 2.0 * 3.141592653589793 * 60.0;
-inline constexpr double kNominalVPeak = 480.0 * 1.4142135623730951 / 1.7320508075688772;
 
 class StandinPlant : public PlantModel {
  public:
