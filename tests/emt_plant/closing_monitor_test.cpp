@@ -214,6 +214,10 @@ TEST(ClosingMonitor, RecordsTheSourceAngleAndTheAnalyticInrushOfTwoSources) {
       EXPECT_NEAR(r.angle_diff_deg[static_cast<std::size_t>(p)], angle_deg, angle_tol_deg);
       EXPECT_NEAR(r.voltage_diff_pct[static_cast<std::size_t>(p)], want_v_pct, v_tol_pct);
     }
+    // Balanced abc sources: the positive sequence is each pole's phasor (a wrong rotation
+    // would give the negative sequence, zero here).
+    EXPECT_NEAR(r.angle_pos_seq_deg, angle_deg, angle_tol_deg);
+    EXPECT_NEAR(r.voltage_diff_pos_seq_pct, want_v_pct, v_tol_pct);
     EXPECT_NEAR(r.slip_hz, 0.0, 1e-3);
 
     const Expected want = expected_window(s, t_close, s.monitor->window_steps(), s.monitor->cycle_samples());

@@ -17,16 +17,16 @@ using testing::write_text;
 
 const std::string kHeader =
     "breaker_id,tick,sim_time_s,mg_a,mg_b,cluster_rating_va,angle_a_deg,angle_b_deg,angle_c_deg,slip_hz,dv_a_pct,"
-    "dv_b_pct,dv_c_pct,peak_current_a,settled_current_a,inrush_ratio,p_swing_max_w,window_s,ieee1547_max_slip_hz,"
+    "dv_b_pct,dv_c_pct,angle_pos_seq_deg,dv_pos_seq_pct,peak_current_a,settled_current_a,inrush_ratio,p_swing_max_w,window_s,ieee1547_max_slip_hz,"
     "ieee1547_max_dv_pct,ieee1547_max_angle_deg,ieee1547_ok,table1_ok,flags\n";
 // Breaker 1 closes cleanly at tick 291; breaker 2, a two-pole breaker (no pole c), at
 // tick 397 with too large an angle and slip; breaker 3 under a stand-in plant (no currents).
 const std::string kRows =
-    "1,291,3.2301000000000002,1,2,2000000,1.5,-2.25,1.75,0.012,0.5,-0.75,0.25,812.5,402,2.0211442786069651,"
+    "1,291,3.2301000000000002,1,2,2000000,1.5,-2.25,1.75,0.012,0.5,-0.75,0.25,0.375,-0.125,812.5,402,2.0211442786069651,"
     "15000,0.10000000000000001,0.3,3,20,1,1,\n"
-    "2,397,4.4066999999999998,3,2,3000000,-12.5,-11,nan,-0.35,1.25,1,nan,2400,600,4,85000.5,0.1,0.3,3,20,0,0,"
+    "2,397,4.4066999999999998,3,2,3000000,-12.5,-11,nan,-0.35,1.25,1,nan,nan,nan,2400,600,4,85000.5,0.1,0.3,3,20,0,0,"
     "ieee1547:angle;ieee1547:slip;table1:slip\n"
-    "3,450,4.9950000000000001,4,5,1000000,0.5,0.5,0.5,0.001,0.1,0.1,0.1,nan,nan,nan,nan,0.1,0.3,3,20,1,1,\n";
+    "3,450,4.9950000000000001,4,5,1000000,0.5,0.5,0.5,0.001,0.1,0.1,0.1,0.5,0.1,nan,nan,nan,nan,0.1,0.3,3,20,1,1,\n";
 
 std::vector<ClosingRecord> parsed(const std::string& text) { return parse_closings(text, "run/closings.csv"); }
 
@@ -42,6 +42,8 @@ TEST(Closings, ReadsEveryFieldNanAsNotMeasured) {
   EXPECT_EQ(c[0].angle_deg, (std::array<double, 3>{1.5, -2.25, 1.75}));
   EXPECT_EQ(c[0].slip_hz, 0.012);
   EXPECT_EQ(c[0].dv_pct, (std::array<double, 3>{0.5, -0.75, 0.25}));
+  EXPECT_EQ(c[0].angle_pos_seq_deg, 0.375);
+  EXPECT_EQ(c[0].dv_pos_seq_pct, -0.125);
   EXPECT_EQ(c[0].peak_current_a, 812.5);
   EXPECT_EQ(c[0].settled_current_a, 402);
   EXPECT_EQ(c[0].inrush_ratio, 2.0211442786069651);
@@ -72,7 +74,7 @@ TEST(Closings, SummaryFieldsHoldEveryRowTheCountsAndTheWorst) {
   const nlohmann::json j = closings_to_json(parsed(kHeader + kRows));
   ASSERT_EQ(j["closings"].size(), 3u);
   const nlohmann::json& second = j["closings"][1];
-  EXPECT_EQ(second.size(), 24u);  // every column of the file
+  EXPECT_EQ(second.size(), 26u);  // every column of the file
   EXPECT_EQ(second["breaker_id"], 2);
   EXPECT_EQ(second["tick"], 397);
   EXPECT_EQ(second["angle_a_deg"], -12.5);
@@ -117,18 +119,18 @@ std::pair<std::string, std::string> error_of(const std::string& text) {
 TEST(Closings, MalformedFileNamesTheFileAndTheLine) {
   const std::string good = kRows.substr(0, kRows.find('\n') + 1);
   EXPECT_EQ(error_of(kHeader + good + "2,397,4.4,3,2\n"),
-            (std::pair<std::string, std::string>{"line 3", "5 fields where the header has 24"}));
+            (std::pair<std::string, std::string>{"line 3", "5 fields where the header has 26"}));
   std::string not_a_number = good;
   not_a_number.replace(not_a_number.find("812.5"), 5, "8x2");
   EXPECT_EQ(error_of(kHeader + not_a_number),
-            (std::pair<std::string, std::string>{"line 2", "field 14 '8x2' is not a number"}));
+            (std::pair<std::string, std::string>{"line 2", "field 16 '8x2' is not a number"}));
   std::string fractional_id = good;
   fractional_id.replace(0, 1, "1.5");
   EXPECT_EQ(error_of(kHeader + fractional_id).second, "field 1 '1.5' is not a whole number from 0 to 65535");
   std::string bad_verdict = good;
   bad_verdict.replace(bad_verdict.find(",1,1,\n"), 6, ",1,yes,\n");
   EXPECT_EQ(error_of(kHeader + bad_verdict),
-            (std::pair<std::string, std::string>{"line 2", "field 23 'yes' is not 0 or 1"}));
+            (std::pair<std::string, std::string>{"line 2", "field 25 'yes' is not 0 or 1"}));
   std::string no_slip = kHeader;
   no_slip.replace(no_slip.find(",slip_hz"), 8, ",slip");
   EXPECT_EQ(error_of(no_slip), (std::pair<std::string, std::string>{"line 1", "column 'slip_hz' is missing from the header"}));

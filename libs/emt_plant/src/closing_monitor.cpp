@@ -1,6 +1,7 @@
 #include "nmg/emt_plant/closing_monitor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -24,6 +25,20 @@ sim::ClosingMeasurement fresh_record(std::uint16_t breaker_id, const std::vector
   r.breaker_id = breaker_id;
   for (const PowerMeter& m : meters) r.p_swing_w.emplace_back(m.ibr_id, 0.0);
   return r;
+}
+
+std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>& v) {
+  const std::complex<double> a = std::polar(1.0, kTwoPi / 3.0);
+  return (v[0] + a * v[1] + a * a * v[2]) / 3.0;
+}
+
+void measure_positive_sequence(const std::array<std::complex<double>, 3>& side_a,
+                               const std::array<std::complex<double>, 3>& side_b, double nominal_peak_v,
+                               sim::ClosingMeasurement& out) {
+  const std::complex<double> v1a = positive_sequence(side_a), v1b = positive_sequence(side_b);
+  out.voltage_diff_pos_seq_pct = (std::abs(v1a) - std::abs(v1b)) / nominal_peak_v * 100.0;
+  if (std::min(std::abs(v1a), std::abs(v1b)) >= kDeadSide * nominal_peak_v)
+    out.angle_pos_seq_deg = wrapped_deg(std::arg(v1a * std::conj(v1b)));
 }
 
 }  // namespace
@@ -160,10 +175,13 @@ void ClosingMonitor::measure_before_closing(std::size_t breaker_index, sim::Clos
   const std::size_t first = first_channel_[breaker_index];
   std::complex<double> slip_sum = 0.0;
   int live_poles = 0;
+  std::array<std::complex<double>, 3> side_a{}, side_b{};  // by pole a, b, c
   for (std::size_t p = 0; p < b.phase.size(); ++p) {
     const std::size_t ca = first + 2 * p, cb = ca + 1;
     const std::complex<double> va = channel_phasor(ca, 0), vb = channel_phasor(cb, 0);
     const auto pole = static_cast<std::size_t>(b.phase[p] - 1);
+    side_a[pole] = va;
+    side_b[pole] = vb;
     out.voltage_diff_pct[pole] = (std::abs(va) - std::abs(vb)) / b.nominal_peak_v[p] * 100.0;
     if (std::min(std::abs(va), std::abs(vb)) < kDeadSide * b.nominal_peak_v[p]) continue;
     out.angle_diff_deg[pole] = wrapped_deg(std::arg(va * std::conj(vb)));
@@ -172,6 +190,7 @@ void ClosingMonitor::measure_before_closing(std::size_t breaker_index, sim::Clos
     slip_sum += std::polar(1.0, std::arg(advance));
     ++live_poles;
   }
+  if (b.phase.size() == 3) measure_positive_sequence(side_a, side_b, b.nominal_peak_v.front(), out);
   if (live_poles > 0) {
     const double cycle_s = static_cast<double>(cycle_ * step_ns_) * 1e-9;
     out.slip_hz = std::arg(slip_sum) / (kTwoPi * cycle_s);

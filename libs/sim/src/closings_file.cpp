@@ -18,7 +18,7 @@ std::string field(double v) {
 
 std::string closings_header() {
   return "breaker_id,tick,sim_time_s,mg_a,mg_b,cluster_rating_va,angle_a_deg,angle_b_deg,angle_c_deg,slip_hz,"
-         "dv_a_pct,dv_b_pct,dv_c_pct,peak_current_a,settled_current_a,inrush_ratio,p_swing_max_w,window_s,"
+         "dv_a_pct,dv_b_pct,dv_c_pct,angle_pos_seq_deg,dv_pos_seq_pct,peak_current_a,settled_current_a,inrush_ratio,p_swing_max_w,window_s,"
          "ieee1547_max_slip_hz,ieee1547_max_dv_pct,ieee1547_max_angle_deg,ieee1547_ok,table1_ok,flags";
 }
 
@@ -30,7 +30,7 @@ std::string closings_row(const ClosingRecord& r, ControlClock clock) {
   for (double v : m.angle_diff_deg) row += "," + field(v);
   row += "," + field(m.slip_hz);
   for (double v : m.voltage_diff_pct) row += "," + field(v);
-  for (double v : {m.peak_current_a, m.settled_current_a, r.inrush_ratio, r.p_swing_max_w,
+  for (double v : {m.angle_pos_seq_deg, m.voltage_diff_pos_seq_pct, m.peak_current_a, m.settled_current_a, r.inrush_ratio, r.p_swing_max_w,
                    static_cast<double>(m.window_ns) * 1e-9, r.ieee1547.max_slip_hz, r.ieee1547.max_voltage_diff_pct,
                    r.ieee1547.max_angle_deg}) {
     row += "," + field(v);

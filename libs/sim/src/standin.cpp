@@ -47,7 +47,9 @@ StandinPlant::Closing StandinPlant::start_closing(const BreakerConfig& b) const 
     double deg = wrap(a->theta_rad - other->theta_rad) * 180.0 / 3.141592653589793;
     if (deg <= -180.0) deg += 360.0;
     c.record.angle_diff_deg.fill(deg);
+    c.record.angle_pos_seq_deg = deg;  // balanced: every pole and the positive sequence agree
     c.record.voltage_diff_pct.fill((a->v_peak_v - other->v_peak_v) / kNominalVPeak * 100.0);
+    c.record.voltage_diff_pos_seq_pct = c.record.voltage_diff_pct[0];
     c.record.slip_hz = (a->omega_rad_s - other->omega_rad_s) / (2.0 * 3.141592653589793);
   }
   for (const auto& i : ibrs_) {

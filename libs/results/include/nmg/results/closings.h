@@ -27,6 +27,7 @@ struct ClosingRecord {
   std::array<double, 3> angle_deg{};  // poles a, b, c: side mg_a minus side mg_b
   double slip_hz = 0;
   std::array<double, 3> dv_pct{};
+  double angle_pos_seq_deg = 0, dv_pos_seq_pct = 0;  // positive sequence, side mg_a minus side mg_b
   double peak_current_a = 0, settled_current_a = 0, inrush_ratio = 0, p_swing_max_w = 0, window_s = 0;
   double ieee1547_max_slip_hz = 0, ieee1547_max_dv_pct = 0, ieee1547_max_angle_deg = 0;
   bool ieee1547_ok = true, table1_ok = true;

@@ -32,6 +32,11 @@ struct ClosingMeasurement {
   // that cannot measure it.
   std::array<double, 3> angle_diff_deg{kNotMeasured, kNotMeasured, kNotMeasured};  // wrapped to (-180, 180]
   std::array<double, 3> voltage_diff_pct{kNotMeasured, kNotMeasured, kNotMeasured};  // (|V_a|-|V_b|)/V_nom*100
+  // The positive-sequence phasors of the two sides (V1 = (Va + a Vb + a^2 Vc)/3),
+  // what a sync-check relay set to positive sequence compares; NaN unless the
+  // breaker has all three poles.
+  double angle_pos_seq_deg = kNotMeasured;
+  double voltage_diff_pos_seq_pct = kNotMeasured;  // (|V1_a|-|V1_b|)/V_nom*100
   double slip_hz = kNotMeasured;            // f(side mg_a) - f(side mg_b) just before closing
   double peak_current_a = kNotMeasured;     // max |i| of any pole over the window
   double settled_current_a = kNotMeasured;  // max |i| of any pole over the window's last cycle
