@@ -6,6 +6,8 @@ add_library(nmg_emt_plant STATIC
   src/emt_plant_model.cpp
   src/plant_circuit.cpp
   src/served_load.cpp
+  src/short_circuit.cpp
+  src/short_circuit_monitor.cpp
   src/waveform_probe.cpp)
 target_include_directories(nmg_emt_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nmg_emt_plant PUBLIC nmg_feeder nmg_inverter nmg_sim nmg_network nmg_emt)

@@ -7,6 +7,7 @@ add_library(nmg_sim STATIC
   src/relay_core.cpp
   src/plant_core.cpp
   src/closing_record.cpp
+  src/short_measurement.cpp
   src/command_plausibility.cpp
   src/closings_file.cpp
   src/standin.cpp

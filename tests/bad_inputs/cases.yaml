@@ -116,6 +116,12 @@ cases:
      expect: ["plant.emt.waveforms.from_s (line 5)", "after the run's end", "nothing would be recorded"]}
   - {name: WaveformNodeListedTwice, file: scenarios/waveform_node_twice.yaml,
      expect: ["plant.emt.waveforms.nodes[1]", "node 13.1 is listed twice"]}
+  - {name: ShortAtUnknownBus, file: scenarios/short_unknown_bus.yaml,
+     expect: ["faults[0].short", "bus '6000' is not in the feeder"]}
+  - {name: ShortOnAPhaseTheBusLacks, file: scenarios/short_missing_phase.yaml,
+     expect: ["faults[0].short", "bus 11 has no phase b in the feeder"]}
+  - {name: ShortWithoutACircuit, file: scenarios/short_on_standin.yaml,
+     expect: ["faults[0].short", "needs plant.model: emt"]}
 
   # Feeders (OpenDSS): the file and line of the problem
   - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,

@@ -8,6 +8,7 @@ nmg_add_test(nmg_emt_plant_tests
     config_test.cpp
     islanded_microgrid_test.cpp
     plant_test_support.cpp
+    short_circuit_test.cpp
     waveform_test.cpp
   LIBS nmg_emt_plant nmg_powerflow
   LABELS unit

@@ -2,6 +2,7 @@
 // name the fault and the field.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 
@@ -60,6 +61,30 @@ TEST(FaultLoader, LinkFaultsChangeOnlyTheirLinksInsideTheirWindow) {
   EXPECT_EQ(s.faults.command_delays[0].delay_ns, 50'000'000);
 }
 
+TEST(FaultLoader, ShortsKeepTheirBusPhasesResistancesAndWindow) {
+  const Scenario s = with_faults("f_short.yaml",
+                                 "faults:\n"
+                                 "  - {short: {bus: \"60\", phases: abg, r_ohm: 0.01, r_ground_ohm: 0.1}, at_s: 1.0, "
+                                 "until_s: 1.1}\n"
+                                 "  - {short: {bus: \"L7\", phases: bc}, at_s: 1.5}\n");
+  ASSERT_EQ(s.faults.shorts.size(), 2u);
+  const ShortCircuitConfig& dlg = s.faults.shorts[0];
+  EXPECT_EQ(dlg.bus, "60");
+  EXPECT_EQ(dlg.phases, (std::array<bool, 3>{true, true, false}));
+  EXPECT_TRUE(dlg.grounded);
+  EXPECT_EQ(dlg.r_ohm, 0.01);
+  EXPECT_EQ(dlg.r_ground_ohm, 0.1);
+  EXPECT_EQ(dlg.window.start_ns, 1'000'000'000);
+  EXPECT_EQ(dlg.window.end_ns, 1'100'000'000);
+  const ShortCircuitConfig& ll = s.faults.shorts[1];
+  EXPECT_EQ(ll.fault_index, 1u);
+  EXPECT_EQ(ll.bus, "l7");  // the feeder's names are lower case
+  EXPECT_EQ(ll.phases, (std::array<bool, 3>{false, true, true}));
+  EXPECT_FALSE(ll.grounded);
+  EXPECT_EQ(ll.r_ohm, 0.0);  // bolted
+  EXPECT_EQ(ll.window.end_ns, s.time.duration_ns);  // no until_s: only a breaker clears it
+}
+
 void expect_error(const std::string& name, const std::string& yaml, const std::string& field,
                   const std::string& problem) {
   try {
@@ -84,6 +109,20 @@ TEST(FaultLoader, BadFaultsNameTheFaultTheFieldAndTheProblem) {
   expect_error("e9.yaml", "faults: [{kill: agent1, at_s: 1, delay_ms: 5}]", "faults[0].delay_ms", "not used");
   expect_error("e10.yaml", "policies: {lost_agent: explode}", "policies.lost_agent", "hold_references");
   expect_error("e11.yaml", "faults: [{restart: relay1, at_s: 2}]", "faults[0].restart", "only agents");
+  expect_error("e12.yaml", "faults: [{short: {bus: '1', phases: a}, at_s: 1}]", "faults[0].short.phases", "add g");
+  expect_error("e13.yaml", "faults: [{short: {bus: '1', phases: abd}, at_s: 1}]", "faults[0].short.phases",
+               "phase letters");
+  expect_error("e14.yaml", "faults: [{short: {bus: '1', phases: ag, r_ohm: -0.1}, at_s: 1}]",
+               "faults[0].short.r_ohm", "between 0");
+  expect_error("e15.yaml", "faults: [{short: {bus: '1', phases: ab, r_ground_ohm: 1}, at_s: 1}]",
+               "faults[0].short.r_ground_ohm", "without g");
+  expect_error("e16.yaml",
+               "faults: [{short: {bus: '1', phases: ag}, at_s: 1, until_s: 2}, {short: {bus: '1', phases: bg}, "
+               "at_s: 1.5, until_s: 3}]",
+               "faults[1].at_s", "overlaps the short at bus 1 of faults[0]");
+  expect_error("e17.yaml", "faults: [{short: {phases: ag}, at_s: 1}]", "faults[0].short.bus", "required");
+  expect_error("e18.yaml", "faults: [{short: {bus: '1', phases: ag}, at_s: 1, loss: 0.5}]", "faults[0].loss",
+               "not used");
 }
 
 }  // namespace

@@ -34,6 +34,12 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
   for (std::size_t k = 0; k < ibrs_.size(); ++k) meters.push_back({ibrs_[k].ibr_id, &inverters_[k]->measurements().p_w});
   closings_ = std::make_unique<ClosingMonitor>(breaker_poles(plant_, config.breaker_ids), std::move(meters), step_ns_,
                                                plant_.circuit.description.frequency_hz);
+  std::vector<BridgeCurrent> bridges;
+  for (std::size_t k = 0; k < ibrs_.size(); ++k)
+    bridges.push_back({ibrs_[k].ibr_id, &inverters_[k]->handles().bridge->current_a(),
+                       inverters_[k]->params().rating.i_peak_a()});
+  shorts_ = std::make_unique<ShortCircuitMonitor>(
+      plant_.shorts, std::move(bridges), samples_per_cycle(step_ns_, plant_.circuit.description.frequency_hz));
   for (std::size_t k = 0; k < ibrs_.size(); ++k) {
     const std::size_t id = ibrs_[k].ibr_id;
     if (index_of_ibr_.size() <= id) index_of_ibr_.resize(id + 1, -1);
@@ -91,11 +97,13 @@ void EmtPlantModel::advance(SimTimeNs t_from, SimTimeNs t_to) {
 void EmtPlantModel::run_steps(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) {
     const double t_s = simulation_->time_s();
+    plant_.shorts.apply_due(*simulation_);
     for (inverter::GridFormingInverter* inv : inverters_) inv->before_step(t_s);
     simulation_->step();
     for (inverter::GridFormingInverter* inv : inverters_) inv->after_step(*simulation_);
     if (waveforms_) waveforms_->sample(*simulation_);
     closings_->after_step(*simulation_);
+    shorts_->after_step();
   }
 }
 

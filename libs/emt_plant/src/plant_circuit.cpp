@@ -28,7 +28,7 @@ PlantCircuit build_plant_circuit(const EmtPlantConfig& config) {
   feeder::AssembledCircuit circuit = feeder::build_emt_circuit(nmg.network);
   const std::vector<feeder::InverterSlot> all_slots = feeder::inverter_slots(circuit, nmg.layout);
 
-  PlantCircuit out{std::move(nmg), std::move(circuit), {}, {}, {}};
+  PlantCircuit out{std::move(nmg), std::move(circuit), {}, {}, {}, {}};
   for (const IbrPlacement& p : config.ibrs) {
     const feeder::InverterSlot& s = slot_of(all_slots, p.microgrid);
     auto inv = std::make_unique<inverter::GridFormingInverter>(config.inverter, step_s(config));
@@ -39,6 +39,7 @@ PlantCircuit build_plant_circuit(const EmtPlantConfig& config) {
   }
   for (const std::string& name : config.breaker_ids)
     out.breakers.push_back(&out.circuit.switch_named(out.nmg.layout.breaker(name).switch_line));
+  out.shorts = ShortCircuits(out.circuit, config.shorts, config.emt_step_ns);
   return out;
 }
 

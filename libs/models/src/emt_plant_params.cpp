@@ -146,6 +146,8 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   c.control_period_ns = s.time.control_period_ns;
   place_ibrs(s, c);
   name_breakers(s, c);
+  for (const ShortCircuitConfig& sc : s.faults.shorts)
+    c.shorts.push_back({sc.bus, sc.phases, sc.grounded, sc.r_ohm, sc.r_ground_ohm, sc.window.start_ns, sc.window.end_ns});
   try {
     c.validate();
   } catch (const std::exception& e) {

@@ -70,6 +70,9 @@ void check_emt_plant(const Scenario& s) {
     (void)emt_plant::resolve_waveform_channels(plant.circuit.description, config.waveforms.nodes);
   } catch (const InputError&) {
     throw;
+  } catch (const emt_plant::ShortCircuitError& e) {
+    throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.at(e.index).fault_index) + "].short",
+                     e.what());
   } catch (const emt_plant::WaveformNodeError& e) {
     throw InputError(s.source_file, "plant.emt.waveforms.nodes[" + std::to_string(e.index) + "]", e.what());
   } catch (const std::exception& e) {
@@ -92,9 +95,17 @@ void check_omega_star(const Scenario& s, const control::IbrControllerParams& p) 
   }
 }
 
+// The stand-in plant has no circuit to short.
+void check_shorts_have_a_circuit(const Scenario& s) {
+  if (s.plant_model == PlantModelKind::Emt || s.faults.shorts.empty()) return;
+  throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.front().fault_index) + "].short",
+                   "needs plant.model: emt (the stand-in plant has no circuit to short)");
+}
+
 }  // namespace
 
 void check_models(const Scenario& s) {
+  check_shorts_have_a_circuit(s);
   if (s.agent_model == AgentModelKind::Paper) {
     check_one_ibr_per_mg(s);
     for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));

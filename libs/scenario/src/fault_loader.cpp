@@ -1,6 +1,7 @@
 #include "nmg/scenario/fault_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace nmg {
@@ -107,13 +108,53 @@ std::vector<LinkFaultConfig> read_links(const YamlField& l, const Scenario& s) {
   return out;
 }
 
+// "abg": the faulted phases, g for a fault to ground. At least one phase,
+// each letter once; a single phase must go to ground (nothing else flows).
+void read_short_phases(const YamlField& f, ShortCircuitConfig& c) {
+  const std::string text = f.as_string();
+  for (char ch : text) {
+    const std::size_t at = std::string("abc").find(ch);
+    const bool repeat = at == std::string::npos ? (ch == 'g' && c.grounded) : c.phases[at];
+    if ((at == std::string::npos && ch != 'g') || repeat)
+      f.fail("'" + text + "' must be phase letters a, b, c and g (to ground), each once, e.g. ag, bc, abg, abc");
+    if (at == std::string::npos) c.grounded = true;
+    else c.phases[at] = true;
+  }
+  const auto count = std::count(c.phases.begin(), c.phases.end(), true);
+  if (count == 0) f.fail("'" + text + "' names no phase");
+  if (count == 1 && !c.grounded) f.fail("'" + text + "': one phase alone carries no fault current; add g");
+}
+
+// {short: {bus: "60", phases: abg, r_ohm: 0.01, r_ground_ohm: 0.1}, at_s: 8.0, until_s: 8.1}.
+// The bus and its phases are checked against the feeder with the plant (model_checks).
+void read_short(const YamlField& f, const Window& w, std::size_t index, Scenario& s) {
+  const YamlField sc = f["short"];
+  sc.allow_keys({"bus", "phases", "r_ohm", "r_ground_ohm"});
+  ShortCircuitConfig c;
+  c.fault_index = index;
+  c.bus = sc.required("bus").as_string();
+  std::transform(c.bus.begin(), c.bus.end(), c.bus.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  read_short_phases(sc.required("phases"), c);
+  c.r_ohm = sc["r_ohm"].present() ? sc["r_ohm"].as_double_in(0.0, 1.0e6) : 0.0;
+  if (sc["r_ground_ohm"].present()) {
+    if (!c.grounded) sc["r_ground_ohm"].fail("not used by a fault without g");
+    c.r_ground_ohm = sc["r_ground_ohm"].as_double_in(0.0, 1.0e6);
+  }
+  c.window = {w.at_ns, w.until_ns};
+  for (const ShortCircuitConfig& other : s.faults.shorts) {
+    if (other.bus == c.bus && other.window.start_ns < c.window.end_ns && c.window.start_ns < other.window.end_ns)
+      f["at_s"].fail("overlaps the short at bus " + c.bus + " of faults[" + std::to_string(other.fault_index) + "]");
+  }
+  s.faults.shorts.push_back(c);
+}
+
 // One entry of `faults`: the key that names its kind, its target and window.
-void read_fault(const YamlField& f, Scenario& s, std::vector<ProcessFault>& processes) {
-  f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "at_s", "until_s", "delay_ms", "loss",
+void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<ProcessFault>& processes) {
+  f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "short", "at_s", "until_s", "delay_ms", "loss",
                 "latency_ms"});
-  const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut"};
+  const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut", "short"};
   const auto named = std::count_if(kinds.begin(), kinds.end(), [&](const char* k) { return f[k].present(); });
-  if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link or cut");
+  if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link, cut or short");
   const ControlClock clock = s.clock();
   const auto tick = [&](SimTimeNs t) { return clock.first_tick_at_or_after(t); };
   const auto only = [&](std::initializer_list<const char*> unused) {
@@ -132,6 +173,14 @@ void read_fault(const YamlField& f, Scenario& s, std::vector<ProcessFault>& proc
     const ProcessId who = read_process(f[key], s);
     if (kind == ProcessFaultKind::Restart && who.role != Role::Agent) f[key].fail("only agents can be restarted");
     processes.push_back({kind, who, tick(w.at_ns), kind == ProcessFaultKind::Pause ? tick(w.until_ns) : 0});
+    return;
+  }
+  if (f["short"].present()) {
+    only({"delay_ms", "loss", "latency_ms"});
+    // Without until_s the short stays to the end of the run: only a breaker clears it.
+    Window w = read_window(f, s, f["until_s"].present());
+    if (!f["until_s"].present()) w.until_ns = s.time.duration_ns;
+    read_short(f, w, index, s);
     return;
   }
   const Window w = read_window(f, s, true);
@@ -166,7 +215,8 @@ void read_fault(const YamlField& f, Scenario& s, std::vector<ProcessFault>& proc
 
 void read_faults(const YamlField& faults, Scenario& s) {
   std::vector<ProcessFault> processes;
-  faults.for_each([&](const YamlField& f) { read_fault(f, s, processes); });
+  std::size_t index = 0;
+  faults.for_each([&](const YamlField& f) { read_fault(f, index++, s, processes); });
   try {
     s.faults.processes = FaultSchedule(std::move(processes));
   } catch (const std::invalid_argument& e) {

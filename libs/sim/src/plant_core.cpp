@@ -1,6 +1,7 @@
 #include "nmg/sim/plant_core.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "nmg/sim/command_plausibility.h"
 
@@ -13,6 +14,20 @@ std::size_t index_of(const std::vector<std::uint16_t>& ids, std::uint16_t id) {
 }
 
 const char* why_out(ProcessFaultKind k) { return k == ProcessFaultKind::Kill ? "scheduled kill" : "scheduled pause"; }
+
+// "short 1 at bus 60 phases abg r 0.01 ohm r_ground 0.1 ohm t 8.000000 s" (no commas: one CSV field).
+std::string short_description(std::size_t k, const ShortCircuitConfig& f, SimTimeNs t_ns) {
+  std::string phases;
+  for (std::size_t p = 0; p < 3; ++p)
+    if (f.phases[p]) phases += "abc"[p];
+  if (f.grounded) phases += 'g';
+  char ground[64] = "";
+  if (f.grounded) std::snprintf(ground, sizeof ground, " r_ground %g ohm", f.r_ground_ohm);
+  char buf[192];
+  std::snprintf(buf, sizeof buf, "short %zu at bus %s phases %s r %g ohm%s t %.6f s", k + 1, f.bus.c_str(),
+                phases.c_str(), f.r_ohm, ground, static_cast<double>(t_ns) * 1e-9);
+  return buf;
+}
 
 }  // namespace
 
@@ -267,6 +282,22 @@ void PlantCore::collect_closing_records() {
   }
 }
 
+// The model applies and clears each short at its EMT step; the event stands at
+// the tick whose period holds it, its detail gives the exact time and, at the
+// clearing, what the model measured.
+void PlantCore::log_shorts_between(SimTimeNs from_ns, SimTimeNs to_ns) {
+  if (!events_) return;
+  for (std::size_t k = 0; k < scenario_.faults.shorts.size(); ++k) {
+    const ShortCircuitConfig& f = scenario_.faults.shorts[k];
+    const auto in_period = [&](SimTimeNs t) { return t >= from_ns && t < to_ns; };
+    if (in_period(f.window.start_ns)) events_(clock_.tick, "short_applied", short_description(k, f, f.window.start_ns));
+    if (!in_period(f.window.end_ns)) continue;
+    std::string detail = short_description(k, f, f.window.end_ns);
+    if (const std::optional<ShortMeasurement> m = model_->short_measurement(k)) detail += ": " + short_summary(*m);
+    events_(clock_.tick, "short_cleared", detail);
+  }
+}
+
 std::vector<BreakerChange> PlantCore::advance() {
   apply_due_commands();
   std::vector<BreakerChange> changes;
@@ -286,6 +317,7 @@ std::vector<BreakerChange> PlantCore::advance() {
   }
   const ControlClock cc = scenario_.clock();
   model_->advance(cc.time_of(clock_.tick), cc.time_of(clock_.tick + 1));
+  log_shorts_between(cc.time_of(clock_.tick), cc.time_of(clock_.tick + 1));  // with what the period measured
   ++clock_.tick;
   open_tick();
   collect_closing_records();

@@ -11,6 +11,7 @@
 #include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/inverter/grid_forming_inverter.hpp"
 #include "nmg/inverter/inverter_params.hpp"
+#include "nmg/emt_plant/short_circuit.hpp"
 #include "nmg/emt_plant/waveform_probe.hpp"
 #include "nmg/network/regulators.hpp"
 
@@ -55,6 +56,7 @@ struct EmtPlantConfig {
   // Below this KLU reciprocal condition estimate the matrix counts as singular (nmg_emt default).
   double min_rcond = 1e-10;
   WaveformRequest waveforms{};  // raw node voltages on request; none by default
+  std::vector<ShortCircuit> shorts;  // electrical faults, each in the matrix from the start
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -22,6 +22,7 @@
 #include "nmg/emt_plant/closing_monitor.hpp"
 #include "nmg/emt_plant/emt_plant_config.hpp"
 #include "nmg/emt_plant/plant_circuit.hpp"
+#include "nmg/emt_plant/short_circuit_monitor.hpp"
 #include "nmg/sim/plant_model.h"
 
 namespace nmg::emt_plant {
@@ -54,6 +55,10 @@ class EmtPlantModel final : public sim::PlantModel {
     return closings_->take(run_ending);
   }
 
+  std::optional<sim::ShortMeasurement> short_measurement(std::size_t k) const override {
+    return shorts_->measurement(k);
+  }
+
   // ibr<i>_p_w, ibr<i>_q_var, ibr<i>_v_peak_v, ibr<i>_f_hz, ibr<i>_theta_rad per IBR.
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
@@ -82,6 +87,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::vector<int> index_of_ibr_;                         // ibr_id -> index, -1 if none
   std::unique_ptr<WaveformProbe> waveforms_;              // only when requested
   std::unique_ptr<ClosingMonitor> closings_;
+  std::unique_ptr<ShortCircuitMonitor> shorts_;
 };
 
 }  // namespace nmg::emt_plant

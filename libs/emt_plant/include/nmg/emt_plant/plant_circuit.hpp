@@ -20,10 +20,12 @@ struct PlantCircuit {
   std::vector<std::unique_ptr<inverter::GridFormingInverter>> inverters;
   // Per breaker id - 1 (EmtPlantConfig::breaker_ids); point into the circuit's components.
   std::vector<emt::Switch*> breakers;
+  ShortCircuits shorts;  // EmtPlantConfig::shorts, open
 };
 
 // Reads the feeder (network::DssError), sets the taps, builds the NMG (feeder::LayoutError)
-// and attaches the inverters. Throws std::invalid_argument for a bad config.
+// and attaches the inverters and the shorts. Throws std::invalid_argument for a bad config
+// (ShortCircuitError for a short that does not fit the feeder).
 PlantCircuit build_plant_circuit(const EmtPlantConfig& config);
 
 }  // namespace nmg::emt_plant

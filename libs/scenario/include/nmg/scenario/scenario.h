@@ -1,6 +1,7 @@
 #pragma once
 // The scenario: one YAML file describes a whole run (docs/scenario.md lists
 // every field with its unit and default). Times are kept as integer ns.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -99,10 +100,25 @@ struct CommandDelayConfig {
   std::int64_t delay_ns = 0;
 };
 
+// An electrical short at a feeder bus (docs/faults.md, "Electrical faults"):
+// each faulted phase through r_ohm to a fault point, and the fault point
+// through r_ground_ohm to ground if grounded. The EMT plant closes it at the
+// window's start and opens it at its end, to the EMT step.
+struct ShortCircuitConfig {
+  std::size_t fault_index = 0;  // its entry in `faults`, for messages
+  std::string bus;              // as the feeder names it, lower case
+  std::array<bool, 3> phases{};  // a, b, c
+  bool grounded = false;
+  double r_ohm = 0.0;
+  double r_ground_ohm = 0.0;
+  OutageWindow window;
+};
+
 struct FaultsConfig {
   FaultSchedule processes;
   std::vector<LinkFaultConfig> links;
   std::vector<CommandDelayConfig> command_delays;
+  std::vector<ShortCircuitConfig> shorts;
 };
 
 // What the plant does with the inverter of an agent that left the run:

@@ -74,6 +74,7 @@ class PlantCore : public Recordable {
   void publish_resets();
   void start_closing_record(std::uint16_t breaker_id);
   void collect_closing_records();
+  void log_shorts_between(SimTimeNs from_ns, SimTimeNs to_ns);
   std::size_t breaker_index(std::uint16_t breaker_id) const;
 
   const Scenario& scenario_;

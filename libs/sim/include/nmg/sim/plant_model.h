@@ -2,11 +2,13 @@
 // The physics behind the plant process, advanced one control period at a
 // time with the commands held over the period.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "nmg/sim/closing_measurement.h"
 #include "nmg/sim/recordable.h"
 #include "nmg/sim/sample_data.h"
+#include "nmg/sim/short_measurement.h"
 #include "nmg/sim/waveform_source.h"
 
 namespace nmg::sim {
@@ -30,6 +32,12 @@ class PlantModel : public Recordable {
   virtual std::vector<ClosingMeasurement> take_closing_measurements(bool run_ending) {
     (void)run_ending;
     return {};
+  }
+  // What the model measured during the scenario's short k (faults.shorts order) so far;
+  // none from a model without a circuit.
+  virtual std::optional<ShortMeasurement> short_measurement(std::size_t k) const {
+    (void)k;
+    return std::nullopt;
   }
 };
 

@@ -1,0 +1,52 @@
+#include "nmg/emt_plant/short_circuit_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace nmg::emt_plant {
+
+ShortCircuitMonitor::ShortCircuitMonitor(const ShortCircuits& shorts, std::vector<BridgeCurrent> bridges,
+                                         int samples_per_cycle)
+    : shorts_(shorts), bridges_(std::move(bridges)), cycle_(static_cast<std::size_t>(std::max(samples_per_cycle, 1))) {
+  records_.resize(shorts.size());
+  for (Record& r : records_) r.squares.assign(3 * cycle_, 0.0);
+}
+
+void ShortCircuitMonitor::after_step() {
+  for (std::size_t k = 0; k < records_.size(); ++k) {
+    Record& r = records_[k];
+    const bool active = shorts_.active(k);
+    if (active) sample(k, r);
+    if (r.was_active && !active) {  // cleared: the RMS of the last cycle it was on
+      const auto n = static_cast<double>(std::min<std::int64_t>(r.samples, static_cast<std::int64_t>(cycle_)));
+      for (std::size_t p = 0; p < 3; ++p) {
+        if (std::isnan(r.m.peak_current_a[p])) continue;
+        const auto first = r.squares.begin() + static_cast<std::ptrdiff_t>(p * cycle_);
+        r.m.rms_current_a[p] = std::sqrt(std::accumulate(first, first + static_cast<std::ptrdiff_t>(cycle_), 0.0) / n);
+      }
+    }
+    r.was_active = active;
+  }
+}
+
+void ShortCircuitMonitor::sample(std::size_t k, Record& r) {
+  const std::array<double, 3> i = shorts_.current_a(k);
+  for (std::size_t p = 0; p < 3; ++p) {
+    if (!shorts_.faulted(k, p)) continue;
+    const double previous = std::isnan(r.m.peak_current_a[p]) ? 0.0 : r.m.peak_current_a[p];
+    r.m.peak_current_a[p] = std::max(previous, std::abs(i[p]));
+    r.squares[p * cycle_ + r.next] = i[p] * i[p];
+  }
+  r.next = (r.next + 1) % cycle_;
+  ++r.samples;
+  for (const BridgeCurrent& b : bridges_) {
+    const double pu = b.current_a->cwiseAbs().maxCoeff() / b.rated_peak_a;
+    if (std::isnan(r.m.ibr_peak_current_pu) || pu > r.m.ibr_peak_current_pu) {
+      r.m.ibr_peak_current_pu = pu;
+      r.m.ibr_id = b.ibr_id;
+    }
+  }
+}
+
+}  // namespace nmg::emt_plant

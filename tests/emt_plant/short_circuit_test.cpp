@@ -1,0 +1,128 @@
+// Shorts (short_circuit.hpp) on a circuit with an answer by hand: a three-phase ideal
+// source behind a resistor per phase feeding a bus. Resistive only, so the fault current
+// has no transient: it is Ohm's law from the step the short closes to the step it opens.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "nmg/emt/simulation.hpp"
+#include "nmg/emt_plant/short_circuit.hpp"
+#include "nmg/feeder/assembled_circuit.hpp"
+
+namespace nmg::emt_plant::test {
+namespace {
+
+constexpr double kPeakV = 3396.6;  // 4.16 kV line-to-line, peak phase
+constexpr double kSourceOhm = 2.0;
+constexpr std::int64_t kStepNs = 20'000;
+constexpr double kOmega = 2.0 * std::numbers::pi * 60.0;
+
+// Source (internal nodes) - kSourceOhm per phase - bus "f" (a, b, c), nothing else: no load.
+feeder::CircuitDescription source_and_bus() {
+  feeder::CircuitDescription d;
+  Eigen::VectorXcd e(3);
+  std::vector<emt::NodeIndex> src, bus;
+  for (int p = 1; p <= 3; ++p) {
+    src.push_back(d.add_node({"src", p, 0.0}));
+    bus.push_back(d.add_node({"f", p, 2401.8}));
+    e(p - 1) = std::polar(kPeakV, -2.0 * std::numbers::pi / 3.0 * (p - 1));
+  }
+  d.sources.push_back({"vsource.src", src, {emt::kGround, emt::kGround, emt::kGround}, e});
+  for (int p = 0; p < 3; ++p)
+    d.resistors.push_back({"rs" + std::to_string(p), src[static_cast<std::size_t>(p)], bus[static_cast<std::size_t>(p)], kSourceOhm});
+  return d;
+}
+
+double source_v(int phase, double t_s) { return kPeakV * std::cos(kOmega * t_s - 2.0 * std::numbers::pi / 3.0 * phase); }
+
+struct FaultRun {
+  std::array<double, 3> worst_error_a{};  // against the hand answer, while active
+  std::array<double, 3> worst_idle_a{};   // |i| while not active
+  int active_steps = 0;
+};
+
+// Steps 0.05 s with one short from on_ns to off_ns; `want(phase, t)` is the hand answer.
+template <class Want>
+FaultRun run_short(const ShortCircuit& s, Want want) {
+  feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
+  ShortCircuits shorts(c, {s}, kStepNs);
+  emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
+  sim.initialize_zero_state();
+  FaultRun r;
+  for (int k = 0; k < 2500; ++k) {
+    shorts.apply_due(sim);
+    sim.step();
+    const double t_s = sim.time_s();
+    const std::array<double, 3> i = shorts.current_a(0);
+    for (int p = 0; p < 3; ++p) {
+      const auto ph = static_cast<std::size_t>(p);
+      if (shorts.active(0)) r.worst_error_a[ph] = std::max(r.worst_error_a[ph], std::abs(i[ph] - want(p, t_s)));
+      else r.worst_idle_a[ph] = std::max(r.worst_idle_a[ph], std::abs(i[ph]));
+    }
+    r.active_steps += shorts.active(0) ? 1 : 0;
+  }
+  return r;
+}
+
+ShortCircuit short_at_f(std::array<bool, 3> phases, bool grounded, double r_ohm, double r_ground_ohm) {
+  return {.bus = "f", .phases = phases, .grounded = grounded, .r_ohm = r_ohm, .r_ground_ohm = r_ground_ohm,
+          .on_ns = 10'010'000, .off_ns = 30'000'000};  // on between steps: the next one
+}
+
+TEST(ShortCircuit, SingleLineToGroundCarriesTheSourceVoltageOverTheLoopResistance) {
+  const double r = 0.5, rg = 1.5;
+  const FaultRun run = run_short(short_at_f({true, false, false}, true, r, rg),
+                            [&](int p, double t) { return p == 0 ? source_v(0, t) / (kSourceOhm + r + rg) : 0.0; });
+  // Active from the first step at or after 10.01 ms (step 501) to the one at 30 ms (1500).
+  EXPECT_EQ(run.active_steps, 1500 - 501);
+  // The open paths leak through 1 MOhm: mA. Peak fault current: 3396.6 / 4 = 849 A.
+  EXPECT_LT(run.worst_error_a[0], 1e-2);
+  EXPECT_LT(run.worst_idle_a[0], 1e-2);
+}
+
+TEST(ShortCircuit, LineToLineCarriesTheDifferenceOverBothPaths) {
+  const double r = 0.25;
+  const auto want = [&](int p, double t) {
+    const double i_b = (source_v(1, t) - source_v(2, t)) / (2.0 * kSourceOhm + 2.0 * r);
+    return p == 1 ? i_b : p == 2 ? -i_b : 0.0;
+  };
+  const FaultRun run = run_short(short_at_f({false, true, true}, false, r, 0.0), want);
+  EXPECT_LT(run.worst_error_a[1], 1e-2);
+  EXPECT_LT(run.worst_error_a[2], 1e-2);
+}
+
+TEST(ShortCircuit, BoltedThreePhaseIsTheBreakersClosedResistance) {
+  // Bolted (r = 0): each path is kBoltedFaultOhm; the fault point of a balanced ungrounded
+  // short stays at 0 V, so each phase carries V / (R_s + 1 mOhm).
+  const FaultRun run = run_short(short_at_f({true, true, true}, false, 0.0, 0.0),
+                            [](int p, double t) { return source_v(p, t) / (kSourceOhm + kBoltedFaultOhm); });
+  for (double e : run.worst_error_a) EXPECT_LT(e, 1e-2);
+}
+
+TEST(ShortCircuit, RefusesWhatDoesNotFitTheFeeder) {
+  const auto error = [](ShortCircuit s) -> std::string {
+    feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
+    try {
+      ShortCircuits shorts(c, {s}, kStepNs);
+    } catch (const ShortCircuitError& e) {
+      EXPECT_EQ(e.index, 0u);
+      return e.what();
+    }
+    return "";
+  };
+  ShortCircuit s = short_at_f({true, false, false}, true, 0.0, 0.0);
+  s.bus = "nowhere";
+  EXPECT_EQ(error(s), "bus 'nowhere' is not in the feeder");
+  s = short_at_f({true, false, false}, true, -1.0, 0.0);
+  EXPECT_NE(error(s).find("resistance"), std::string::npos);
+  s = short_at_f({true, false, false}, false, 0.0, 0.0);
+  EXPECT_NE(error(s).find("two phases"), std::string::npos);
+  s = short_at_f({true, true, false}, false, 0.0, 0.0);
+  s.off_ns = s.on_ns;
+  EXPECT_NE(error(s).find("cleared after"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nmg::emt_plant::test
