@@ -13,6 +13,7 @@ add_library(nmg_control STATIC
   src/sync_check_stage2_fig3.cpp
   src/breaker_latch_fig4.cpp
   src/relay_logic.cpp
+  src/overcurrent_50_51.cpp
   src/topology_gains.cpp
   src/participation.cpp
   src/ibr_controller.cpp)
