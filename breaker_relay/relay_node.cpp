@@ -46,7 +46,9 @@ void RelayNode::drain_inputs() {
 
 bool RelayNode::try_handle(const sim::ClockData& clock) {
   if (scenario_.time.mode == ClockMode::Lockstep && !core_.ready(clock)) return false;
-  command_msg_.close(core_.handle(clock));
+  const sim::BreakerDecision d = core_.handle(clock);
+  command_msg_.close(d.close);
+  command_msg_.trip(d.trip);
   recorder_.record(clock.tick);
   command_writer_.publish(command_msg_, clock.tick);
   return true;

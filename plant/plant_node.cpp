@@ -139,7 +139,7 @@ void PlantNode::take_answers() {
   }
   for (auto& r : breaker_command_readers_) {
     r.take_all([&](const msg::BreakerCommand& c, const dds::fdds::SampleInfo&) {
-      core_.on_breaker_command(c.header().tick(), c.breaker_id(), c.close());
+      core_.on_breaker_command(c.header().tick(), c.breaker_id(), c.close(), c.trip());
     });
   }
 }

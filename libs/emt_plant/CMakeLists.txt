@@ -1,6 +1,7 @@
 # nmg_emt_plant: the EMT plant model of the plant process: the islanded IEEE 123 NMG with one
 # grid-forming inverter per microgrid, behind nmg::sim::PlantModel (docs/emt_plant.md).
 add_library(nmg_emt_plant STATIC
+  src/breaker_current_meter.cpp
   src/closing_monitor.cpp
   src/emt_plant_config.cpp
   src/emt_plant_model.cpp

@@ -102,33 +102,6 @@ TEST(ScheduledFaults, AfterAnAgentDiesPostConnectionTheSurvivorsHold60HzAndShare
   EXPECT_NE(events.find("plant,process_dropped,agent3: scheduled kill"), std::string::npos) << events;
 }
 
-// One row of events.csv: simulated time, source, kind, detail (the details
-// the plant writes have no commas).
-struct EventRow {
-  double t_s;
-  std::string source, kind, detail;
-};
-
-std::vector<EventRow> event_rows(const std::string& out) {
-  std::vector<EventRow> rows;
-  for (const std::string& row : csv_rows(out + "/events.csv")) {
-    std::vector<std::string> f;
-    std::stringstream line(row);
-    for (std::string cell; std::getline(line, cell, ',');) f.push_back(cell);
-    if (f.size() < 5 || f[0] == "sim_time_s") continue;
-    rows.push_back({std::stod(f[0]), f[3], f[4], f.size() > 5 ? f[5] : ""});
-  }
-  return rows;
-}
-
-// The first event of `kind` from `source` whose detail starts with `detail`, at or after `from_s`.
-double first_event(const std::vector<EventRow>& rows, const std::string& source, const std::string& kind,
-                   const std::string& detail, double from_s) {
-  for (const EventRow& e : rows) {
-    if (e.t_s >= from_s && e.source == source && e.kind == kind && e.detail.rfind(detail, 0) == 0) return e.t_s;
-  }
-  return std::numeric_limits<double>::infinity();
-}
 
 // Issue 12's case: agent 3 is killed after every closing and restarted half
 // a second later, with trip_breakers. Breaker 3 (18-135, MG2-MG3) trips and

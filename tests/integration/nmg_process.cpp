@@ -8,6 +8,8 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
@@ -206,6 +208,26 @@ std::vector<std::string> left_behind(const std::set<std::string>& files, int dom
     if (dds::is_domain_port_file(name, domain_id) && !used.count(name)) left.push_back(name);
   }
   return left;
+}
+
+std::vector<EventRow> event_rows(const std::string& out) {
+  std::vector<EventRow> rows;
+  for (const std::string& row : csv_rows(out + "/events.csv")) {
+    std::vector<std::string> f;
+    std::stringstream line(row);
+    for (std::string cell; std::getline(line, cell, ',');) f.push_back(cell);
+    if (f.size() < 5 || f[0] == "sim_time_s") continue;
+    rows.push_back({std::stod(f[0]), f[3], f[4], f.size() > 5 ? f[5] : ""});
+  }
+  return rows;
+}
+
+double first_event(const std::vector<EventRow>& rows, const std::string& source, const std::string& kind,
+                   const std::string& detail, double from_s) {
+  for (const EventRow& e : rows) {
+    if (e.t_s >= from_s && e.source == source && e.kind == kind && e.detail.rfind(detail, 0) == 0) return e.t_s;
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace nmg::test

@@ -63,4 +63,16 @@ std::set<std::string> shm_files_of(const std::vector<pid_t>& pids);
 // domain's port range that no live process uses: what a run left behind.
 std::vector<std::string> left_behind(const std::set<std::string>& files, int domain_id);
 
+// One row of events.csv: simulated time, source, kind, detail (the details
+// the plant writes have no commas).
+struct EventRow {
+  double t_s;
+  std::string source, kind, detail;
+};
+std::vector<EventRow> event_rows(const std::string& out_dir);
+// The first event of `kind` from `source` whose detail starts with `detail`, at or after
+// `from_s`; +infinity if none.
+double first_event(const std::vector<EventRow>& rows, const std::string& source, const std::string& kind,
+                   const std::string& detail, double from_s);
+
 }  // namespace nmg::test

@@ -62,13 +62,14 @@ struct Plant {
   // Every live process answers: agents command omega_sent_at(tick); relays
   // close, or answer as `relay_close` says for their breaker.
   std::function<bool(std::uint16_t breaker)> relay_close = [](std::uint16_t) { return true; };
+  std::function<bool(std::uint16_t breaker)> relay_trip = [](std::uint16_t) { return false; };
   void answer_all() {
     const Tick k = core.tick();
     for (auto id : s.ibr_ids()) {
       if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, omega_sent_at(k), kNominalVPeak, 0});
     }
     for (auto id : s.breaker_ids()) {
-      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, relay_close(id));
+      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, relay_close(id), relay_trip(id));
     }
     ASSERT_TRUE(core.tick_complete()) << "tick " << k;
     core.advance();
@@ -138,7 +139,30 @@ TEST(PlantCoreFaults, TripBreakersOpensTheLostAgentsMicrogridAndTellsItsRelay) {
   p.run_to(11);
   EXPECT_TRUE(p.breakers[1]);   // MG1-MG2: not MG3's
   EXPECT_FALSE(p.breakers[2]);  // MG2-MG3: tripped
-  EXPECT_TRUE(p.logged("10 breaker_tripped breaker 2"));
+  EXPECT_TRUE(p.logged("10 breaker_tripped breaker 2: lost-agent policy"));
+}
+
+// A relay's protection trip opens its breaker at that tick's advance, as a trip
+// with its cause, and resets it as any plant opening does: the clock asks the
+// relay to answer open, and a close it sends before that does not count.
+TEST(PlantCoreFaults, AProtectionTripOpensTheBreakerAndNeedsAFreshClose) {
+  Plant p(three_mgs());
+  p.run_to(5);
+  ASSERT_TRUE(p.breakers[2]);
+  p.relay_trip = [&](std::uint16_t b) { return b == 2 && p.core.tick() == 5; };
+  p.relay_close = [&](std::uint16_t b) { return b != 2 || p.core.tick() != 5; };  // open with the trip, then close
+  p.run_to(6);
+  EXPECT_FALSE(p.breakers[2]);
+  EXPECT_TRUE(p.breakers[1]);
+  EXPECT_TRUE(p.logged("5 breaker_tripped breaker 2: protection (relay 2)"));
+  EXPECT_EQ(p.core.clock().breakers_reset, id_bit(2));
+  p.run_to(10);  // the relay keeps asking to close without answering open: refused
+  EXPECT_FALSE(p.breakers[2]);
+  EXPECT_TRUE(p.logged("6 close_refused breaker 2: opened by the plant, its relay has not reset since"));
+  p.relay_close = [&](std::uint16_t b) { return resetting_relay(p.core, b); };
+  p.run_to(13);  // answers open at tick 10 (reset seen), closes afresh at 11
+  EXPECT_TRUE(p.breakers[2]);
+  EXPECT_EQ(p.core.clock().breakers_reset, 0u);
 }
 
 // The bug of issue 12: the relay's latch, never reset, kept asking to close,

@@ -32,7 +32,9 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
   }
   std::vector<PowerMeter> meters;
   for (std::size_t k = 0; k < ibrs_.size(); ++k) meters.push_back({ibrs_[k].ibr_id, &inverters_[k]->measurements().p_w});
-  closings_ = std::make_unique<ClosingMonitor>(breaker_poles(plant_, config.breaker_ids), std::move(meters), step_ns_,
+  const std::vector<BreakerPoles> poles = breaker_poles(plant_, config.breaker_ids);
+  currents_ = std::make_unique<BreakerCurrentMeter>(poles, step_ns_, plant_.circuit.description.frequency_hz);
+  closings_ = std::make_unique<ClosingMonitor>(poles, std::move(meters), step_ns_,
                                                plant_.circuit.description.frequency_hz);
   std::vector<BridgeCurrent> bridges;
   for (std::size_t k = 0; k < ibrs_.size(); ++k)
@@ -104,6 +106,7 @@ void EmtPlantModel::run_steps(std::int64_t steps) {
     if (waveforms_) waveforms_->sample(*simulation_);
     closings_->after_step(*simulation_);
     shorts_->after_step();
+    currents_->after_step(simulation_->step_index());
   }
 }
 

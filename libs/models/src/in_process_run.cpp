@@ -97,9 +97,9 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     for (std::size_t r = 0; r < relays.size(); ++r) {
       if (!mask_has(clock.live_relays, relays[r].id())) continue;
       if (!relays[r].ready(clock)) throw std::logic_error("in-process relay not ready: protocol error");
-      const bool close = relays[r].handle(clock);
+      const sim::BreakerDecision d = relays[r].handle(clock);
       if (recorders[agents.size() + r]) recorders[agents.size() + r]->record(clock.tick);
-      plant.on_breaker_command(clock.tick, relays[r].id(), close);
+      plant.on_breaker_command(clock.tick, relays[r].id(), d.close, d.trip);
     }
     if (!plant.tick_complete()) throw std::logic_error("in-process tick incomplete: protocol error");
     plant.advance();

@@ -111,7 +111,10 @@ void check_models(const Scenario& s) {
     for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));
     (void)paper_setpoint_source(s);
   }
-  if (s.relay_model == RelayModelKind::Paper) (void)paper_relay_params(s);
+  if (s.relay_model == RelayModelKind::Paper) {
+    (void)paper_relay_params(s);
+    (void)paper_relay_protection(s);
+  }
   if (s.plant_model == PlantModelKind::Emt) check_emt_plant(s);
 }
 

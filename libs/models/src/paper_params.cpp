@@ -155,8 +155,50 @@ control::RelayLogicParams paper_relay_params(const Scenario& s) {
   control::RelayLogicParams p;
   if (!s.relays_paper) return p;
   const YamlField& f = *s.relays_paper;
-  f.allow_keys({"sync_max_age_ms"});
+  f.allow_keys({"sync_max_age_ms", "overcurrent"});
   if (f["sync_max_age_ms"].present()) p.sync_max_age_ns = f["sync_max_age_ms"].as_duration_ns(kNsPerMs);
+  return p;
+}
+
+namespace {
+
+control::InverseCurve read_curve(const YamlField& f, control::InverseCurve fallback) {
+  using control::InverseCurve;
+  if (!f.present()) return fallback;
+  const std::string name = f.as_string();
+  const std::pair<const char*, InverseCurve> known[] = {
+      {"iec_standard_inverse", InverseCurve::iec_standard_inverse},
+      {"iec_very_inverse", InverseCurve::iec_very_inverse},
+      {"iec_extremely_inverse", InverseCurve::iec_extremely_inverse},
+      {"ieee_moderately_inverse", InverseCurve::ieee_moderately_inverse},
+      {"ieee_very_inverse", InverseCurve::ieee_very_inverse},
+      {"ieee_extremely_inverse", InverseCurve::ieee_extremely_inverse}};
+  for (const auto& [n, c] : known)
+    if (name == n) return c;
+  f.fail("'" + name + "' is not a curve: iec_standard_inverse, iec_very_inverse, iec_extremely_inverse, "
+         "ieee_moderately_inverse, ieee_very_inverse or ieee_extremely_inverse");
+}
+
+}  // namespace
+
+// relays.paper.overcurrent (docs/protection.md): the defaults are kDefault* in paper_params.h.
+control::OvercurrentParams paper_relay_protection(const Scenario& s) {
+  control::OvercurrentParams p;
+  p.pickup_a = kDefaultPickupA;
+  p.time_dial = kDefaultTimeDial;
+  p.definite_pickup_a = kDefaultDefinitePickupA;
+  p.definite_delay_ns = kDefaultDefiniteDelayNs;
+  if (!s.relays_paper || !(*s.relays_paper)["overcurrent"].present()) return p;
+  const YamlField f = (*s.relays_paper)["overcurrent"];
+  f.allow_keys({"pickup_a", "curve", "time_dial", "definite_pickup_a", "definite_delay_ms"});
+  if (f["pickup_a"].present()) p.pickup_a = f["pickup_a"].as_double_in(0.0, 1.0e6);
+  p.curve = read_curve(f["curve"], p.curve);
+  if (f["time_dial"].present()) p.time_dial = f["time_dial"].as_double_in(0.01, 100.0);
+  if (f["definite_pickup_a"].present()) {
+    const double a = f["definite_pickup_a"].as_double_in(0.0, 1.0e6);
+    p.definite_pickup_a = a > 0.0 ? std::optional<double>(a) : std::nullopt;
+  }
+  if (f["definite_delay_ms"].present()) p.definite_delay_ns = f["definite_delay_ms"].as_duration_ns(kNsPerMs);
   return p;
 }
 

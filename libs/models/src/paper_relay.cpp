@@ -1,12 +1,27 @@
 #include "nmg/models/paper_relay.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "nmg/models/paper_params.h"
 #include "nmg/models/sample_age.h"
 
 namespace nmg::models {
 
-PaperRelay::PaperRelay(const Scenario& s, std::uint16_t /*breaker_id*/)
-    : clock_(s.clock()), params_(paper_relay_params(s)) {}
+PaperRelay::PaperRelay(const Scenario& s, std::uint16_t breaker_id)
+    : clock_(s.clock()), params_(paper_relay_params(s)), breaker_id_(breaker_id), protection_(paper_relay_protection(s)) {}
+
+namespace {
+
+// The largest pole current of breaker_id in the clock; 0 from a plant without currents.
+double largest_pole_a(const sim::ClockData& clock, std::uint16_t breaker_id) {
+  const std::size_t first = 3 * (breaker_id - 1u);
+  if (clock.breaker_current_rms_a.size() < first + 3) return 0.0;
+  const auto* poles = clock.breaker_current_rms_a.data() + first;
+  return std::max({poles[0], poles[1], poles[2]});
+}
+
+}  // namespace
 
 bool PaperRelay::step(const sim::RelayTickInput& in) {
   sides_.resize(in.sides.size());
@@ -17,16 +32,35 @@ bool PaperRelay::step(const sim::RelayTickInput& in) {
   // Fig. 4's reset: the plant opened this breaker on its own (a trip) and
   // waits for the relay to answer open before it takes a close again.
   const bool opened_by_plant = mask_has(in.clock.breakers_reset, in.breaker_id);
-  last_ = control::relay_logic_step(params_, latch_, control::RelayLogicInputs{sides_, opened_by_plant});
+  current_a_ = largest_pole_a(in.clock, breaker_id_);
+  const control::OvercurrentResult oc = control::overcurrent_step(protection_, overcurrent_, current_a_, clock_.period_ns);
+  overcurrent_ = oc.next;
+  if (!mask_has(in.clock.breakers_closed, breaker_id_)) tripping_ = false;
+  else if (oc.trip && !tripping_) {
+    tripping_ = true;
+    trip_current_a_ = current_a_;
+  }
+  last_ = control::relay_logic_step(params_, latch_,
+                                    control::RelayLogicInputs{sides_, opened_by_plant || tripping_});
   latch_ = last_.latch;
   return last_.close_command;
 }
 
-std::vector<std::string> PaperRelay::record_columns() const { return {"close", "all_sides_synced", "armed"}; }
+std::string PaperRelay::trip_cause() const {
+  if (!tripping_) return {};
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "overcurrent at %.0f A (pickup %.0f A)", trip_current_a_, protection_.pickup_a);
+  return buf;
+}
+
+std::vector<std::string> PaperRelay::record_columns() const {
+  return {"close", "all_sides_synced", "armed", "current_a", "overcurrent_progress"};
+}
 
 void PaperRelay::record_values(std::vector<double>& out) const {
   const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
-  out.insert(out.end(), {flag(last_.close_command), flag(last_.all_sides_synced), flag(latch_.armed)});
+  out.insert(out.end(), {flag(last_.close_command), flag(last_.all_sides_synced), flag(latch_.armed), current_a_,
+                         overcurrent_.inverse_progress});
 }
 
 }  // namespace nmg::models

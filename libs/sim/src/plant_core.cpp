@@ -53,6 +53,7 @@ void PlantCore::open_tick() {
   apply_schedule();
   measurements_.clear();
   for (auto id : ibr_ids_) measurements_.push_back(model_->measure(id));
+  model_->breaker_current_rms_a(clock_.breaker_current_rms_a);
   // The last tick is recorded but not answered: the run ends there.
   publish_resets();
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
@@ -176,11 +177,15 @@ void PlantCore::publish_resets() {
   clock_.breakers_reset = reset_pending_;
 }
 
-void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close) {
+void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip) {
   if (!accepts(t) || !mask_has(clock_.live_relays, breaker_id)) return;
   barrier_.answered({Role::Relay, breaker_id}, t);
   const std::size_t b = breaker_index(breaker_id);
   const IdMask bit = id_bit(breaker_id);
+  if (trip && mask_has(desired_closed_, breaker_id)) {
+    protection_trips_ |= bit;
+    require_relay_reset(bit);  // the agents restart their dwell; only a fresh close counts
+  }
   if (!close) {
     desired_closed_ &= ~bit;
     if (mask_has(reset_pending_, breaker_id) && t >= reset_since_[b]) {
@@ -306,12 +311,20 @@ std::vector<BreakerChange> PlantCore::advance() {
     if (want != mask_has(clock_.breakers_closed, id)) {
       model_->set_breaker(id, want);
       changes.push_back({id, want});
-      const bool trip = !want && mask_has(tripped_, id);
+      const bool by_policy = !want && mask_has(tripped_, id);
+      const bool by_protection = !want && mask_has(protection_trips_, id);
       // A closing's event waits for its record (collect_closing_records).
-      if (events_ && !want) events_(clock_.tick, trip ? "breaker_tripped" : "breaker_opened", "breaker " + std::to_string(id));
+      if (events_ && !want) {
+        const std::string cause = by_protection ? ": protection (relay " + std::to_string(id) + ")"
+                                  : by_policy   ? ": lost-agent policy"
+                                                : "";
+        events_(clock_.tick, by_policy || by_protection ? "breaker_tripped" : "breaker_opened",
+                "breaker " + std::to_string(id) + cause);
+      }
     }
   }
   clock_.breakers_closed = desired_closed_;
+  protection_trips_ = 0;
   for (const BreakerChange& c : changes) {
     if (c.closed) start_closing_record(c.breaker_id);
   }

@@ -17,15 +17,19 @@ void RelayCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.
 
 bool RelayCore::ready(const ClockData& clock) const { return sync_in_.complete_for(clock.tick, clock.live_agents); }
 
-bool RelayCore::handle(const ClockData& clock) {
+BreakerDecision RelayCore::handle(const ClockData& clock) {
   input_.clock = clock;
   sync_in_.release(clock.tick, clock.live_agents, input_.sides);
   const bool close = logic_->step(input_);
+  const std::string cause = logic_->trip_cause();
+  const bool trip = !close && !cause.empty();
+  if (events_ && trip && !last_trip_) events_(clock.tick, "protection_trip", "breaker " + std::to_string(id_) + ": " + cause);
   if (close != last_close_ && events_) {
     events_(clock.tick, close ? "close_commanded" : "open_commanded", "breaker " + std::to_string(id_));
   }
   last_close_ = close;
-  return close;
+  last_trip_ = trip;
+  return {close, trip};
 }
 
 }  // namespace nmg::sim

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nmg/emt/simulation.hpp"
+#include "nmg/emt_plant/breaker_current_meter.hpp"
 #include "nmg/emt_plant/closing_monitor.hpp"
 #include "nmg/emt_plant/emt_plant_config.hpp"
 #include "nmg/emt_plant/plant_circuit.hpp"
@@ -55,6 +56,8 @@ class EmtPlantModel final : public sim::PlantModel {
     return closings_->take(run_ending);
   }
 
+  // The one-cycle fundamental RMS of every breaker pole (breaker_current_meter.hpp).
+  void breaker_current_rms_a(std::vector<double>& out) const override { currents_->rms_a(out); }
   std::optional<sim::ShortMeasurement> short_measurement(std::size_t k) const override {
     return shorts_->measurement(k);
   }
@@ -88,6 +91,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::unique_ptr<WaveformProbe> waveforms_;              // only when requested
   std::unique_ptr<ClosingMonitor> closings_;
   std::unique_ptr<ShortCircuitMonitor> shorts_;
+  std::unique_ptr<BreakerCurrentMeter> currents_;
 };
 
 }  // namespace nmg::emt_plant

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "nmg/control/ibr_controller.h"
+#include "nmg/control/overcurrent_50_51.h"
 #include "nmg/control/relay_logic.h"
 #include "nmg/scenario/scenario.h"
 #include "nmg/sim/closing_record.h"
@@ -24,6 +25,18 @@ enum class SetpointSource { consensus, scenario };
 SetpointSource paper_setpoint_source(const Scenario& s);
 
 control::RelayLogicParams paper_relay_params(const Scenario& s);
+
+// The relays' overcurrent protection (relays.paper.overcurrent; docs/protection.md gives
+// the reasons). Phase pickup: 1.5 x the rated current of one 1 MVA IBR at 4.16 kV
+// (139 A): the 125-150 % of full load that phase-overcurrent practice sets (IEEE Std 242),
+// with full load taken as what one MG's inverter can push through a tie.
+inline constexpr double kDefaultPickupA = 208.0;
+inline constexpr double kDefaultTimeDial = 0.05;  // IEC standard inverse
+// Definite time: 3 x 139 A, above what the inverters give a remote fault through a
+// tie; 50 ms, three cycles, under the 100 ms a feeder fault lasts in the fault case.
+inline constexpr double kDefaultDefinitePickupA = 417.0;
+inline constexpr control::Nanoseconds kDefaultDefiniteDelayNs = 50'000'000;
+control::OvercurrentParams paper_relay_protection(const Scenario& s);
 
 // The scenario's Table I limits (agents.paper.sync_check, or the paper's when
 // absent) as limits across a breaker, for the closing records' verdict.

@@ -36,7 +36,9 @@ class PlantCore : public Recordable {
   const std::vector<MeasurementData>& measurements() const { return measurements_; }
 
   void on_command(Tick t, const CommandData& c);
-  void on_breaker_command(Tick t, std::uint16_t breaker_id, bool close);
+  // trip: the relay's protection opens the breaker (logged as a trip; its
+  // latch and the sides' sync checks start over, as for any plant opening).
+  void on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip = false);
   // A process left the run: drop it from the barrier and from the next clocks.
   void drop(ProcessId who, const std::string& reason);
   // A dropped process asks to come back: it is in the run from the next tick,
@@ -87,6 +89,7 @@ class PlantCore : public Recordable {
   std::vector<std::uint16_t> breaker_ids_;
   IdMask desired_closed_ = 0;
   IdMask tripped_ = 0;  // opened by the lost-agent policy; relays cannot close them
+  IdMask protection_trips_ = 0;  // relays' trips not yet applied
   // Fig. 4 end to end: a breaker the plant opened (or held open) on its own
   // is published in clock.breakers_reset until its relay answers open for a
   // tick at or after reset_since_; only a close sent after that answer

@@ -33,6 +33,9 @@ class PlantModel : public Recordable {
     (void)run_ending;
     return {};
   }
+  // Each breaker's pole currents (ClockData::breaker_current_rms_a); a model
+  // without currents leaves out empty.
+  virtual void breaker_current_rms_a(std::vector<double>& out) const { out.clear(); }
   // What the model measured during the scenario's short k (faults.shorts order) so far;
   // none from a model without a circuit.
   virtual std::optional<ShortMeasurement> short_measurement(std::size_t k) const {

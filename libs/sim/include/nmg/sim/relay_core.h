@@ -21,8 +21,8 @@ class RelayCore {
 
   void on_sync(Tick send_tick, const SyncData& s);
   bool ready(const ClockData& clock) const;
-  // The close decision for this tick.
-  bool handle(const ClockData& clock);
+  // The close decision for this tick, and whether its open is a trip.
+  BreakerDecision handle(const ClockData& clock);
 
   const RelayLogic& logic() const { return *logic_; }
 
@@ -34,6 +34,7 @@ class RelayCore {
   std::unique_ptr<RelayLogic> logic_;
   EventSink events_;
   bool last_close_ = false;
+  bool last_trip_ = false;
 };
 
 }  // namespace nmg::sim

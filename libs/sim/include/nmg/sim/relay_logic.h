@@ -16,6 +16,15 @@ class RelayLogic : public Recordable {
  public:
   // True: close (or keep closed) the breaker.
   virtual bool step(const RelayTickInput& in) = 0;
+  // The last step's open is its protection operating: the plant opens the
+  // breaker as a trip, whatever the latch held. Empty: no trip.
+  virtual std::string trip_cause() const { return {}; }
+};
+
+// What a relay sends the plant each tick.
+struct BreakerDecision {
+  bool close = false;
+  bool trip = false;
 };
 
 }  // namespace nmg::sim

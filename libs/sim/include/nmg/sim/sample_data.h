@@ -19,6 +19,9 @@ struct ClockData {
   IdMask breakers_reset = 0;
   Tick last_tick = 0;
   bool aborted = false;  // the plant stopped the run before its end
+  // 3 per breaker (id - 1), poles a, b, c: each pole's fundamental RMS current
+  // over the cycle ending at t_k, A; empty from a model without currents.
+  std::vector<double> breaker_current_rms_a;
   bool finished() const { return tick >= last_tick; }
 };
 

@@ -1,0 +1,67 @@
+// Issue 13's reduced CI case: the paper's case with averaged inverters, all six breakers
+// closed, then a single line-to-ground short at bus 60 (MG4, at breaker 60-160) from 8.0 to
+// 8.1 s, as 15 processes over Fast DDS. Protection must isolate the faulted microgrid, the
+// others ride through, and the scheme must reclose only through a fresh sync.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "nmg_process.h"
+
+namespace nmg::test {
+namespace {
+
+std::string fault_scenario(const std::string& name) {
+  return scenario_extending(source_path("configs/ieee123_nmg7_fault_averaged.yaml"), name + ".yaml",
+                            "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}");
+}
+
+// The number after `label` in an event detail ("IBR peak 1.27 pu").
+double number_after(const std::string& detail, const std::string& label) {
+  const std::size_t at = detail.find(label);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(detail.substr(at + label.size()));
+}
+
+TEST(ShortFaultRun, ProtectionIsolatesTheFaultedMicrogridAndTheSchemeReclosesAfterFreshSync) {
+  const std::string out = fresh_dir("short_fault");
+  const Finished run = run_nmg({"run", fault_scenario("short_fault"), "--out", out, "--quiet"}, std::chrono::seconds(200));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const std::vector<EventRow> ev = event_rows(out);
+  const double applied = first_event(ev, "plant", "short_applied", "short 1 at bus 60", 0.0);
+  EXPECT_NEAR(applied, 8.0, 0.0111);
+  // Bus 60 is MG4's end of 60-160 (breaker 4); MG4's other tie is 13-152 (breaker 2). Both
+  // relays see the other microgrids' fault contribution and trip within the 100 ms fault.
+  for (const std::string b : {"breaker 2", "breaker 4"}) {
+    const double tripped = first_event(ev, "plant", "breaker_tripped", b + ": protection", 0.0);
+    EXPECT_GT(tripped, 8.0) << b;
+    EXPECT_LT(tripped, 8.1) << b;
+  }
+  // No other tie opens: MG1-MG2-MG3 and MG5-MG6-MG7 stay joined through the fault.
+  for (const std::string b : {"breaker 1", "breaker 3", "breaker 5", "breaker 6"}) {
+    EXPECT_TRUE(std::isinf(first_event(ev, "plant", "breaker_tripped", b, 0.0))) << b;
+    EXPECT_TRUE(std::isinf(first_event(ev, "plant", "breaker_opened", b, 0.0))) << b;
+  }
+  // The inverters' current limit (1.2 pu of the reference) holds through the fault, to
+  // the current loop's overshoot.
+  for (const EventRow& e : ev) {
+    if (e.kind != "short_cleared") continue;
+    EXPECT_LT(number_after(e.detail, "IBR peak "), 1.35) << e.detail;
+  }
+  // Reclosing: MG4's sync (restarted by the trips) must rise anew after the fault is
+  // cleared, and each breaker closes only after it.
+  const double mg4_synced = first_event(ev, "agent4", "sync_rose", "", 8.1);
+  ASSERT_LT(mg4_synced, 20.0) << "agent 4 never synchronized again";
+  for (const std::string b : {"breaker 2", "breaker 4"}) {
+    const double reclosed = first_event(ev, "plant", "breaker_closed", b, 8.1);
+    ASSERT_LT(reclosed, 20.0) << b << " never closed again";
+    EXPECT_GT(reclosed, mg4_synced) << b;
+  }
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_TRUE(summary["stable"].get<bool>());
+  EXPECT_LE(summary["freq_dev_hz_final"].get<double>(), 0.01);
+}
+
+}  // namespace
+}  // namespace nmg::test
