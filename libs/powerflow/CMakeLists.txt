@@ -1,9 +1,14 @@
-# nmg_powerflow: phasor power flow of the unbalanced network (docs/network.md).
+# nmg_powerflow: phasor power flow (docs/network.md) and short-circuit study (docs/faultstudy.md)
+# of the unbalanced network.
 add_library(nmg_powerflow
   src/klu_solver.cpp
   src/nodal_model.cpp
   src/powerflow.cpp
-  src/voltage_csv.cpp)
+  src/voltage_csv.cpp
+  src/thevenin_equivalents.cpp
+  src/fault_currents.cpp
+  src/short_circuit.cpp
+  src/fault_csv.cpp)
 target_include_directories(nmg_powerflow PUBLIC include PRIVATE src)
 target_link_libraries(nmg_powerflow PUBLIC nmg_network PRIVATE nmg::klu)
 nmg_set_warnings(nmg_powerflow)

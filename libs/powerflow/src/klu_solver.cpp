@@ -30,6 +30,11 @@ KluComplex::KluComplex(int n, std::vector<int> col_start, std::vector<int> row_i
   }
 }
 
+KluComplex::KluComplex(const Eigen::SparseMatrix<std::complex<double>>& a, double min_rcond)
+    : KluComplex(static_cast<int>(a.rows()), std::vector<int>(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1),
+                 std::vector<int>(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros()),
+                 std::vector<std::complex<double>>(a.valuePtr(), a.valuePtr() + a.nonZeros()), min_rcond) {}
+
 KluComplex::~KluComplex() { release(); }
 
 void KluComplex::release() {

@@ -15,11 +15,6 @@ namespace {
 
 using detail::Complex;
 
-// Floor on KLU's cheap reciprocal condition estimate (smallest over largest pivot). A floating
-// node gives round-off pivots, about 1e-16 (machine epsilon); the IEEE 123 matrix, with 1e-6 ohm
-// switches beside lines of about 0.1 ohm, is at 4.5e-8. 1e-13 separates the two by 1000x each way.
-constexpr double kMinRcond = 1e-13;
-
 // Current a load piece draws at voltage v across it, by its own model.
 Complex load_current(const detail::LoadTerm& t, Complex v) {
   const double mag = std::abs(v);
@@ -51,9 +46,7 @@ PowerFlowResult solve(const network::Network& network, const SolveOptions& optio
   const detail::NodalModel model = detail::build_nodal_model(network, options.constant_impedance_loads);
   const auto& y = model.y;
   const auto n = static_cast<std::size_t>(y.rows());
-  detail::KluComplex lu(static_cast<int>(n), std::vector<int>(y.outerIndexPtr(), y.outerIndexPtr() + y.cols() + 1),
-                        std::vector<int>(y.innerIndexPtr(), y.innerIndexPtr() + y.nonZeros()),
-                        std::vector<Complex>(y.valuePtr(), y.valuePtr() + y.nonZeros()), kMinRcond);
+  detail::KluComplex lu(y, detail::kNodalMinRcond);
 
   // Start from the loads at their rated admittance, then correct for their own models.
   std::vector<Complex> v = model.source_current;

@@ -1,0 +1,136 @@
+// The IEEE 123 short-circuit study against a second method: the power flow of the same network
+// with the fault itself as a constant-impedance load. No published fault currents for this
+// OpenDSS model were found (docs/faultstudy.md, "Validation"), hence the second method.
+#include "nmg/network/opendss_reader.hpp"
+#include "nmg/powerflow/fault_csv.hpp"
+#include "nmg/powerflow/powerflow.hpp"
+#include "nmg/powerflow/short_circuit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <iostream>
+
+namespace nmg::powerflow {
+namespace {
+
+using C = std::complex<double>;
+
+const std::filesystem::path kSource(NMG_SOURCE_DIR);
+
+network::Network ieee123() {
+  network::Network net = network::read_opendss(kSource / "configs/ieee123/IEEE123Master_IEEElengths.dss");
+  network::set_regulator_taps(net, network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 "
+                                                            "creg4b=1 creg4c=5"));
+  return net;
+}
+
+// A resistance between two nodes of `bus` (to_node 0 = ground) as a constant-impedance load piece.
+network::LoadPhase resistor(int from_node, int to_node, double r_ohm) {
+  const double v_rated = 1000.0;  // any: the admittance is P / V^2
+  return {from_node, to_node, v_rated * v_rated / r_ohm, 0.0, v_rated};
+}
+
+// The fault of `f` as loads: each faulted phase through r to a common point, that point
+// grounded (SLG) or floating. Floating three-phase: the star of three r is a delta of 3 r
+// (Y-delta transform of equal resistors); floating two-phase: 2 r between the phases.
+network::Load fault_as_load(const BusFault& f, double r) {
+  network::Load l;
+  l.name = "fault";
+  l.bus = f.bus;
+  l.model = network::LoadModel::constant_impedance;
+  switch (f.kind) {
+    case FaultKind::line_to_ground: l.pieces = {resistor(f.nodes[0], 0, r)}; break;
+    case FaultKind::line_to_line: l.pieces = {resistor(f.nodes[0], f.nodes[1], 2.0 * r)}; break;
+    case FaultKind::three_phase:
+      l.pieces = {resistor(1, 2, 3.0 * r), resistor(2, 3, 3.0 * r), resistor(3, 1, 3.0 * r)};
+      break;
+  }
+  return l;
+}
+
+// Current each faulted phase sends into the fault loads, from the power-flow voltages.
+std::vector<C> load_currents(const PowerFlowResult& pf, const network::Load& l) {
+  std::vector<int> nodes;
+  std::vector<C> current;
+  auto v = [&](int node) { return node == 0 ? C{} : pf.at(l.bus, node).v_volt; };
+  for (const network::LoadPhase& piece : l.pieces) {
+    const C i = (v(piece.from_node) - v(piece.to_node)) * piece.p_w / (piece.v_rated_v * piece.v_rated_v);
+    for (auto [node, sign] : {std::pair{piece.from_node, 1.0}, std::pair{piece.to_node, -1.0}}) {
+      if (node == 0) continue;
+      const auto at = std::find(nodes.begin(), nodes.end(), node);
+      if (at == nodes.end()) {
+        nodes.push_back(node);
+        current.push_back(sign * i);
+      } else {
+        current[static_cast<std::size_t>(at - nodes.begin())] += sign * i;
+      }
+    }
+  }
+  return current;  // in order of first appearance: 1, 2, 3 / the pair / the phase, as BusFault::nodes
+}
+
+// Worst relative difference between the study and the power flow over every fault of `r`.
+double worst_against_powerflow(const network::Network& sc_net, const ShortCircuitResult& r, double r_fault,
+                               const std::vector<std::string>& only = {}) {
+  double worst = 0.0;
+  std::string where;
+  for (const BusFault& f : r.faults) {
+    if (!only.empty() && std::find(only.begin(), only.end(), f.bus) == only.end()) continue;
+    network::Network net = sc_net;
+    net.loads.push_back(fault_as_load(f, r_fault));
+    const std::vector<C> i = load_currents(solve(net), net.loads.back());
+    EXPECT_EQ(i.size(), f.current_a.size()) << f.bus;
+    for (std::size_t k = 0; k < std::min(i.size(), f.current_a.size()); ++k) {
+      const double d = std::abs(f.current_a[k] - i[k]) / std::abs(i[k]);
+      if (d > worst) {
+        worst = d;
+        where = f.bus + " " + fault_kind_name(f.kind) + " node " + std::to_string(f.nodes[k]);
+      }
+    }
+  }
+  std::cout << "worst relative difference " << worst << " at " << where << "\n";
+  return worst;
+}
+
+// Both are direct solves of the same linear network (the power flow with only constant-Z loads
+// converges in its first iteration); the difference is round-off, amplified by the matrix's
+// condition (KLU rcond 4.5e-8: 1e-6 ohm switches beside 0.1 ohm lines). 1e-7 bounds that with
+// margin and is far below what any protection study resolves.
+constexpr double kRel = 1e-7;
+
+TEST(ShortCircuitIeee123, EveryFaultWithHalfAnOhmMatchesThePowerFlowWithTheFaultAsALoad) {
+  const network::Network sc_net = short_circuit_network(ieee123());
+  const double r_fault = 0.5;
+  const ShortCircuitResult r = short_circuit_study(sc_net, {.r_fault_ohm = r_fault});
+  EXPECT_GT(r.buses_studied, 120u);
+  EXPECT_LT(worst_against_powerflow(sc_net, r, r_fault), kRel);
+}
+
+TEST(ShortCircuitIeee123, NearlyBoltedFaultsMatchThePowerFlowToo) {
+  const network::Network sc_net = short_circuit_network(ieee123());
+  const double r_fault = 1e-3;
+  const ShortCircuitResult r = short_circuit_study(sc_net, {.r_fault_ohm = r_fault});
+  EXPECT_LT(worst_against_powerflow(sc_net, r, r_fault, {"150", "13", "60", "76", "97", "11", "26", "114"}), kRel);
+}
+
+TEST(ShortCircuitIeee123, FaultCurrentsFallAlongTheMainFeeder) {
+  // Bolted 3ph positive-sequence current: every line adds impedance, so it falls bus after bus.
+  const ShortCircuitResult r = short_circuit_study(ieee123());
+  double previous = INFINITY;
+  for (const std::string bus : {"150r", "149", "1", "7", "8", "13", "152", "52", "53", "54", "57", "60"}) {
+    const auto f = std::find_if(r.faults.begin(), r.faults.end(), [&](const BusFault& x) {
+      return x.bus == bus && x.kind == FaultKind::three_phase;
+    });
+    ASSERT_NE(f, r.faults.end()) << bus;
+    const double i = std::abs(positive_sequence_a(*f));
+    EXPECT_LT(i, previous) << bus;
+    previous = i;
+  }
+}
+
+}  // namespace
+}  // namespace nmg::powerflow
