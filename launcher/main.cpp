@@ -77,6 +77,18 @@ int main(int argc, char** argv) {
   pf_cmd->add_flag("--constant-impedance", pf.constant_impedance, "every load as constant impedance");
   pf_cmd->add_option("--out", pf.out, "CSV file to write")->required();
 
+  nmg::launcher::FeederOptions fs;
+  auto* fs_cmd = app.add_subcommand("faultstudy", "Short-circuit study of the grid-connected feeder (source impedance, "
+                                                  "regulators at fixed taps, no loads): 3ph, LL and SLG fault currents "
+                                                  "at every bus as CSV: bus,fault,phases,phase,i_a,angle_deg "
+                                                  "(docs/faultstudy.md)");
+  fs_cmd->add_option("feeder", fs.feeder, "OpenDSS master file")->required()->check(CLI::ExistingFile);
+  fs_cmd->add_option("--taps", fs.taps, "fixed regulator taps, e.g. creg1a=7,creg2a=-1 (default: the file's)");
+  fs_cmd->add_option("--r-fault-ohm", fs.r_fault_ohm, "fault resistance from each faulted phase to the fault point "
+                                                      "(default 0: bolted)")
+      ->check(CLI::NonNegativeNumber);
+  fs_cmd->add_option("--out", fs.out, "CSV file to write")->required();
+
   nmg::launcher::FeederOptions ex;
   auto* ex_cmd = app.add_subcommand("export-network", "Write the assembled network (nodes; branches with R, L, C; "
                                                       "switch states; sources; loads) as JSON (docs/network_json.md)");
@@ -115,6 +127,7 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return validate(validate_path);
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
+    if (*fs_cmd) return nmg::launcher::faultstudy_command(fs);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
     if (*fault_cmd) return nmg::launcher::fault_command(fault);
     if (*served_cmd) return nmg::launcher::served_load_command(served);

@@ -1,7 +1,11 @@
 #include "network_commands.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <functional>
+#include <stdexcept>
 
 #include "nmg/feeder/describe_network.hpp"
 #include "nmg/feeder/layout_check.hpp"
@@ -11,15 +15,22 @@
 #include "nmg/network/dss_error.hpp"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
+#include "nmg/powerflow/fault_csv.hpp"
 #include "nmg/powerflow/powerflow.hpp"
+#include "nmg/powerflow/short_circuit.hpp"
 #include "nmg/powerflow/voltage_csv.hpp"
 
 namespace nmg::launcher {
 
 namespace {
 
-// Bad input (feeder file, taps, layout) is exit 2 with the reader's message,
-// which names the file, line and element.
+// An --out file that cannot be created: bad input, like a missing feeder.
+struct OutputFileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Bad input (feeder file, taps, layout, an --out that cannot be created) is exit 2 with
+// the reader's message, which names the file, line and element.
 int guarded(const char* command, const std::function<void()>& body) {
   try {
     body();
@@ -30,6 +41,8 @@ int guarded(const char* command, const std::function<void()>& body) {
     std::fprintf(stderr, "nmg %s: bad input: %s\n", command, e.what());
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "nmg %s: bad input: --taps: %s\n", command, e.what());
+  } catch (const OutputFileError& e) {
+    std::fprintf(stderr, "nmg %s: bad input: --out: %s\n", command, e.what());
   }
   return 2;
 }
@@ -38,6 +51,12 @@ network::Network read_feeder(const FeederOptions& opt) {
   network::Network net = network::read_opendss(opt.feeder);
   if (!opt.taps.empty()) network::set_regulator_taps(net, network::parse_tap_steps(opt.taps));
   return net;
+}
+
+std::ofstream open_output(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw OutputFileError("cannot write " + path + ": " + std::strerror(errno));
+  return out;
 }
 
 }  // namespace
@@ -50,6 +69,19 @@ int powerflow_command(const FeederOptions& opt) {
     powerflow::write_voltage_csv(r, opt.out);
     std::fprintf(stderr, "nmg powerflow: %zu node-phases, %d iterations, %.1f ms, written to %s\n",
                  r.voltages.size(), r.iterations, r.solve_seconds * 1e3, opt.out.c_str());
+  });
+}
+
+int faultstudy_command(const FeederOptions& opt) {
+  return guarded("faultstudy", [&] {
+    const network::Network net = read_feeder(opt);
+    const powerflow::ShortCircuitResult r = powerflow::short_circuit_study(net, {.r_fault_ohm = opt.r_fault_ohm});
+    std::ofstream out = open_output(opt.out);  // after the study: bad input elsewhere leaves no empty file
+    powerflow::write_fault_csv(r, out);
+    out.close();
+    if (!out) throw std::runtime_error("error writing " + opt.out);
+    std::fprintf(stderr, "nmg faultstudy: %zu faults at %zu buses, %.1f ms, written to %s (format: docs/faultstudy.md)\n",
+                 r.faults.size(), r.buses_studied, r.solve_seconds * 1e3, opt.out.c_str());
   });
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// `nmg powerflow` and `nmg export-network`: the feeder on its own, without a run.
+// `nmg powerflow`, `nmg faultstudy` and `nmg export-network`: the feeder on its own, without a run.
 #include <string>
 
 namespace nmg::launcher {
@@ -10,10 +10,12 @@ struct FeederOptions {
   std::string out;           // output file
   bool constant_impedance = false;  // powerflow: every load as constant Z (what the EMT solves)
   bool nmg = false;                 // export: the islanded 7-MG layout with its inverter slots
+  double r_fault_ohm = 0.0;         // faultstudy: from each faulted phase to the fault point
 };
 
 // Exit code: 0 written, 2 bad input (file, line or field named), 1 failed.
 int powerflow_command(const FeederOptions& opt);
+int faultstudy_command(const FeederOptions& opt);
 int export_network_command(const FeederOptions& opt);
 
 }  // namespace nmg::launcher

@@ -103,5 +103,57 @@ TEST(PowerflowCommand, ATruncatedFeederFileIsBadInputNamingTheFile) {
   EXPECT_NE(f.stderr_text.find(broken), std::string::npos) << f.stderr_text;
 }
 
+const std::string kIeee123 = "configs/ieee123/IEEE123Master_IEEElengths.dss";
+
+// `nmg faultstudy` as a user runs it: every bus, each fault type with its phases.
+TEST(FaultstudyCommand, WritesTheFaultsOfEveryBusOfIeee123) {
+  const std::string out = fresh_dir("faultstudy") + "/faults.csv";
+  const Finished f = run_nmg({"faultstudy", source_path(kIeee123), "--taps", "creg1a=7,creg2a=-1", "--out", out});
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const std::vector<std::string> rows = csv_rows(out);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front(), "bus,fault,phases,phase,i_a,angle_deg");
+  std::map<std::string, int> per_fault;
+  for (const std::string& row : rows)
+    if (row.rfind("13,", 0) == 0) ++per_fault[row.substr(3, row.find(',', 3) - 3)];
+  EXPECT_EQ(per_fault["3ph"], 4);  // phases 1, 2, 3 and the positive sequence
+  EXPECT_EQ(per_fault["ll"], 6);   // three pairs, two phases each
+  EXPECT_EQ(per_fault["slg"], 3);
+}
+
+TEST(FaultstudyCommand, AnUnknownRegulatorIsBadInputNamingIt) {
+  const Finished f = run_nmg({"faultstudy", source_path(kIeee123), "--taps", "creg9z=3", "--out",
+                              fresh_dir("faultstudy_taps") + "/f.csv"});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("--taps"), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("creg9z"), std::string::npos) << f.stderr_text;
+}
+
+TEST(FaultstudyCommand, AnUnreadableFeederIsBadInputNamingTheFileAndLine) {
+  const std::string feeder = source_path("tests/bad_inputs/feeders/undefined_linecode.dss");
+  const std::string out = fresh_dir("faultstudy_feeder") + "/f.csv";
+  const Finished f = run_nmg({"faultstudy", feeder, "--out", out});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find(feeder + ":3"), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("'1x' is not defined"), std::string::npos) << f.stderr_text;
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing half-written
+  EXPECT_EQ(run_nmg({"faultstudy", "/nonexistent/feeder.dss", "--out", out}).exit_code, 2);
+}
+
+TEST(FaultstudyCommand, AnUnwritableOutputIsBadInputNamingIt) {
+  const std::string out = "/nonexistent-folder/faults.csv";
+  const Finished f = run_nmg({"faultstudy", source_path(kIeee123), "--out", out});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("--out"), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find(out), std::string::npos) << f.stderr_text;
+}
+
+TEST(FaultstudyCommand, ANegativeFaultResistanceIsBadInput) {
+  const Finished f = run_nmg({"faultstudy", source_path(kIeee123), "--r-fault-ohm", "-1", "--out",
+                              fresh_dir("faultstudy_rf") + "/f.csv"});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("--r-fault-ohm"), std::string::npos) << f.stderr_text;
+}
+
 }  // namespace
 }  // namespace nmg::test
