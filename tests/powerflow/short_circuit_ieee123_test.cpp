@@ -132,5 +132,50 @@ TEST(ShortCircuitIeee123, FaultCurrentsFallAlongTheMainFeeder) {
   }
 }
 
+// Bus 13 by hand: 1200 ft of IEEE configuration 1 from the substation (L115, L3, L7, L10),
+// with the configuration's impedance matrix as the IEEE 123 document prints it (ohm/mile) and
+// its transposed equivalent Z1 = mean(self) - mean(mutual), Z0 = mean(self) + 2 mean(mutual).
+// The line is not transposed, so the phases differ by up to 15 %; the transposed equivalent
+// should still give the positive-sequence 3ph current and the phase-averaged SLG current to
+// about 1 %, so 2 % is asked. Regulators at neutral (the file's taps), loads out.
+TEST(ShortCircuitIeee123, Bus13AgreesWithTheTransposedEquivalentOfIeeeConfiguration1) {
+  const ShortCircuitResult r =
+      short_circuit_study(network::read_opendss(kSource / "configs/ieee123/IEEE123Master_IEEElengths.dss"));
+  const C self = (C(0.4576, 1.0780) + C(0.4666, 1.0482) + C(0.4615, 1.0651)) / 3.0;
+  const C mutual = (C(0.1560, 0.5017) + C(0.1535, 0.3849) + C(0.1580, 0.4236)) / 3.0;
+  const double miles = 1200.0 / 5280.0;
+  const C z_source(0.0, 1e-4);  // the master's Vsource; RG1 (3.5e-5 ohm) and Sw1 are far smaller than the line
+  const C z1 = z_source + (self - mutual) * miles, z0 = z_source + (self + 2.0 * mutual) * miles;
+  const double v = 4160.0 / std::sqrt(3.0);
+  double slg_mean = 0.0, three_phase = 0.0;
+  for (const BusFault& f : r.faults) {
+    if (f.bus != "13") continue;
+    if (f.kind == FaultKind::three_phase) three_phase = std::abs(positive_sequence_a(f));
+    if (f.kind == FaultKind::line_to_ground) slg_mean += std::abs(f.current_a[0]) / 3.0;
+  }
+  std::cout << "bus 13: 3ph " << three_phase << " A (hand " << v / std::abs(z1) << "), SLG mean " << slg_mean
+            << " A (hand " << 3.0 * v / std::abs(2.0 * z1 + z0) << ")\n";
+  EXPECT_NEAR(three_phase, v / std::abs(z1), 0.02 * three_phase);
+  EXPECT_NEAR(slg_mean, 3.0 * v / std::abs(2.0 * z1 + z0), 0.02 * slg_mean);
+}
+
+// The study keeps the lines' shunt charging (the power flow's line model); the classical
+// method leaves it out. On this 4.16 kV feeder of short overhead lines that choice is below
+// any engineering resolution: it is checked here, and the number is in docs/faultstudy.md.
+TEST(ShortCircuitIeee123, LineChargingMovesNoFaultCurrentByMoreThanATenthOfAPercent) {
+  const network::Network net = ieee123();
+  network::Network uncharged = net;
+  for (network::Line& l : uncharged.lines) l.c_farad.setZero();
+  const ShortCircuitResult with = short_circuit_study(net), without = short_circuit_study(uncharged);
+  ASSERT_EQ(with.faults.size(), without.faults.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < with.faults.size(); ++k)
+    for (std::size_t p = 0; p < with.faults[k].current_a.size(); ++p)
+      worst = std::max(worst, std::abs(with.faults[k].current_a[p] - without.faults[k].current_a[p]) /
+                                  std::abs(without.faults[k].current_a[p]));
+  std::cout << "line charging: worst relative change of a fault current " << worst << "\n";
+  EXPECT_LT(worst, 1e-3);
+}
+
 }  // namespace
 }  // namespace nmg::powerflow
