@@ -101,6 +101,56 @@ TEST(ShortCircuit, BoltedThreePhaseIsTheBreakersClosedResistance) {
   for (double e : run.worst_error_a) EXPECT_LT(e, 1e-2);
 }
 
+// The DC offset: an SLG closing at a known point on the wave behind a series R-L. The current
+// is the steady state plus the offset that makes it start from zero, decaying with tau = L/R:
+//   i(t) = Re(I e^{j w t}) - Re(I e^{j w t*}) e^{-(t - t*)/tau},  I = E / (R + j w L),
+// with t* half a step into the closing step, where the trapezoidal rule puts a switching
+// (as the closing monitor's analytic inrush, closing_monitor_test.cpp).
+TEST(ShortCircuit, DcOffsetOfAFaultAtAKnownPointOnTheWaveIsTheRlTransient) {
+  constexpr double kR = 0.4, kL = 8e-3;  // X/R = 7.5: tau = 20 ms, a large offset
+  feeder::CircuitDescription d = source_and_bus();
+  d.resistors.clear();
+  std::vector<emt::NodeIndex> src, bus;
+  for (int p = 1; p <= 3; ++p) {
+    src.push_back(d.node("src", p));
+    bus.push_back(d.node("f", p));
+  }
+  d.lines.push_back({"rl", src, bus, Eigen::MatrixXd::Identity(3, 3) * kR, Eigen::MatrixXd::Identity(3, 3) * kL,
+                     Eigen::MatrixXd::Zero(3, 3)});
+  feeder::AssembledCircuit c = feeder::build_emt_circuit(std::move(d));
+  // Phase a closes at its voltage zero crossing going up (cos(w t) = 0 at t = 3T/4 + kT):
+  // the worst case for the offset of an inductive circuit. 12.5 ms is 625 steps.
+  const ShortCircuit s{.bus = "f", .phases = {true, false, false}, .grounded = true, .r_ohm = 0.0,
+                       .r_ground_ohm = 0.0, .on_ns = 12'500'000, .off_ns = 200'000'000};
+  ShortCircuits shorts(c, {s}, kStepNs);
+  emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
+  sim.initialize_zero_state();
+  const double r_loop = kR + 2.0 * kBoltedFaultOhm, tau_s = kL / r_loop;
+  const std::complex<double> i_phasor = kPeakV / std::complex<double>(r_loop, kOmega * kL);
+  const double t_star = 12.5e-3 + kStepNs * 1e-9 / 2.0;
+  const auto want = [&](double t) {
+    return (i_phasor * std::polar(1.0, kOmega * t)).real() -
+           (i_phasor * std::polar(1.0, kOmega * t_star)).real() * std::exp(-(t - t_star) / tau_s);
+  };
+  double worst = 0.0, largest = 0.0;
+  for (int k = 0; k < 5000; ++k) {  // 0.1 s: five tau
+    shorts.apply_due(sim);
+    sim.step();
+    if (!shorts.active(0)) continue;
+    const double i = shorts.current_a(0)[0];
+    worst = std::max(worst, std::abs(i - want(sim.time_s())));
+    largest = std::max(largest, std::abs(i));
+  }
+  // The first peak with the full offset: about 1 + exp(-pi R / (w L)) = 1.66 times the
+  // symmetrical peak at X/R 7.5.
+  EXPECT_GT(largest, 1.6 * std::abs(i_phasor));
+  // Trapezoidal error: (w h)^2 / 12 of the 60 Hz part and (h / tau)^2 of the decay, times
+  // ten, plus the 1 MOhm leak (mA), as the closing monitor's bound.
+  const double tol = 10.0 * std::abs(i_phasor) * (std::pow(kOmega * kStepNs * 1e-9, 2) / 12.0 +
+                                                  std::pow(kStepNs * 1e-9 / tau_s, 2)) + 0.01;
+  EXPECT_LT(worst, tol) << "largest " << largest;
+}
+
 TEST(ShortCircuit, RefusesWhatDoesNotFitTheFeeder) {
   const auto error = [](ShortCircuit s) -> std::string {
     feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
