@@ -60,6 +60,23 @@ TEST(Fig6Script, MarksBreakerClosingsAndGroupsSimultaneousOnes) {
   EXPECT_EQ(apart.closings.size(), 2u);
 }
 
+TEST(Fig6Script, ShadesEachShortWithItsBusAndPhases) {
+  Scenario s = testing::scenario(1, 1);
+  ShortCircuitConfig f;
+  f.bus = "60";
+  f.phases = {true, false, false};
+  f.grounded = true;
+  f.window = {8'000'000'000, 8'100'000'000};
+  s.faults.shorts.push_back(f);
+  const Table plant = series({"ibr1_p_w"}, {{1}, {2}}, 20.0);
+  const Fig6Plot p = fig6_plot(plant, s, {{1, 5.0}}, 400.0);
+  ASSERT_EQ(p.shorts.size(), 1u);
+  EXPECT_EQ(p.shorts[0].label, "short at 60 (ag)");
+  const std::string gp = fig6_script(p);
+  EXPECT_TRUE(has(gp, "set object 1 rect from 8, graph 0 to 8.0999999999999996, graph 1 behind"));
+  EXPECT_TRUE(has(gp, "set label 2 'short at 60 (ag)' at 8.0999999999999996, graph 0.03"));  // after the closing's label 1
+}
+
 TEST(Fig6Script, AnEmptyPlantHasNothingToPlot) {
   EXPECT_THROW(fig6_plot(series({"ibr1_p_w"}, {}), testing::scenario(1, 0), {}, 400.0), std::runtime_error);
 }

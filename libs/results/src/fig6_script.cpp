@@ -75,6 +75,9 @@ void write_preamble(std::ostream& out, const Fig6Plot& p) {
   for (const auto& m : p.closings)
     out << "set arrow from " << round_trip_number(m.time_s) << ", graph 0 to " << round_trip_number(m.time_s)
         << ", graph 1 nohead dashtype 2 linecolor rgb 'gray30'\n";
+  for (std::size_t k = 0; k < p.shorts.size(); ++k)
+    out << "set object " << k + 1 << " rect from " << round_trip_number(p.shorts[k].from_s) << ", graph 0 to "
+        << round_trip_number(p.shorts[k].to_s) << ", graph 1 behind fillcolor rgb '#f08080' fillstyle solid 0.6 noborder\n";
   out << "set multiplot layout " << kQuantities.size() << ",1 title " << quoted(p.title)
       << " font 'sans,22' margins 0.08,0.86,0.05,0.95 spacing 0,0.012\n";
 }
@@ -115,6 +118,9 @@ void write_panel_axes(std::ostream& out, const Fig6Plot& p, std::size_t panel) {
   for (std::size_t m = 0; m < p.closings.size(); ++m)
     out << "set label " << m + 1 << " " << quoted(p.closings[m].label) << " at "
         << round_trip_number(p.closings[m].time_s) << ", graph 0.97 right rotate by 90 front\n";
+  for (std::size_t k = 0; k < p.shorts.size(); ++k)
+    out << "set label " << p.closings.size() + k + 1 << " " << quoted(p.shorts[k].label) << " at "
+        << round_trip_number(p.shorts[k].to_s) << ", graph 0.03 left rotate by 90 front textcolor rgb '#b22222'\n";
 }
 
 void write_empty_panel(std::ostream& out, const Fig6Plot& p, Quantity q) {
@@ -152,6 +158,13 @@ Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breake
     p.ibrs.push_back(line);
   }
   p.closings = grouped_closings(s, breaker_close_time_s, p.t_end_s - p.t_begin_s);
+  for (const ShortCircuitConfig& f : s.faults.shorts) {
+    std::string phases;
+    for (std::size_t k = 0; k < 3; ++k)
+      if (f.phases[k]) phases += "abc"[k];
+    p.shorts.push_back({"short at " + f.bus + " (" + phases + (f.grounded ? "g" : "") + ")",
+                        static_cast<double>(f.window.start_ns) * 1e-9, static_cast<double>(f.window.end_ns) * 1e-9});
+  }
   return p;
 }
 

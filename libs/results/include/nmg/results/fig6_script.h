@@ -2,7 +2,7 @@
 // fig6.gp: a gnuplot script drawing the paper's Fig. 6 for one run, five
 // stacked panels over a shared time axis (P in kW, f in Hz, Q in kvar, V in
 // V peak with V* +-5 %, the phase theta in deg), one line per IBR, a dashed
-// vertical line at each breaker closing. It reads plant.csv by column name,
+// vertical line at each breaker closing, a shaded band over each electrical short. It reads plant.csv by column name,
 // so a user can edit it and re-run it in the run folder (`gnuplot fig6.gp`).
 // A quantity the plant does not record leaves its panel empty, marked so.
 #include <array>
@@ -32,6 +32,11 @@ struct Fig6Plot {
   double v_star_v = 0;
   std::vector<Line> ibrs;
   std::vector<Mark> closings;  // grouped: closings too close to tell apart share one label
+  struct Span {
+    std::string label;
+    double from_s = 0, to_s = 0;
+  };
+  std::vector<Span> shorts;  // the scenario's electrical faults (faults[].short)
 };
 
 // What to draw for this run; throws std::runtime_error if plant.csv has no rows.
