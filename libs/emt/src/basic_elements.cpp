@@ -32,6 +32,7 @@ Inductor::Inductor(std::string name, NodeIndex a, NodeIndex b, double l_h)
 void Inductor::prepare(const PrepareContext& ctx) { rl_.configure_rl(scalar(0.0), scalar(l_h_), ctx.step_s); }
 void Inductor::stamp_matrix(MatrixStamper& m) const { stamp_branch_conductance<1>(m, a_, b_, rl_.conductance_s()); }
 void Inductor::stamp_history(RhsView rhs) const { inject_branch_current<1>(rhs, a_, b_, rl_.history_a()); }
+void Inductor::set_next_step_rule(IntegrationRule rule) { rl_.set_history_rule(rule); }
 void Inductor::update(SolutionView x) { rl_.advance(branch_voltage<1>(x, a_, b_)); }
 void Inductor::initialize_from_phasors(const PhasorView& v, double omega_rad_s) {
   rl_.set_steady_state(v.branch_voltage<1>(a_, b_), omega_rad_s);
@@ -46,6 +47,7 @@ Capacitor::Capacitor(std::string name, NodeIndex a, NodeIndex b, double c_f)
 void Capacitor::prepare(const PrepareContext& ctx) { c_.configure(scalar(c_f_), ctx.step_s); }
 void Capacitor::stamp_matrix(MatrixStamper& m) const { stamp_branch_conductance<1>(m, a_, b_, c_.conductance_s()); }
 void Capacitor::stamp_history(RhsView rhs) const { inject_branch_current<1>(rhs, a_, b_, c_.history_a()); }
+void Capacitor::set_next_step_rule(IntegrationRule rule) { c_.set_history_rule(rule); }
 void Capacitor::update(SolutionView x) { c_.advance(branch_voltage<1>(x, a_, b_)); }
 void Capacitor::initialize_from_phasors(const PhasorView& v, double omega_rad_s) {
   c_.set_steady_state(v.branch_voltage<1>(a_, b_), omega_rad_s);

@@ -10,7 +10,7 @@ void Switch::set_closed(bool closed) {
   if (closed == closed_) return;
   this->closed_ = closed;
   on_state_change();
-  request_restamp();
+  request_restamp(RestampCause::topology_change);
 }
 
 template <int N>

@@ -41,8 +41,18 @@ void ImpedanceLoad<N>::prepare(const PrepareContext& ctx) {
 
 template <int N>
 void ImpedanceLoad<N>::refresh_history() {
-  ih_l_a_ = g_l_s_.cwiseProduct(v_v_) + i_l_a_;
-  ih_c_a_ = -(g_c_s_.cwiseProduct(v_v_) + i_c_a_);
+  set_next_step_rule(IntegrationRule::trapezoidal);
+}
+
+template <int N>
+void ImpedanceLoad<N>::set_next_step_rule(IntegrationRule rule) {
+  if (rule == IntegrationRule::trapezoidal) {
+    ih_l_a_ = g_l_s_.cwiseProduct(v_v_) + i_l_a_;
+    ih_c_a_ = -(g_c_s_.cwiseProduct(v_v_) + i_c_a_);
+  } else {  // backward Euler at h/2, the same G_L and G_C
+    ih_l_a_ = i_l_a_;
+    ih_c_a_ = -g_c_s_.cwiseProduct(v_v_);
+  }
   ih_a_ = ih_l_a_ + ih_c_a_;
 }
 

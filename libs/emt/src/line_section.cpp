@@ -50,6 +50,13 @@ void LineSection<N>::stamp_history(RhsView rhs) const {
 }
 
 template <int N>
+void LineSection<N>::set_next_step_rule(IntegrationRule rule) {
+  series_.set_history_rule(rule);
+  shunt_from_.set_history_rule(rule);
+  shunt_to_.set_history_rule(rule);
+}
+
+template <int N>
 void LineSection<N>::update(SolutionView x) {
   const Vec<N> v_from = node_voltages<N>(x, from_);
   const Vec<N> v_to = node_voltages<N>(x, to_);

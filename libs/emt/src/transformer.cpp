@@ -118,7 +118,7 @@ void Transformer<W>::set_tap(int winding, double tap) {
   detail::require_positive(tap, this->name(), "tap");
   p_.windings[static_cast<std::size_t>(winding)].tap = tap;
   if (step_s_ > 0.0) configure();
-  this->request_restamp();
+  this->request_restamp(RestampCause::parameter_change);
 }
 
 template <int W>
@@ -135,6 +135,11 @@ void Transformer<W>::stamp_history(RhsView rhs) const {
   for (std::size_t leg = 0; leg < static_cast<std::size_t>(legs()); ++leg) {
     inject_branch_current<W>(rhs, from_[leg], to_[leg], legs_[leg].history_a());
   }
+}
+
+template <int W>
+void Transformer<W>::set_next_step_rule(IntegrationRule rule) {
+  for (RlCompanion<W>& leg : legs_) leg.set_history_rule(rule);
 }
 
 template <int W>

@@ -32,16 +32,24 @@ void BridgeBranch::stamp_matrix(emt::MatrixStamper& m) const {
 }
 
 void BridgeBranch::stamp_sources(emt::RhsView rhs, double /*t_next_s*/) const {
-  for (int k = 0; k < 3; ++k) rhs[to_[static_cast<std::size_t>(k)]] += 2.0 * g_s_ * e_avg_v_[k];
+  const double gain = source_gain_s();
+  for (int k = 0; k < 3; ++k) rhs[to_[static_cast<std::size_t>(k)]] += gain * e_avg_v_[k];
 }
 
 void BridgeBranch::stamp_history(emt::RhsView rhs) const {
   for (int k = 0; k < 3; ++k) rhs[to_[static_cast<std::size_t>(k)]] += ih_a_[k];
 }
 
+void BridgeBranch::set_next_step_rule(emt::IntegrationRule rule) {
+  rule_ = rule;
+  // Backward Euler at h/2: G 2L/h i(n) = (1 + B)/2 i(n).
+  ih_a_ = rule == emt::IntegrationRule::trapezoidal ? emt::Vec<3>(-g_s_ * v_v_ + b_ * i_a_)
+                                                     : emt::Vec<3>(0.5 * (1.0 + b_) * i_a_);
+}
+
 void BridgeBranch::update(emt::SolutionView x) {
   v_v_ = emt::node_voltages<3>(x, to_);
-  i_a_ = -g_s_ * v_v_ + ih_a_ + 2.0 * g_s_ * e_avg_v_;
+  i_a_ = -g_s_ * v_v_ + ih_a_ + source_gain_s() * e_avg_v_;
   refresh_history();
 }
 

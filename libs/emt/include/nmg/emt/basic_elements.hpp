@@ -14,6 +14,7 @@ class Resistor final : public ComponentImpl<Resistor> {
   void prepare(const PrepareContext&) override {}
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView) const override {}
+  void set_next_step_rule(IntegrationRule) override {}
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override { i_a_ = 0.0; }
@@ -35,6 +36,7 @@ class Inductor final : public ComponentImpl<Inductor> {
   void prepare(const PrepareContext& ctx) override;
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView rhs) const override;
+  void set_next_step_rule(IntegrationRule rule) override;
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override;
@@ -54,6 +56,7 @@ class Capacitor final : public ComponentImpl<Capacitor> {
   void prepare(const PrepareContext& ctx) override;
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView rhs) const override;
+  void set_next_step_rule(IntegrationRule rule) override;
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override;

@@ -40,6 +40,7 @@ class Breaker final : public ComponentImpl<Breaker<N>, Switch> {
   void prepare(const PrepareContext&) override {}
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView) const override {}
+  void set_next_step_rule(IntegrationRule) override {}
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override { i_a_.setZero(); }

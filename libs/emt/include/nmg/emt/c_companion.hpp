@@ -1,7 +1,9 @@
 #pragma once
 // Trapezoidal companion of an N x N (nodal) capacitance matrix C:
 //   i(n+1) = G v(n+1) + ih(n),  G = 2C/h,  ih(n) = -(G v(n) + i(n)).
+// Backward Euler at h/2 has the same G = C/(h/2) and the history ih(n) = -G v(n).
 
+#include "nmg/emt/integration_rule.hpp"
 #include "nmg/emt/types.hpp"
 
 namespace nmg::emt {
@@ -17,6 +19,11 @@ class CCompanion {
 
   const Mat<N>& conductance_s() const { return g_s_; }
   const Vec<N>& history_a() const { return ih_a_; }
+  /// The history of the present state for a next step by `rule` (advance() leaves the
+  /// trapezoidal one).
+  void set_history_rule(IntegrationRule rule) {
+    ih_a_ = rule == IntegrationRule::trapezoidal ? Vec<N>(-(g_s_ * v_v_ + i_a_)) : Vec<N>(-(g_s_ * v_v_));
+  }
   const Vec<N>& current_a() const { return i_a_; }
   const Vec<N>& voltage_v() const { return v_v_; }
 
@@ -40,7 +47,7 @@ class CCompanion {
   }
 
  private:
-  void refresh_history() { ih_a_ = -(g_s_ * v_v_ + i_a_); }
+  void refresh_history() { set_history_rule(IntegrationRule::trapezoidal); }
 
   Mat<N> g_s_ = Mat<N>::Zero();
   Vec<N> i_a_ = Vec<N>::Zero();

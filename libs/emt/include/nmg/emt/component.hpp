@@ -3,10 +3,12 @@
 // never knows what a component is.
 //   prepare(ctx)            once, with the step size and the first extra unknown;
 //   stamp_matrix(m)         at finalize and whenever the component asked for a restamp;
-//   stamp_sources(rhs, t)   every step, before the solve: source values at t_{n+1}
-//                           (only components with has_sources());
+//   stamp_sources(rhs, t)   every step, before the solve: source values at the end t of
+//                           the step (only components with has_sources());
 //   update(x)               every step, after the solve: new currents and history;
-//   stamp_history(rhs)      the history currents of the present state, for the next step.
+//   stamp_history(rhs)      the history currents of the present state, for the next step;
+//   set_next_step_rule(r)   across a switching event: recomputes the history of the
+//                           present state for a step by rule r (integration_rule.hpp).
 // The simulation calls update and stamp_history back to back through advance(), one
 // virtual call per component and step while the component is hot in cache; derive
 // from ComponentImpl<Self> to get it. Nothing on these paths may allocate, lock or log.
@@ -15,12 +17,17 @@
 #include <string>
 #include <vector>
 
+#include "nmg/emt/integration_rule.hpp"
 #include "nmg/emt/phasor.hpp"
 #include "nmg/emt/stamp.hpp"
 
 namespace nmg::emt {
 
 class RestampQueue;
+
+/// Why a component asks for a restamp: a topology change (a switch) is a discontinuity
+/// that critical damping adjustment steps across; a parameter change (a tap) is not.
+enum class RestampCause { parameter_change, topology_change };
 
 struct PrepareContext {
   double step_s;
@@ -50,6 +57,11 @@ class Component {
   virtual void stamp_sources(RhsView /*rhs*/, double /*t_next_s*/) const {}
   /// Adds the history currents of the present state (used by the next step).
   virtual void stamp_history(RhsView rhs) const = 0;
+  /// Recomputes the history terms (and whatever else the rule changes) of the present
+  /// state (v, i) for a next step by `rule`; update() uses the same ones and leaves
+  /// those of a trapezoidal step. From the state alone, so the rule can change at any
+  /// step in either direction; an element without storage does nothing.
+  virtual void set_next_step_rule(IntegrationRule rule) = 0;
   /// Reads the new solution, updates the currents and the next history terms.
   virtual void update(SolutionView x) = 0;
   /// update(x), then stamp_history(next_history).
@@ -70,7 +82,7 @@ class Component {
  protected:
   /// Asks the simulation to restamp this component and refactor before the next step
   /// (breaker state, tap). Without a simulation the next build uses the new values anyway.
-  void request_restamp();
+  void request_restamp(RestampCause cause);
 
  private:
   friend class RestampQueue;
@@ -98,8 +110,10 @@ class ComponentImpl : public Base {
 class RestampQueue {
  public:
   void reserve(std::size_t capacity);
-  void push(Component& c);
+  void push(Component& c, RestampCause cause);
   bool empty() const { return size_ == 0; }
+  /// True if a queued request is a topology change (cleared by drain).
+  bool holds_topology_change() const { return topology_change_; }
   /// Calls f(component) for each queued component, then empties the queue.
   template <class F>
   void drain(F&& f) {
@@ -108,11 +122,13 @@ class RestampQueue {
       f(*items_[i]);
     }
     size_ = 0;
+    topology_change_ = false;
   }
 
  private:
   std::vector<Component*> items_;
   std::size_t size_ = 0;
+  bool topology_change_ = false;
 };
 
 }  // namespace nmg::emt

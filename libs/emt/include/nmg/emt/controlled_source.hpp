@@ -25,6 +25,7 @@ class ControlledSource : public ComponentImpl<ControlledSource<N>> {
   bool has_sources() const override { return true; }
   void stamp_sources(RhsView rhs, double t_next_s) const override;
   void stamp_history(RhsView) const override {}
+  void set_next_step_rule(IntegrationRule) override {}
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView&, double) override {}
   void reset_state() override {}

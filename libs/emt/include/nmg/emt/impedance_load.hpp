@@ -10,6 +10,7 @@
 // third of the work of a 3x3 companion; loads are half the components of a feeder):
 //   inductor (R = 0):  G_L = h / 2L,  ih_L(n) = G_L v(n) + i_L(n)
 //   capacitor:         G_C = 2C / h,  ih_C(n) = -(G_C v(n) + i_C(n))
+// and for a backward-Euler half step, with the same G: ih_L(n) = i_L(n), ih_C(n) = -G_C v(n).
 
 #include <array>
 #include <limits>
@@ -55,6 +56,7 @@ class ImpedanceLoad final : public ComponentImpl<ImpedanceLoad<N>> {
   void prepare(const PrepareContext& ctx) override;
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView rhs) const override;
+  void set_next_step_rule(IntegrationRule rule) override;
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override;

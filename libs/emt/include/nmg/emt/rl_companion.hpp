@@ -7,9 +7,12 @@
 // holds when Gamma is singular, as for a transformer without magnetizing branch:
 //   M = (I + h/2 Gamma R)^-1,  G = M h/2 Gamma,  B = M (I - h/2 Gamma R).
 // Both reduce to the same update, so a line section and a transformer leg share it.
+// Backward Euler at h/2 has the same G in both forms and the history ih(n) = B_be i(n),
+// with B_be = G 2L/h = M = (I + B)/2 (from B = M (I - h/2 Gamma R) = 2M - I).
 
 #include <Eigen/LU>
 
+#include "nmg/emt/integration_rule.hpp"
 #include "nmg/emt/types.hpp"
 
 namespace nmg::emt {
@@ -22,6 +25,7 @@ class RlCompanion {
     const Mat<N> two_l_over_h = (2.0 / step_s) * l_h;
     g_s_ = (r_ohm + two_l_over_h).inverse();
     b_ = g_s_ * (two_l_over_h - r_ohm);
+    configure_half_step();
     form_ = Form::inductance;
     r_ohm_ = r_ohm;
     l_or_gamma_ = l_h;
@@ -34,6 +38,7 @@ class RlCompanion {
     const Mat<N> m = (Mat<N>::Identity() + half_h_gamma_r).inverse();
     g_s_ = m * (0.5 * step_s) * gamma_per_h;
     b_ = m * (Mat<N>::Identity() - half_h_gamma_r);
+    configure_half_step();
     form_ = Form::inverse_inductance;
     r_ohm_ = r_ohm;
     l_or_gamma_ = gamma_per_h;
@@ -42,6 +47,11 @@ class RlCompanion {
 
   const Mat<N>& conductance_s() const { return g_s_; }
   const Vec<N>& history_a() const { return ih_a_; }
+  /// The history of the present state for a next step by `rule` (advance() leaves the
+  /// trapezoidal one).
+  void set_history_rule(IntegrationRule rule) {
+    ih_a_ = rule == IntegrationRule::trapezoidal ? Vec<N>(g_s_ * v_v_ + b_ * i_a_) : Vec<N>(b_half_step_ * i_a_);
+  }
   const Vec<N>& current_a() const { return i_a_; }
 
   /// After the solve: the new current and the history for the next step.
@@ -76,13 +86,15 @@ class RlCompanion {
   }
 
  private:
-  void refresh_history() { ih_a_ = g_s_ * v_v_ + b_ * i_a_; }
+  void refresh_history() { set_history_rule(IntegrationRule::trapezoidal); }
+  void configure_half_step() { b_half_step_ = 0.5 * (Mat<N>::Identity() + b_); }
 
   Mat<N> g_s_ = Mat<N>::Zero();
   Mat<N> b_ = Mat<N>::Zero();
   Vec<N> i_a_ = Vec<N>::Zero();
   Vec<N> v_v_ = Vec<N>::Zero();
   Vec<N> ih_a_ = Vec<N>::Zero();
+  Mat<N> b_half_step_ = Mat<N>::Zero();  // backward Euler at h/2, switching events only
   // Parameters, kept for the phasor admittance.
   enum class Form { inductance, inverse_inductance };
   Form form_ = Form::inductance;

@@ -54,6 +54,7 @@ class Transformer final : public ComponentImpl<Transformer<W>> {
   void prepare(const PrepareContext& ctx) override;
   void stamp_matrix(MatrixStamper& m) const override;
   void stamp_history(RhsView rhs) const override;
+  void set_next_step_rule(IntegrationRule rule) override;
   void update(SolutionView x) override;
   void initialize_from_phasors(const PhasorView& v, double omega_rad_s) override;
   void reset_state() override;

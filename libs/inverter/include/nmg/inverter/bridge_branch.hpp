@@ -17,6 +17,10 @@
 // pure inductor the current at every step end is then exactly (1/L) times the integral
 // of the switched waveform (tested); R and the filter node keep the trapezoidal rule.
 // No extra unknowns and no bridge nodes: G sits on the filter-node diagonal.
+// A backward-Euler half step (critical damping adjustment across a switching event),
+//   L (i(n+1) - i(n)) + R h/2 i(n+1) = h/2 e_avg(n) - h/2 v(n+1),
+// has the same G and gives i(n+1) = -G v(n+1) + [G 2L/h i(n)] + G e_avg(n). Both half
+// steps take the whole step's e_avg, so the step's volt-seconds stay exact.
 
 #include "nmg/emt/component.hpp"
 
@@ -32,6 +36,7 @@ class BridgeBranch final : public emt::ComponentImpl<BridgeBranch> {
   bool has_sources() const override { return true; }
   void stamp_sources(emt::RhsView rhs, double t_next_s) const override;
   void stamp_history(emt::RhsView rhs) const override;
+  void set_next_step_rule(emt::IntegrationRule rule) override;
   void update(emt::SolutionView x) override;
   void initialize_from_phasors(const emt::PhasorView& v, double omega_rad_s) override;
   void reset_state() override;
@@ -47,10 +52,13 @@ class BridgeBranch final : public emt::ComponentImpl<BridgeBranch> {
   double conductance_s() const { return g_s_; }
 
  private:
-  void refresh_history() { ih_a_ = -g_s_ * v_v_ + b_ * i_a_; }
+  void refresh_history() { set_next_step_rule(emt::IntegrationRule::trapezoidal); }
+  // G times the step's volt-seconds over e_avg: 2 G over a trapezoidal step, G over a half step.
+  double source_gain_s() const { return rule_ == emt::IntegrationRule::trapezoidal ? 2.0 * g_s_ : g_s_; }
 
   emt::Nodes<3> to_;
   double g_s_ = 0.0, b_ = 0.0;
+  emt::IntegrationRule rule_ = emt::IntegrationRule::trapezoidal;  // of the coming step
   emt::Vec<3> e_avg_v_ = emt::Vec<3>::Zero();
   emt::Vec<3> i_a_ = emt::Vec<3>::Zero();
   emt::Vec<3> v_v_ = emt::Vec<3>::Zero();
