@@ -3,6 +3,7 @@ nmg_add_test(nmg_emt_tests
   SOURCES
     breaker_test.cpp
     controlled_source_test.cpp
+    critical_damping_test.cpp
     error_paths_test.cpp
     line_section_test.cpp
     phasor_test.cpp

@@ -19,8 +19,10 @@ using C = std::complex<double>;
 // state; the breaker closes. With t* the closing instant,
 //   i(t) = i_ss(t) + (i(t*) - i_ss(t*)) exp(-(t - t*)/tau),  i_ss = Re(dE/Z exp(jwt)).
 // The trapezoidal rule integrates the jump of the inductor voltage between the last open
-// sample t_n and the first closed one as a ramp: t* = t_n + h/2 to O(h^2).
-TEST(BreakerClosing, InrushIsSteadyStatePlusDecayingOffsetOfAnalyticSolution) {
+// sample t_n and the first closed one as a ramp: t* = t_n + h/2 to O(h^2). Critical
+// damping adjustment integrates the closed circuit over the whole step in two
+// backward-Euler half steps: t* = t_n, with a local error of order h^2 in that step only.
+void check_inrush_against_analytic(SwitchingDamping damping, double closing_delay_steps) {
   constexpr double r_ohm = 0.5, l_h = 5e-3, h_s = 10e-6;
   const C e1 = std::polar(1000.0, 0.0);
   const C e2 = std::polar(900.0, -20.0 * kPi / 180.0);
@@ -33,7 +35,7 @@ TEST(BreakerClosing, InrushIsSteadyStatePlusDecayingOffsetOfAnalyticSolution) {
   circuit.add<Resistor>("r", s1, m, r_ohm);
   auto& l = circuit.add<Inductor>("l", m, n, l_h);
   auto& brk = circuit.add<Breaker<1>>("brk", Nodes<1>{n}, Nodes<1>{s2}, false, bp);
-  Simulation sim(std::move(circuit), {h_s});
+  Simulation sim(std::move(circuit), {.step_s = h_s, .switching_damping = damping});
 
   // Open steady state (the 1 MOhm of the open breaker carries about 0.4 mA).
   const C z_open = r_ohm + C(0, kW60 * l_h) + bp.open_r_ohm;
@@ -47,7 +49,7 @@ TEST(BreakerClosing, InrushIsSteadyStatePlusDecayingOffsetOfAnalyticSolution) {
   for (int k = 0; k < open_steps; ++k) sim.step();
   sim.set_switch(brk, true);
   const double tau = l_h / r_total;
-  const double t_close = sim.time_s() + h_s / 2;
+  const double t_close = sim.time_s() + closing_delay_steps * h_s;
   auto steady = [&](double t) { return (i_ss * std::polar(1.0, kW60 * t)).real(); };
   const double i_at_close = (i_open * std::polar(1.0, kW60 * t_close)).real();
   const double offset = i_at_close - steady(t_close);
@@ -67,14 +69,23 @@ TEST(BreakerClosing, InrushIsSteadyStatePlusDecayingOffsetOfAnalyticSolution) {
   // Errors: the closing instant to O(h^2) and the steady-state warping (wh)^2/12, both
   // of order 1e-6 of the peak; tolerance 10 times their sum.
   const double tol = 10.0 * peak_analytic * (trapezoidal_relative_error(kW60 * h_s) + std::pow(h_s / tau, 2));
-  report("inrush max error A (peak " + std::to_string(peak_analytic) + " A)", err, tol);
+  const std::string rule = damping == SwitchingDamping::none ? "trapezoidal" : "CDA";
+  report(rule + " inrush max error A (peak " + std::to_string(peak_analytic) + " A)", err, tol);
   EXPECT_LT(err, tol);
   EXPECT_NEAR(peak_emt, peak_analytic, tol);
 }
 
+TEST(BreakerClosing, InrushIsSteadyStatePlusDecayingOffsetOfAnalyticSolution) {
+  check_inrush_against_analytic(SwitchingDamping::critical_damping_adjustment, 0.0);
+}
+
+TEST(BreakerClosing, TrapezoidalInrushIsTheAnalyticSolutionClosedHalfAStepLater) {
+  check_inrush_against_analytic(SwitchingDamping::none, 0.5);
+}
+
 // Source -> line -> bus m (load) -> breaker -> bus n (load) -> line -> bus r (load).
 struct Feeder {
-  Feeder(bool closed) {
+  explicit Feeder(bool closed, SimulationOptions options = {.step_s = 20e-6}) {
     Circuit c;
     const Nodes<3> s = c.add_three_phase_bus("s"), m = c.add_three_phase_bus("m"), n = c.add_three_phase_bus("n"),
                    r = c.add_three_phase_bus("r");
@@ -90,7 +101,7 @@ struct Feeder {
     c.add<ImpedanceLoad<3>>("load_r", delta_terminals(r), std::array{z, z_unbalanced, z});
     breaker = &c.add<Breaker<3>>("brk", m, n, closed);
     bus_r = r;
-    sim = std::make_unique<Simulation>(std::move(c), SimulationOptions{20e-6});
+    sim = std::make_unique<Simulation>(std::move(c), options);
   }
   std::unique_ptr<Simulation> sim;
   Breaker<3>* breaker;
@@ -150,6 +161,34 @@ TEST(BreakerRefactor, ReclosedBreakerMatchesCircuitBuiltClosed) {
   run_both(switched, reference, 3000, worst);
   report("reclosed vs built closed, max relative difference", worst, 1e-10);
   EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(std::abs(switched.sim->node_voltage_v(switched.bus_r[0])), 1000.0);
+  EXPECT_EQ(switched.sim->stats().fresh_factorizations, 0);
+}
+
+// A refactorization whose klu_rcond falls below fresh_factorization_rcond_ratio times
+// that of the last fresh factorization is factored afresh (new pivot order). With the
+// ratio at 1 any drop qualifies, and closing lowers rcond (the 1 mOhm poles join the
+// matrix). A fresh factorization of the matrix bit-identical to the one built closed
+// gives the same factors as that one: the waveforms then agree bit for bit, where the
+// refactored LU of ReclosedBreakerMatchesCircuitBuiltClosed agrees to rounding only.
+TEST(BreakerRefactor, RefactorizationBelowTheRcondRatioIsFactoredAfreshAndMatchesCircuitBuiltClosed) {
+  Feeder switched(false, {.step_s = 20e-6, .fresh_factorization_rcond_ratio = 1.0});
+  Feeder reference(true);
+  const double open_rcond = switched.sim->stats().rcond;
+  switched.sim->set_switch(*switched.breaker, true);
+  switched.sim->step();
+  report("closing: rcond after / before (the default ratio for a fresh factorization)",
+         switched.sim->stats().rcond / open_rcond, SimulationOptions{}.fresh_factorization_rcond_ratio);
+  ASSERT_LT(switched.sim->stats().rcond, open_rcond);  // the premise: the closing lowers rcond
+  EXPECT_EQ(switched.sim->stats().refactorizations, 1);
+  EXPECT_EQ(switched.sim->stats().fresh_factorizations, 1);
+  EXPECT_EQ(switched.sim->stats().rcond, reference.sim->stats().rcond);
+  switched.sim->initialize_zero_state();
+  reference.sim->initialize_zero_state();
+  double worst = 0.0;
+  run_both(switched, reference, 3000, worst);
+  report("fresh factorization after reclosing vs built closed, max relative difference", worst, 0.0);
+  EXPECT_EQ(worst, 0.0);
   EXPECT_GT(std::abs(switched.sim->node_voltage_v(switched.bus_r[0])), 1000.0);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the EMT tests: error bounds of the trapezoidal rule and sampling.
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -33,6 +34,25 @@ std::vector<double> record(Simulation& sim, int steps, F&& f) {
     out.push_back(f(sim));
   }
   return out;
+}
+
+/// Amplitude A of a step-to-step oscillation A (-1)^n riding on the samples x[first..]:
+/// the largest |x(n) - (x(n-1) + x(n+1))/2| / 2. On a smooth waveform it is x'' h^2 / 4.
+inline double alternating_amplitude(const std::vector<double>& x, std::size_t first) {
+  double a = 0.0;
+  for (std::size_t n = std::max<std::size_t>(first, 1); n + 1 < x.size(); ++n) {
+    a = std::max(a, std::abs(x[n] - 0.5 * (x[n - 1] + x[n + 1])) / 2.0);
+  }
+  return a;
+}
+
+/// How many times the step-to-step difference of x[first..] changes sign.
+inline int difference_sign_changes(const std::vector<double>& x, std::size_t first) {
+  int changes = 0;
+  for (std::size_t n = std::max<std::size_t>(first, 1); n + 1 < x.size(); ++n) {
+    if ((x[n] - x[n - 1]) * (x[n + 1] - x[n]) < 0.0) ++changes;
+  }
+  return changes;
 }
 
 /// Prints a measured error next to its tolerance, so that test logs carry the numbers.

@@ -1,5 +1,5 @@
-// The time loop never allocates: stepping, breaker events (restamp + klu_refactor) and
-// tap changes are counted through a replaced global operator new and SuiteSparse's
+// The time loop never allocates: stepping, breaker events (restamp + klu_refactor, and
+// the critically damped step across each) and tap changes are counted through a replaced global operator new and SuiteSparse's
 // malloc hooks. Its own executable, because the replacement is global.
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ void operator delete[](void* p, std::size_t) noexcept { release(p); }
 namespace nmg::emt::test {
 namespace {
 
-TEST(NoAllocation, StepsBreakerEventsAndTapChangesDoNotAllocate) {
+TEST(NoAllocation, StepsCriticallyDampedBreakerEventsAndTapChangesDoNotAllocate) {
   SuiteSparse_config.malloc_func = counting_malloc;
   SuiteSparse_config.calloc_func = counting_calloc;
   SuiteSparse_config.realloc_func = counting_realloc;
@@ -91,6 +91,10 @@ TEST(NoAllocation, StepsBreakerEventsAndTapChangesDoNotAllocate) {
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_EQ(sim.stats().refactorizations, 5);  // 4 breaker events and 1 tap change
+  // Each breaker event was a critically damped step (two backward-Euler half steps),
+  // none needed a fresh factorization (klu_factor allocates its numeric object).
+  EXPECT_EQ(sim.stats().critically_damped_steps, 4);
+  EXPECT_EQ(sim.stats().fresh_factorizations, 0);
 
   // The counter works: building a simulation allocates.
   g_counting = true;

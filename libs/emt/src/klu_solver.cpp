@@ -38,17 +38,34 @@ void KluSolver::factor() {
   check("klu_factor");
 }
 
-void KluSolver::refactor() {
+bool KluSolver::refactor(double fresh_below_rcond) {
   if (klu_->numeric == nullptr) {
     factor();
-    return;
+    return true;
   }
-  klu_refactor(system_.col_ptr_data(), system_.row_idx_data(), system_.values_data(), klu_->symbolic, klu_->numeric,
-               &klu_->common);
-  check("klu_refactor");
+  const int ok = klu_refactor(system_.col_ptr_data(), system_.row_idx_data(), system_.values_data(), klu_->symbolic,
+                              klu_->numeric, &klu_->common);
+  if (ok != 0 && klu_->common.status == KLU_OK) {
+    klu_rcond(klu_->symbolic, klu_->numeric, &klu_->common);
+    rcond_ = klu_->common.rcond;
+    // Written so that a NaN rcond goes on to the fresh factorization and its checks.
+    if (rcond_ >= fresh_below_rcond) {
+      check_rcond("klu_refactor");
+      return false;
+    }
+  }
+  factor();
+  return true;
 }
 
 void KluSolver::check(const char* what) {
+  check_status(what);
+  klu_rcond(klu_->symbolic, klu_->numeric, &klu_->common);
+  rcond_ = klu_->common.rcond;
+  check_rcond(what);
+}
+
+void KluSolver::check_status(const char* what) {
   klu_common& c = klu_->common;
   singular_col_ = -1;
   if (c.status == KLU_SINGULAR || (klu_->numeric == nullptr && c.status == KLU_OK)) {
@@ -58,8 +75,9 @@ void KluSolver::check(const char* what) {
   if (c.status != KLU_OK || klu_->numeric == nullptr) {
     throw SolverError(std::string(what) + " failed with KLU status " + std::to_string(c.status));
   }
-  klu_rcond(klu_->symbolic, klu_->numeric, &c);
-  rcond_ = c.rcond;
+}
+
+void KluSolver::check_rcond(const char* what) {
   // Written so that a NaN rcond (a NaN in the matrix) also fails.
   if (!(rcond_ >= min_rcond_)) {
     throw IllConditionedMatrixError(std::string(what) + ": reciprocal condition estimate " + std::to_string(rcond_) +

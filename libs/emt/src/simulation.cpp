@@ -16,6 +16,9 @@ Simulation::Simulation(Circuit circuit, SimulationOptions options)
   if (!(options_.step_s > 0.0) || !std::isfinite(options_.step_s)) {
     throw std::invalid_argument("Simulation: step_s must be finite and > 0");
   }
+  if (!(options_.fresh_factorization_rcond_ratio >= 0.0 && options_.fresh_factorization_rcond_ratio <= 1.0)) {
+    throw std::invalid_argument("Simulation: fresh_factorization_rcond_ratio must be in [0, 1]");
+  }
   const std::size_t count = circuit_.components().size();
   restamps_.reserve(count);
   unknowns_ = circuit_.node_count();
@@ -63,13 +66,16 @@ Simulation::Simulation(Circuit circuit, SimulationOptions options)
   stats_.nonzeros = system_.nonzeros();
   buffer_.assign(static_cast<std::size_t>(unknowns_) + 1, 0.0);
   history_.assign(buffer_.size(), 0.0);
-  rebuild_history();
+  rebuild_history(IntegrationRule::trapezoidal);
 }
 
-void Simulation::rebuild_history() {
+void Simulation::rebuild_history(IntegrationRule rule) {
   std::fill(history_.begin(), history_.end(), 0.0);
   const RhsView h(history_.data());
-  for (const Component* c : components_) c->stamp_history(h);
+  for (Component* c : components_) {
+    c->set_next_step_rule(rule);
+    c->stamp_history(h);
+  }
 }
 
 Simulation::~Simulation() {
@@ -80,8 +86,13 @@ void Simulation::factor_checked(bool first) {
   try {
     if (first) {
       solver_->factor();
+      pivoting_rcond_ = solver_->rcond();
     } else {
-      solver_->refactor();
+      const double fresh_below = std::max(options_.min_rcond, options_.fresh_factorization_rcond_ratio * pivoting_rcond_);
+      if (solver_->refactor(fresh_below)) {
+        ++stats_.fresh_factorizations;
+        pivoting_rcond_ = solver_->rcond();
+      }
     }
   } catch (const SingularMatrixError& e) {
     const int col = solver_->singular_column();
@@ -95,7 +106,7 @@ void Simulation::factor_checked(bool first) {
 void Simulation::initialize_zero_state() {
   for (Component* c : components_) c->reset_state();
   std::fill(buffer_.begin(), buffer_.end(), 0.0);
-  rebuild_history();
+  rebuild_history(IntegrationRule::trapezoidal);
   step_index_ = 0;
 }
 
@@ -109,7 +120,7 @@ void Simulation::initialize_from_phasors(std::span<const std::complex<double>> n
   for (Component* c : components_) c->initialize_from_phasors(view, omega);
   std::fill(buffer_.begin(), buffer_.end(), 0.0);
   for (std::size_t n = 0; n < node_voltage_v.size(); ++n) buffer_[n + 1] = node_voltage_v[n].real();
-  rebuild_history();
+  rebuild_history(IntegrationRule::trapezoidal);
   step_index_ = 0;
 }
 
@@ -126,27 +137,51 @@ void Simulation::apply_restamps() {
   });
   factor_checked(false);
   ++stats_.refactorizations;
-  // A tap change reconfigures companions and so their history terms.
-  rebuild_history();
 }
 
 void Simulation::step() {
-  if (!restamps_.empty()) apply_restamps();
-  const double t_next_s = static_cast<double>(step_index_ + 1) * options_.step_s;
+  if (!restamps_.empty()) {
+    const bool damped = restamps_.holds_topology_change() &&
+                        options_.switching_damping == SwitchingDamping::critical_damping_adjustment;
+    apply_restamps();
+    if (damped) {
+      step_critically_damped();
+      return;
+    }
+    // A tap change reconfigures companions and so their history terms.
+    rebuild_history(IntegrationRule::trapezoidal);
+  }
+  solve_and_advance(static_cast<double>(step_index_ + 1) * options_.step_s);
+  ++step_index_;
+}
+
+void Simulation::step_critically_damped() {
+  // Two backward-Euler half steps across the event on the same matrix, histories from
+  // the components' states; the second half step's advance() leaves the trapezoidal
+  // history for the next step. Sources at t_n + h/2, then at t_{n+1}.
+  const double t_half_s = (static_cast<double>(step_index_) + 0.5) * options_.step_s;
+  rebuild_history(IntegrationRule::backward_euler_half_step);
+  solve_and_advance(t_half_s);
+  rebuild_history(IntegrationRule::backward_euler_half_step);
+  solve_and_advance(static_cast<double>(step_index_ + 1) * options_.step_s);
+  ++stats_.critically_damped_steps;
+  ++step_index_;
+}
+
+void Simulation::solve_and_advance(double t_end_s) {
   std::copy(history_.begin(), history_.end(), buffer_.begin());
   const RhsView rhs(buffer_.data());
-  for (const Component* c : sources_) c->stamp_sources(rhs, t_next_s);
+  for (const Component* c : sources_) c->stamp_sources(rhs, t_end_s);
   buffer_[0] = 0.0;  // the ground slot reads 0 (components skip injections at kGround)
   solver_->solve_in_place({buffer_.data() + 1, buffer_.size() - 1});
-  check_finite();
+  check_finite(t_end_s);
   const SolutionView x(buffer_.data());
   std::fill(history_.begin(), history_.end(), 0.0);
   const RhsView next_history(history_.data());
   for (Component* c : components_) c->advance(x, next_history);
-  ++step_index_;
 }
 
-void Simulation::check_finite() const {
+void Simulation::check_finite(double t_end_s) const {
   // One sum: a NaN or infinity anywhere makes it non-finite; the search runs only then.
   double sum = 0.0;
   for (double v : buffer_) sum += v;
@@ -156,8 +191,7 @@ void Simulation::check_finite() const {
       const auto u = static_cast<UnknownIndex>(k - 1);
       throw NonFiniteSolutionError("non-finite solution " + std::to_string(buffer_[k]) + " at " + unknown_name(u) +
                                    ", step " + std::to_string(step_index_ + 1) + " (t = " +
-                                   std::to_string(static_cast<double>(step_index_ + 1) * options_.step_s) +
-                                   " s); a source or a parameter is NaN or infinite?");
+                                   std::to_string(t_end_s) + " s); a source or a parameter is NaN or infinite?");
     }
   }
   throw NonFiniteSolutionError("non-finite solution: finite values overflow when summed");

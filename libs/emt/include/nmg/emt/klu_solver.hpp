@@ -1,7 +1,9 @@
 #pragma once
 // Thin owner of the KLU objects: analyze once, factor once, refactor numerically on a
 // topology change, solve in place. Every factorization is checked: a zero pivot or a
-// reciprocal condition estimate below the threshold throws, naming the column.
+// reciprocal condition estimate below the threshold throws, naming the column. A
+// refactorization keeps the pivot order of the last klu_factor, which a large change of
+// the values can make a poor one: then it factors afresh (new pivoting).
 
 #include <memory>
 #include <span>
@@ -18,9 +20,11 @@ class KluSolver {
   KluSolver(const KluSolver&) = delete;
   KluSolver& operator=(const KluSolver&) = delete;
 
-  /// klu_factor (first time) or klu_refactor (same pivots, no allocation), then checks.
+  /// klu_factor: new pivot order (allocates the numeric factors), then the checks.
   void factor();
-  void refactor();
+  /// klu_refactor (same pivot order, no allocation); if a pivot vanished or klu_rcond
+  /// fell below fresh_below_rcond, factor() afresh instead. Returns true if it did.
+  bool refactor(double fresh_below_rcond = 0.0);
   /// Solves A x = b in place on rhs (size n). No allocation.
   void solve_in_place(std::span<double> rhs);
   /// klu_condest of the current factors: 1-norm condition estimate (costs a few solves).
@@ -32,6 +36,8 @@ class KluSolver {
 
  private:
   void check(const char* what);
+  void check_status(const char* what);
+  void check_rcond(const char* what);
 
   SparseSystem& system_;
   double min_rcond_;
