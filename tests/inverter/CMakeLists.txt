@@ -1,6 +1,7 @@
 # Validation of the grid-forming inverter model against independent answers.
 nmg_add_test(nmg_inverter_tests
   SOURCES
+    bridge_branch_damping_test.cpp
     bridge_volt_seconds_test.cpp
     closed_loop_test.cpp
     lcl_phasor_test.cpp
