@@ -16,7 +16,9 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
   try {
     simulation_ = std::make_unique<emt::Simulation>(
         std::move(plant_.circuit.circuit),
-        emt::SimulationOptions{.step_s = static_cast<double>(step_ns_) * 1e-9, .min_rcond = config.min_rcond});
+        emt::SimulationOptions{.step_s = static_cast<double>(step_ns_) * 1e-9,
+                               .min_rcond = config.min_rcond,
+                               .switching_damping = config.switching_damping});
   } catch (const emt::SolverError& e) {
     throw EmtPlantError(at_time(0) + "building the network matrix: " + e.what());
   }

@@ -124,7 +124,8 @@ void name_breakers(const Scenario& s, emt_plant::EmtPlantConfig& c) {
 emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   if (!s.plant_emt) throw InputError(s.source_file, "plant.emt", "is required with plant.model: emt");
   const YamlField& f = *s.plant_emt;
-  f.allow_keys({"feeder", "bridge", "regulator_taps", "inverter", "transformer", "min_rcond", "waveforms"});
+  f.allow_keys({"feeder", "bridge", "regulator_taps", "inverter", "transformer", "min_rcond", "switching_damping",
+                "waveforms"});
   emt_plant::EmtPlantConfig c;
   c.feeder_master_file = feeder_path(s, f.required("feeder"));
   const std::string bridge = f["bridge"].as_string_or("averaged");
@@ -142,6 +143,10 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   read_slot(f["transformer"], c.slot);
   read_waveforms(s, f["waveforms"], c.waveforms);
   if (f["min_rcond"].present()) c.min_rcond = f["min_rcond"].as_double_in(0.0, 1.0);
+  const std::string damping = f["switching_damping"].as_string_or("critical_damping_adjustment");
+  if (damping == "critical_damping_adjustment") c.switching_damping = emt::SwitchingDamping::critical_damping_adjustment;
+  else if (damping == "none") c.switching_damping = emt::SwitchingDamping::none;
+  else f["switching_damping"].fail("must be critical_damping_adjustment or none, not '" + damping + "'");
   c.emt_step_ns = s.time.emt_step_ns;
   c.control_period_ns = s.time.control_period_ns;
   place_ibrs(s, c);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "nmg/emt/simulation.hpp"
 #include "nmg/feeder/inverter_slot.hpp"
 #include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/inverter/grid_forming_inverter.hpp"
@@ -54,6 +55,8 @@ struct EmtPlantConfig {
   std::vector<std::string> breaker_ids = brief_breaker_order();  // breaker id k -> entry k - 1
   // Below this KLU reciprocal condition estimate the matrix counts as singular (nmg_emt default).
   double min_rcond = 1e-10;
+  // The step across a breaker operation (nmg_emt default: critical damping adjustment).
+  emt::SwitchingDamping switching_damping = emt::SwitchingDamping::critical_damping_adjustment;
   WaveformRequest waveforms{};  // raw node voltages on request; none by default
 
   // Throws std::invalid_argument naming the first bad field.
