@@ -24,7 +24,7 @@ int parent_of(int bus) { return bus % 4 == 0 ? bus / 2 : bus - 1; }
 
 }  // namespace
 
-SyntheticFeeder make_synthetic_feeder(int buses, double step_s) {
+SyntheticFeeder make_synthetic_feeder(int buses, double step_s, SwitchingDamping damping) {
   Circuit c;
   std::vector<Nodes<3>> bus(static_cast<std::size_t>(buses));
   for (int k = 0; k < buses; ++k) bus[static_cast<std::size_t>(k)] = c.add_three_phase_bus("b" + std::to_string(k));
@@ -44,7 +44,7 @@ SyntheticFeeder make_synthetic_feeder(int buses, double step_s) {
     const auto zc = PhaseImpedance::from_power(1.2 * p_w, 0.6 * p_w, 2400.0, 60.0);
     c.add<ImpedanceLoad<3>>("load" + std::to_string(k), wye_terminals<3>(here, kGround), std::array{za, zb, zc});
   }
-  f.sim = std::make_unique<Simulation>(std::move(c), SimulationOptions{step_s});
+  f.sim = std::make_unique<Simulation>(std::move(c), SimulationOptions{.step_s = step_s, .switching_damping = damping});
   return f;
 }
 

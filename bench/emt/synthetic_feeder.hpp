@@ -16,6 +16,7 @@ struct SyntheticFeeder {
   std::vector<Breaker<3>*> breakers;
 };
 
-SyntheticFeeder make_synthetic_feeder(int buses, double step_s);
+SyntheticFeeder make_synthetic_feeder(int buses, double step_s,
+                                      SwitchingDamping damping = SwitchingDamping::critical_damping_adjustment);
 
 }  // namespace nmg::emt::bench
