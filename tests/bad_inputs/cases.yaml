@@ -41,6 +41,8 @@ cases:
      expect: ["agents.model (line 3)", "must be standin or paper, not 'papers'"]}
   - {name: UnknownBridgeModel, file: scenarios/unknown_bridge.yaml,
      expect: ["plant.emt.bridge (line 5)", "must be averaged or switching, not 'average'"]}
+  - {name: UnknownSwitchingDamping, file: scenarios/unknown_switching_damping.yaml,
+     expect: ["plant.emt.switching_damping (line 5)", "must be critical_damping_adjustment or none, not 'cda'"]}
 
   # Wrong units and values out of range
   - {name: LossInPercent, file: scenarios/loss_in_percent.yaml,

@@ -1,0 +1,5 @@
+# A switching damping that does not exist (the choices: critical_damping_adjustment, none).
+extends: emt_base.yaml
+plant:
+  emt:
+    switching_damping: cda
