@@ -156,15 +156,17 @@ struct TwoSources {
 };
 
 // The analytic closing current of phase p (emt tests' BreakerClosing): steady state through
-// Z = 2 (R + j w L) + R_closed plus the offset that makes it continuous at t* = t_n + h/2,
-// from the open current (E_a - E_b) / (Z_open).
+// Z = 2 (R + j w L) + R_closed plus the offset that makes it continuous at t* = t_n, from
+// the open current (E_a - E_b) / (Z_open). t_n: the simulation's default critical damping
+// adjustment integrates the closed circuit over the whole closing step (the trapezoidal
+// rule alone would place the closing at t_n + h/2).
 double analytic_current(const TwoSources& s, int p, double t_close_s, double t_s) {
   const C rot = std::polar(1.0, -2.0 * kPi / 3.0 * p);
   const C de = (s.e_a - s.e_b) * rot;
   const emt::BreakerParameters bp{};
   const C z = 2.0 * C(kR_ohm, kOmega * kL_h) + bp.closed_r_ohm, z_open = z - bp.closed_r_ohm + bp.open_r_ohm;
   const double tau_s = 2.0 * kL_h / (2.0 * kR_ohm + bp.closed_r_ohm);
-  const double t_star = t_close_s + kH_s / 2.0;
+  const double t_star = t_close_s;
   const auto ss = [&](double t) { return (de / z * std::polar(1.0, kOmega * t)).real(); };
   const double i0 = (de / z_open * std::polar(1.0, kOmega * t_star)).real();
   return ss(t_s) + (i0 - ss(t_star)) * std::exp(-(t_s - t_star) / tau_s);
@@ -221,7 +223,7 @@ TEST(ClosingMonitor, RecordsTheSourceAngleAndTheAnalyticInrushOfTwoSources) {
     EXPECT_NEAR(r.slip_hz, 0.0, 1e-3);
 
     const Expected want = expected_window(s, t_close, s.monitor->window_steps(), s.monitor->cycle_samples());
-    // The emt tests' bound on the trapezoidal inrush (closing instant to O(h^2), warping
+    // The emt tests' bound on the inrush (closing step's error of order h^2, warping
     // (wh)^2/12), ten times, plus 0.01 A for the open breaker's leak.
     const double tau_s = kL_h / kR_ohm;
     const double i_tol = 10.0 * want.peak_a * (std::pow(kOmega * kH_s, 2) / 12.0 + std::pow(kH_s / tau_s, 2)) + 0.01;
