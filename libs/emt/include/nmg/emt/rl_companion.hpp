@@ -25,7 +25,6 @@ class RlCompanion {
     const Mat<N> two_l_over_h = (2.0 / step_s) * l_h;
     g_s_ = (r_ohm + two_l_over_h).inverse();
     b_ = g_s_ * (two_l_over_h - r_ohm);
-    configure_half_step();
     form_ = Form::inductance;
     r_ohm_ = r_ohm;
     l_or_gamma_ = l_h;
@@ -38,7 +37,6 @@ class RlCompanion {
     const Mat<N> m = (Mat<N>::Identity() + half_h_gamma_r).inverse();
     g_s_ = m * (0.5 * step_s) * gamma_per_h;
     b_ = m * (Mat<N>::Identity() - half_h_gamma_r);
-    configure_half_step();
     form_ = Form::inverse_inductance;
     r_ohm_ = r_ohm;
     l_or_gamma_ = gamma_per_h;
@@ -50,7 +48,7 @@ class RlCompanion {
   /// The history of the present state for a next step by `rule` (advance() leaves the
   /// trapezoidal one).
   void set_history_rule(IntegrationRule rule) {
-    ih_a_ = rule == IntegrationRule::trapezoidal ? Vec<N>(g_s_ * v_v_ + b_ * i_a_) : Vec<N>(b_half_step_ * i_a_);
+    ih_a_ = rule == IntegrationRule::trapezoidal ? Vec<N>(g_s_ * v_v_ + b_ * i_a_) : Vec<N>(0.5 * (i_a_ + b_ * i_a_));
   }
   const Vec<N>& current_a() const { return i_a_; }
 
@@ -87,14 +85,12 @@ class RlCompanion {
 
  private:
   void refresh_history() { set_history_rule(IntegrationRule::trapezoidal); }
-  void configure_half_step() { b_half_step_ = 0.5 * (Mat<N>::Identity() + b_); }
 
   Mat<N> g_s_ = Mat<N>::Zero();
   Mat<N> b_ = Mat<N>::Zero();
   Vec<N> i_a_ = Vec<N>::Zero();
   Vec<N> v_v_ = Vec<N>::Zero();
   Vec<N> ih_a_ = Vec<N>::Zero();
-  Mat<N> b_half_step_ = Mat<N>::Zero();  // backward Euler at h/2, switching events only
   // Parameters, kept for the phasor admittance.
   enum class Form { inductance, inverse_inductance };
   Form form_ = Form::inductance;
