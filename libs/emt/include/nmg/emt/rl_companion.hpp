@@ -7,9 +7,12 @@
 // holds when Gamma is singular, as for a transformer without magnetizing branch:
 //   M = (I + h/2 Gamma R)^-1,  G = M h/2 Gamma,  B = M (I - h/2 Gamma R).
 // Both reduce to the same update, so a line section and a transformer leg share it.
+// Backward Euler at h/2 has the same G in both forms and the history ih(n) = B_be i(n),
+// with B_be = G 2L/h = M = (I + B)/2 (from B = M (I - h/2 Gamma R) = 2M - I).
 
 #include <Eigen/LU>
 
+#include "nmg/emt/integration_rule.hpp"
 #include "nmg/emt/types.hpp"
 
 namespace nmg::emt {
@@ -42,6 +45,11 @@ class RlCompanion {
 
   const Mat<N>& conductance_s() const { return g_s_; }
   const Vec<N>& history_a() const { return ih_a_; }
+  /// The history of the present state for a next step by `rule` (advance() leaves the
+  /// trapezoidal one).
+  void set_history_rule(IntegrationRule rule) {
+    ih_a_ = rule == IntegrationRule::trapezoidal ? Vec<N>(g_s_ * v_v_ + b_ * i_a_) : Vec<N>(0.5 * (i_a_ + b_ * i_a_));
+  }
   const Vec<N>& current_a() const { return i_a_; }
 
   /// After the solve: the new current and the history for the next step.
@@ -76,7 +84,7 @@ class RlCompanion {
   }
 
  private:
-  void refresh_history() { ih_a_ = g_s_ * v_v_ + b_ * i_a_; }
+  void refresh_history() { set_history_rule(IntegrationRule::trapezoidal); }
 
   Mat<N> g_s_ = Mat<N>::Zero();
   Mat<N> b_ = Mat<N>::Zero();
