@@ -104,8 +104,9 @@ TEST(ShortCircuit, BoltedThreePhaseIsTheBreakersClosedResistance) {
 // The DC offset: an SLG closing at a known point on the wave behind a series R-L. The current
 // is the steady state plus the offset that makes it start from zero, decaying with tau = L/R:
 //   i(t) = Re(I e^{j w t}) - Re(I e^{j w t*}) e^{-(t - t*)/tau},  I = E / (R + j w L),
-// with t* half a step into the closing step, where the trapezoidal rule puts a switching
-// (as the closing monitor's analytic inrush, closing_monitor_test.cpp).
+// with t* the start of the closing step: the critical damping adjustment's two backward-Euler
+// half steps put the switching there (the trapezoidal rule alone would put it half a step
+// later; docs/emt.md, "Switching events").
 TEST(ShortCircuit, DcOffsetOfAFaultAtAKnownPointOnTheWaveIsTheRlTransient) {
   constexpr double kR = 0.4, kL = 8e-3;  // X/R = 7.5: tau = 20 ms, a large offset
   feeder::CircuitDescription d = source_and_bus();
@@ -127,7 +128,7 @@ TEST(ShortCircuit, DcOffsetOfAFaultAtAKnownPointOnTheWaveIsTheRlTransient) {
   sim.initialize_zero_state();
   const double r_loop = kR + 2.0 * kBoltedFaultOhm, tau_s = kL / r_loop;
   const std::complex<double> i_phasor = kPeakV / std::complex<double>(r_loop, kOmega * kL);
-  const double t_star = 12.5e-3 + kStepNs * 1e-9 / 2.0;
+  const double t_star = 12.5e-3;
   const auto want = [&](double t) {
     return (i_phasor * std::polar(1.0, kOmega * t)).real() -
            (i_phasor * std::polar(1.0, kOmega * t_star)).real() * std::exp(-(t - t_star) / tau_s);
