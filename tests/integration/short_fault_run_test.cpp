@@ -4,7 +4,9 @@
 // others ride through, and the scheme must reclose only through a fresh sync.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "nmg_process.h"
 
@@ -56,6 +58,33 @@ TEST(ShortFaultRun, ProtectionIsolatesTheFaultedMicrogridAndTheSchemeReclosesAft
     const double reclosed = first_event(ev, "plant", "breaker_closed", b, 8.1);
     ASSERT_LT(reclosed, 20.0) << b << " never closed again";
     EXPECT_GT(reclosed, mg4_synced) << b;
+  }
+  // The loops recover without windup and the angle reference does not run away: within
+  // 0.2 s of clearing every PCC is back within 5 % of V* and 0.05 Hz of 60 Hz, and no PCC
+  // angle leaves +-10 deg (measured: 59 ms, 25 ms, 2.0 deg).
+  const auto rows = csv_rows(out + "/plant.csv");
+  std::vector<std::string> header;
+  {
+    std::stringstream line(rows.front());
+    for (std::string cell; std::getline(line, cell, ',');) header.push_back(cell);
+  }
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const double v_star = 480.0 * std::sqrt(2.0) / std::sqrt(3.0);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::vector<double> f;
+    std::stringstream line(rows[r]);
+    for (std::string cell; std::getline(line, cell, ',');) f.push_back(std::stod(cell));
+    const double t = f[column("time_s")];
+    if (t < 8.3) continue;
+    for (int i = 1; i <= 7; ++i) {
+      const std::string p = "ibr" + std::to_string(i) + "_";
+      EXPECT_NEAR(f[column(p + "v_peak_v")] / v_star, 1.0, 0.05) << p << " at " << t;
+      EXPECT_NEAR(f[column(p + "f_hz")], 60.0, 0.05) << p << " at " << t;
+      EXPECT_LT(std::abs(f[column(p + "theta_rad")]), 10.0 * 3.14159265358979 / 180.0) << p << " at " << t;
+    }
+    if (HasFailure()) break;  // one row's report is enough
   }
   const auto summary = read_json(out + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
