@@ -1,8 +1,10 @@
 // EMT plant alone, fixed references (omega nominal, V nominal, delta 0), black start:
 //  1. wall time of `seconds` simulated (default 10) with the averaged bridge at 20 us (goal
 //     <= 5 s) and the switching bridge at 5 us, as real-time factors;
-//  2. the EMT step with 7 inverters as a ratio to one bare klu_solve of the same matrix.
+//  2. the EMT step with 7 inverters as a ratio to one bare klu_solve of the same matrix;
+//  3. the step that applies or clears a short against an ordinary step.
 // Usage: nmg_emt_plant_bench [seconds]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -85,6 +87,41 @@ void step_ratio_case() {
               step_us / solve_us, sink == 12345.678 ? " " : "");
 }
 
+// Issue 13: the step that applies or clears a short (restamp, numeric refactorization and the
+// critical damping adjustment's two half steps) against an ordinary step of the same plant.
+// Twenty SLG shorts at twenty buses, each on for 1 ms, staggered 2 ms apart: 40 switching
+// steps among 4000, each step timed alone.
+void fault_event_case() {
+  EmtPlantConfig c = config(inverter::BridgeModel::averaged, 20'000);
+  const char* buses[] = {"13", "18", "21", "23", "25", "28", "29", "30", "35", "40",
+                         "42", "44", "47", "49", "50", "52", "53", "54", "55", "57"};
+  constexpr std::int64_t kFirst_ns = 220'000'000;  // after the 0.2 s of black start below
+  for (std::size_t k = 0; k < std::size(buses); ++k) {
+    const std::int64_t on = kFirst_ns + static_cast<std::int64_t>(k) * 2'000'000;
+    c.shorts.push_back({.bus = buses[k], .phases = {true, false, false}, .grounded = true, .r_ohm = 0.1,
+                        .r_ground_ohm = 0.0, .on_ns = on, .off_ns = on + 1'000'000});
+  }
+  EmtPlantModel plant(c);
+  fixed_references(plant);
+  run_periods(plant, 0.2);
+  while (plant.time_ns() < kFirst_ns - 20'000) plant.advance(plant.time_ns(), plant.time_ns() + 20'000);
+  std::vector<double> event_us, normal_us;
+  for (int k = 0; k < 4000; ++k) {
+    const std::int64_t t = plant.time_ns();
+    const bool event = t >= kFirst_ns && t < kFirst_ns + 40'000'000 && (t - kFirst_ns) % 1'000'000 == 0;
+    const Clock::time_point t0 = Clock::now();
+    plant.advance(t, t + 20'000);
+    (event ? event_us : normal_us).push_back(seconds_since(t0) * 1e6);
+  }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double e = median(event_us), n = median(normal_us);
+  std::printf("short applied or cleared (%zu events): step %.2f us, ordinary step %.2f us: ratio %.2f\n",
+              event_us.size(), e, n, e / n);
+}
+
 }  // namespace
 }  // namespace nmg::emt_plant::bench
 
@@ -92,6 +129,7 @@ int main(int argc, char** argv) {
   using namespace nmg::emt_plant::bench;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   step_ratio_case();
+  fault_event_case();
   real_time_case("averaged", nmg::inverter::BridgeModel::averaged, 20'000, seconds);
   real_time_case("switching", nmg::inverter::BridgeModel::switching, 5'000, seconds);
   return 0;
