@@ -20,6 +20,10 @@ std::string short_summary(const ShortMeasurement& m) {
     std::snprintf(buf, sizeof buf, "; IBR peak %.2f pu (ibr%u)", m.ibr_peak_current_pu, static_cast<unsigned>(m.ibr_id));
     out += buf;
   }
+  if (!std::isnan(m.ibr_rms_current_pu)) {
+    std::snprintf(buf, sizeof buf, "; IBR rms %.2f pu (ibr%u)", m.ibr_rms_current_pu, static_cast<unsigned>(m.ibr_rms_id));
+    out += buf;
+  }
   return out;
 }
 

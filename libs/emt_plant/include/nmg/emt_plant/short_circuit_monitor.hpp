@@ -29,12 +29,14 @@ class ShortCircuitMonitor {
  private:
   struct Record {
     sim::ShortMeasurement m;
-    std::vector<double> squares;  // per phase, one cycle of i^2, a ring
+    std::vector<double> squares;      // per phase, one cycle of i^2, a ring
+    std::vector<double> ibr_squares;  // per inverter and phase, the same
     std::size_t next = 0;
     std::int64_t samples = 0;
     bool was_active = false;
   };
   void sample(std::size_t k, Record& r);
+  void finish(Record& r) const;
 
   const ShortCircuits& shorts_;
   std::vector<BridgeCurrent> bridges_;

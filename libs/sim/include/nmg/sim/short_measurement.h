@@ -18,9 +18,14 @@ struct ShortMeasurement {
   // in pu of its rated peak current: what the current limit held.
   double ibr_peak_current_pu = kNotMeasured;
   std::uint16_t ibr_id = 0;  // whose it was
+  // The largest RMS of any inverter's converter-side phase current over the last cycle
+  // before clearing, in pu of its rated RMS current, and whose it was.
+  double ibr_rms_current_pu = kNotMeasured;
+  std::uint16_t ibr_rms_id = 0;
 };
 
-// "fault current peak a 1234 A; rms a 567 A (last cycle); IBR peak 1.21 pu (ibr4)".
+// "fault current peak a 1234 A; rms a 567 A (last cycle); IBR peak 1.21 pu (ibr4); IBR rms
+// 1.18 pu (ibr4)".
 std::string short_summary(const ShortMeasurement& m);
 
 }  // namespace nmg::sim
