@@ -8,7 +8,9 @@
 #include <numbers>
 
 #include "nmg/emt/simulation.hpp"
+#include "nmg/emt_plant/closing_monitor.hpp"
 #include "nmg/emt_plant/short_circuit.hpp"
+#include "nmg/emt_plant/short_circuit_monitor.hpp"
 #include "nmg/feeder/assembled_circuit.hpp"
 
 namespace nmg::emt_plant::test {
@@ -41,6 +43,7 @@ struct FaultRun {
   std::array<double, 3> worst_error_a{};  // against the hand answer, while active
   std::array<double, 3> worst_idle_a{};   // |i| while not active
   int active_steps = 0;
+  sim::ShortMeasurement measured;  // by the monitor (no inverters here)
 };
 
 // Steps 0.05 s with one short from on_ns to off_ns; `want(phase, t)` is the hand answer.
@@ -48,6 +51,7 @@ template <class Want>
 FaultRun run_short(const ShortCircuit& s, Want want) {
   feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
   ShortCircuits shorts(c, {s}, kStepNs);
+  ShortCircuitMonitor monitor(shorts, {}, samples_per_cycle(kStepNs, 60.0));
   emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
   sim.initialize_zero_state();
   FaultRun r;
@@ -62,7 +66,9 @@ FaultRun run_short(const ShortCircuit& s, Want want) {
       else r.worst_idle_a[ph] = std::max(r.worst_idle_a[ph], std::abs(i[ph]));
     }
     r.active_steps += shorts.active(0) ? 1 : 0;
+    monitor.after_step();
   }
+  r.measured = monitor.measurement(0);
   return r;
 }
 
@@ -80,6 +86,13 @@ TEST(ShortCircuit, SingleLineToGroundCarriesTheSourceVoltageOverTheLoopResistanc
   // The open paths leak through 1 MOhm: mA. Peak fault current: 3396.6 / 4 = 849 A.
   EXPECT_LT(run.worst_error_a[0], 1e-2);
   EXPECT_LT(run.worst_idle_a[0], 1e-2);
+  // The monitor: the peak and the last cycle's RMS of E / 4 ohm (833 samples: 0.04 % short
+  // of a cycle, so the RMS is exact to about that).
+  const double peak = kPeakV / (kSourceOhm + r + rg);
+  EXPECT_NEAR(run.measured.peak_current_a[0], peak, 1e-3 * peak);
+  EXPECT_NEAR(run.measured.rms_current_a[0], peak / std::sqrt(2.0), 1e-3 * peak);
+  EXPECT_TRUE(std::isnan(run.measured.peak_current_a[1]));  // phase b not faulted
+  EXPECT_TRUE(std::isnan(run.measured.ibr_rms_current_pu));  // no inverters
 }
 
 TEST(ShortCircuit, LineToLineCarriesTheDifferenceOverBothPaths) {
