@@ -58,6 +58,16 @@ TEST(Fig6Script, MarksBreakerClosingsAndGroupsSimultaneousOnes) {
   EXPECT_TRUE(has(gp, "set label 1 '13-18, BRK2' at 2, graph 0.97"));
   const Fig6Plot apart = fig6_plot(plant, s, {{1, 2.0}, {2, 5.0}}, 400.0);
   EXPECT_EQ(apart.closings.size(), 2u);
+  // A reclosing from closings.csv (after a trip) gets a line of its own; the record of the
+  // first closing itself adds none.
+  ClosingRecord first, again;
+  first.breaker_id = again.breaker_id = 1;
+  first.sim_time_s = 2.0;
+  again.sim_time_s = 7.5;
+  const Fig6Plot with_reclosing = fig6_plot(plant, s, {{1, 2.0}, {2, 5.0}}, 400.0, {first, again});
+  ASSERT_EQ(with_reclosing.closings.size(), 3u);
+  EXPECT_EQ(with_reclosing.closings[2].label, "13-18");
+  EXPECT_EQ(with_reclosing.closings[2].time_s, 7.5);
 }
 
 TEST(Fig6Script, ShadesEachShortWithItsBusAndPhases) {

@@ -38,11 +38,16 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-std::vector<Fig6Plot::Mark> grouped_closings(const Scenario& s, const TimeById& times, double span_s) {
+std::vector<Fig6Plot::Mark> grouped_closings(const Scenario& s, const TimeById& times,
+                                             const std::vector<ClosingRecord>& closings, double span_s) {
   std::vector<Fig6Plot::Mark> marks;
   for (const BreakerConfig& b : s.breakers) {
     const auto it = times.find(b.id);
-    if (it != times.end() && it->second) marks.push_back({breaker_label(b), *it->second});
+    if (it == times.end() || !it->second) continue;
+    marks.push_back({breaker_label(b), *it->second});
+    // Its reclosings: records well after the first closing (a tick apart at least).
+    for (const ClosingRecord& c : closings)
+      if (c.breaker_id == b.id && c.sim_time_s > *it->second + 0.05) marks.push_back({breaker_label(b), c.sim_time_s});
   }
   std::stable_sort(marks.begin(), marks.end(), [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
   std::vector<Fig6Plot::Mark> grouped;
@@ -145,7 +150,8 @@ void write_panel(std::ostream& out, const Fig6Plot& p, std::size_t panel) {
 
 }  // namespace
 
-Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breaker_close_time_s, double v_star_v) {
+Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breaker_close_time_s, double v_star_v,
+                   const std::vector<ClosingRecord>& closings) {
   if (plant.row_count() == 0) throw std::runtime_error(plant.source() + " has no rows: nothing to plot");
   Fig6Plot p;
   p.title = s.name;
@@ -157,7 +163,7 @@ Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breake
     for (std::size_t k = 0; k < kQuantities.size(); ++k) line.channels[k] = find_channel(plant, i.id, kQuantities[k]);
     p.ibrs.push_back(line);
   }
-  p.closings = grouped_closings(s, breaker_close_time_s, p.t_end_s - p.t_begin_s);
+  p.closings = grouped_closings(s, breaker_close_time_s, closings, p.t_end_s - p.t_begin_s);
   for (const ShortCircuitConfig& f : s.faults.shorts) {
     std::string phases;
     for (std::size_t k = 0; k < 3; ++k)

@@ -46,7 +46,7 @@ std::string said(std::string output) {
 // The plot's failure as a message, or an empty string.
 std::string draw_fig6(const fs::path& dir, const RunTables& t, const Scenario& s, RunResults& r,
                       const ResultsOptions& o) {
-  const Fig6Plot plot = fig6_plot(t.plant, s, r.metrics.breaker_close_time_s, o.metrics.v_star_v);
+  const Fig6Plot plot = fig6_plot(t.plant, s, r.metrics.breaker_close_time_s, o.metrics.v_star_v, t.closings);
   write_file(dir / "fig6.gp", [&](std::ostream& out) { out << fig6_script(plot); });
   r.written.push_back("fig6.gp");
   const ProgramResult run = run_program({o.gnuplot, "fig6.gp"}, dir.string());

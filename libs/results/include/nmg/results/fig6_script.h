@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "nmg/results/channels.h"
+#include "nmg/results/closings.h"
 #include "nmg/results/first_times.h"
 #include "nmg/scenario/scenario.h"
 
@@ -39,8 +40,11 @@ struct Fig6Plot {
   std::vector<Span> shorts;  // the scenario's electrical faults (faults[].short)
 };
 
-// What to draw for this run; throws std::runtime_error if plant.csv has no rows.
-Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breaker_close_time_s, double v_star_v);
+// What to draw for this run; throws std::runtime_error if plant.csv has no rows. `closings`
+// (closings.csv) adds the later closings of each breaker (a reclosing after a trip) to its
+// first one from breaker_close_time_s.
+Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breaker_close_time_s, double v_star_v,
+                   const std::vector<ClosingRecord>& closings = {});
 std::string fig6_script(const Fig6Plot& plot);
 
 }  // namespace nmg::results
