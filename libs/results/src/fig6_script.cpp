@@ -164,13 +164,9 @@ Fig6Plot fig6_plot(const Table& plant, const Scenario& s, const TimeById& breake
     p.ibrs.push_back(line);
   }
   p.closings = grouped_closings(s, breaker_close_time_s, closings, p.t_end_s - p.t_begin_s);
-  for (const ShortCircuitConfig& f : s.faults.shorts) {
-    std::string phases;
-    for (std::size_t k = 0; k < 3; ++k)
-      if (f.phases[k]) phases += "abc"[k];
-    p.shorts.push_back({"short at " + f.bus + " (" + phases + (f.grounded ? "g" : "") + ")",
-                        static_cast<double>(f.window.start_ns) * 1e-9, static_cast<double>(f.window.end_ns) * 1e-9});
-  }
+  for (const ShortCircuitConfig& f : s.faults.shorts)
+    p.shorts.push_back({"short at " + f.bus + " (" + phases_text(f) + ")", static_cast<double>(f.window.start_ns) * 1e-9,
+                        static_cast<double>(f.window.end_ns) * 1e-9});
   return p;
 }
 

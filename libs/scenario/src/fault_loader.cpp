@@ -213,6 +213,13 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
 
 }  // namespace
 
+std::string phases_text(const ShortCircuitConfig& c) {
+  std::string out;
+  for (std::size_t p = 0; p < 3; ++p)
+    if (c.phases[p]) out += "abc"[p];
+  return c.grounded ? out + 'g' : out;
+}
+
 void read_faults(const YamlField& faults, Scenario& s) {
   std::vector<ProcessFault> processes;
   std::size_t index = 0;

@@ -17,10 +17,7 @@ const char* why_out(ProcessFaultKind k) { return k == ProcessFaultKind::Kill ? "
 
 // "short 1 at bus 60 phases abg r 0.01 ohm r_ground 0.1 ohm t 8.000000 s" (no commas: one CSV field).
 std::string short_description(std::size_t k, const ShortCircuitConfig& f, SimTimeNs t_ns) {
-  std::string phases;
-  for (std::size_t p = 0; p < 3; ++p)
-    if (f.phases[p]) phases += "abc"[p];
-  if (f.grounded) phases += 'g';
+  const std::string phases = phases_text(f);
   char ground[64] = "";
   if (f.grounded) std::snprintf(ground, sizeof ground, " r_ground %g ohm", f.r_ground_ohm);
   char buf[192];

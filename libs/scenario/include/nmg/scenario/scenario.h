@@ -114,6 +114,9 @@ struct ShortCircuitConfig {
   OutageWindow window;
 };
 
+// The phases as the scenario writes them: "ag", "bc", "abcg".
+std::string phases_text(const ShortCircuitConfig& c);
+
 struct FaultsConfig {
   FaultSchedule processes;
   std::vector<LinkFaultConfig> links;
