@@ -11,6 +11,7 @@
 #include "bench_command.h"
 #include "fault_command.h"
 #include "network_commands.h"
+#include "params_command.h"
 #include "report_command.h"
 #include "run_command.h"
 #include "served_load_command.h"
@@ -110,6 +111,13 @@ int main(int argc, char** argv) {
                                                        "scenario's plant circuit");
   served_cmd->add_option("scenario", served.scenario, "scenario YAML file with an EMT plant")->required();
 
+  nmg::launcher::ParamsOptions params;
+  auto* params_cmd = app.add_subcommand("params", "Print every declared scenario parameter (key, unit, default, range, "
+                                                  "meaning) as Markdown, or rewrite those tables in a docs file");
+  params_cmd->add_option("section", params.section, "one section, e.g. agents.paper (default: all)");
+  params_cmd->add_option("--update-docs", params.update_docs,
+                         "rewrite the <!-- parameters: SECTION --> tables of this Markdown file");
+
   nmg::launcher::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "Recompute an earlier run's results in its folder: timeseries.csv, "
                                                   "the metrics in summary.json, fig6.png and comtrade/ "
@@ -132,6 +140,7 @@ int main(int argc, char** argv) {
     if (*fault_cmd) return nmg::launcher::fault_command(fault);
     if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
+    if (*params_cmd) return nmg::launcher::params_command(params);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

@@ -7,6 +7,8 @@ add_library(nmg_models STATIC
   src/model_checks.cpp
   src/emt_plant_params.cpp
   src/paper_params.cpp
+  src/model_parameters.cpp
+  src/parameter_docs.cpp
   src/paper_agent.cpp
   src/paper_relay.cpp
   src/in_process_run.cpp)

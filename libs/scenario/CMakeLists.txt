@@ -3,11 +3,14 @@
 add_library(nmg_scenario STATIC
   src/scenario.cpp
   src/yaml_field.cpp
+  src/parameter_table.cpp
+  src/scenario_parameters.cpp
   src/yaml_extends.cpp
   src/fault_loader.cpp
   src/scenario_loader.cpp
   src/scenario_checks.cpp
   src/wiring.cpp)
 target_include_directories(nmg_scenario PUBLIC include)
-target_link_libraries(nmg_scenario PUBLIC nmg_core yaml-cpp)
+# yaml-cpp is private: the other libraries see scenarios as typed structs.
+target_link_libraries(nmg_scenario PUBLIC nmg_core nmg_control PRIVATE yaml-cpp)
 nmg_set_warnings(nmg_scenario)

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/yaml_extends.h"
@@ -32,11 +34,11 @@ TEST(YamlExtends, AVariantChangesOneNestedFieldAndKeepsEveryOther) {
 }
 
 TEST(YamlExtends, ASequenceReplacesTheBasesWholeSequence) {
-  const ExtendedYaml y = load_yaml_with_extends(
-      write_temp("ext_seq.yaml", "extends: " + kBase + "\nmicrogrids: [{id: 1, name: only}]\n"));
-  ASSERT_TRUE(y.root["microgrids"].IsSequence());
-  EXPECT_EQ(y.root["microgrids"].size(), 1u);
-  EXPECT_FALSE(y.root["extends"]);
+  const YAML::Node root = YAML::Load(resolved_yaml_text(
+      write_temp("ext_seq.yaml", "extends: " + kBase + "\nmicrogrids: [{id: 1, name: only}]\n")));
+  ASSERT_TRUE(root["microgrids"].IsSequence());
+  EXPECT_EQ(root["microgrids"].size(), 1u);
+  EXPECT_FALSE(root["extends"]);
 }
 
 TEST(YamlExtends, TheResolvedTextLoadsAsTheSameScenarioWithoutItsBase) {

@@ -2,6 +2,7 @@
 
 #include "nmg/scenario/fault_loader.h"
 #include "nmg/scenario/scenario_checks.h"
+#include "nmg/scenario/scenario_parameters.h"
 #include "nmg/scenario/yaml_field.h"
 
 namespace nmg {
@@ -10,7 +11,6 @@ namespace {
 
 constexpr double kMs = 1.0e6;
 constexpr double kS = 1.0e9;
-constexpr double kUs = 1.0e3;
 
 std::uint16_t as_id(const YamlField& f) { return static_cast<std::uint16_t>(f.as_int_in(1, kMaxIds)); }
 
@@ -30,15 +30,7 @@ LinkParams read_link_params(const YamlField& f, const LinkParams& base) {
 }
 
 void read_time(const YamlField& f, TimeConfig& t) {
-  f.allow_keys({"mode", "control_period_ms", "emt_step_us", "duration_s", "realtime_scale"});
-  const std::string mode = f["mode"].as_string_or("lockstep");
-  if (mode == "lockstep") t.mode = ClockMode::Lockstep;
-  else if (mode == "realtime") t.mode = ClockMode::Realtime;
-  else f["mode"].fail("must be lockstep or realtime, not '" + mode + "'");
-  if (f["control_period_ms"].present()) t.control_period_ns = f["control_period_ms"].as_duration_ns(kMs, 1.0e-3);
-  if (f["emt_step_us"].present()) t.emt_step_ns = f["emt_step_us"].as_duration_ns(kUs, 1.0e-3);
-  if (f["duration_s"].present()) t.duration_ns = f["duration_s"].as_duration_ns(kS, 0.0);
-  if (f["realtime_scale"].present()) t.realtime_scale = f["realtime_scale"].as_double_in(1.0e-3, 1.0e3);
+  params::read_section(f, time_parameters(), t);
   if (t.control_period_ns % t.emt_step_ns != 0) {
     f["emt_step_us"].fail("must divide the control period exactly (" + std::to_string(t.control_period_ns) +
                           " ns is not a multiple of " + std::to_string(t.emt_step_ns) + " ns)");
@@ -46,8 +38,7 @@ void read_time(const YamlField& f, TimeConfig& t) {
 }
 
 void read_communication(const YamlField& f, const Scenario& s, CommunicationConfig& c) {
-  f.allow_keys({"t_com_ms", "graph", "edges", "agent_link", "relay_link", "links"});
-  if (f["t_com_ms"].present()) c.t_com_ns = f["t_com_ms"].as_duration_ns(kMs, 1.0e-3);
+  params::read_section(f, communication_parameters(), c, {"graph", "edges", "agent_link", "relay_link", "links"});
   const std::string graph = f["graph"].as_string_or("mg_adjacency");
   if (graph == "explicit") {
     f.required("edges").for_each([&](const YamlField& e) {
@@ -88,24 +79,7 @@ void read_communication(const YamlField& f, const Scenario& s, CommunicationConf
 }
 
 void read_dds(const YamlField& f, DdsConfig& d) {
-  f.allow_keys({"domain_id", "transport", "data_sharing", "lease_ms", "heartbeat_ms", "participant_lease_ms",
-                "stall_timeout_ms", "startup_timeout_ms", "profiles_xml"});
-  if (f["domain_id"].present() && f["domain_id"].as_string() != "auto") {
-    d.domain_id = static_cast<int>(f["domain_id"].as_int_in(0, 232));
-  }
-  d.transport = f["transport"].as_string_or(d.transport);
-  // UDP on loopback is always on: the launcher talks over it (it keeps no
-  // shared memory of its own, so even a killed launcher leaves none behind).
-  if (d.transport != "shm+udp" && d.transport != "udp") {
-    f["transport"].fail("must be shm+udp or udp, not '" + d.transport + "'");
-  }
-  d.data_sharing = f["data_sharing"].as_bool_or(d.data_sharing);
-  if (f["lease_ms"].present()) d.lease_ns = f["lease_ms"].as_duration_ns(kMs, 10.0);
-  if (f["heartbeat_ms"].present()) d.heartbeat_ns = f["heartbeat_ms"].as_duration_ns(kMs, 1.0);
-  if (f["participant_lease_ms"].present()) d.participant_lease_ns = f["participant_lease_ms"].as_duration_ns(kMs, 100.0);
-  if (f["stall_timeout_ms"].present()) d.stall_timeout_ns = f["stall_timeout_ms"].as_duration_ns(kMs, 10.0);
-  if (f["startup_timeout_ms"].present()) d.startup_timeout_ns = f["startup_timeout_ms"].as_duration_ns(kMs, 10.0);
-  d.profiles_xml = f["profiles_xml"].as_string_or("");
+  params::read_section(f, dds_parameters(), d);
   if (d.heartbeat_ns * 2 > d.lease_ns) f["heartbeat_ms"].fail("must be at most half of lease_ms");
 }
 
@@ -156,28 +130,12 @@ Kind read_model_kind(const YamlField& section, std::initializer_list<std::pair<c
   f.fail("must be " + names + ", not '" + name + "'");
 }
 
-void read_standin(const YamlField& st, StandinConfig& c) {
-  st.allow_keys({"coupling_w_per_rad", "load_w_base", "droop_rad_s_per_w", "consensus_gain", "sync_tolerance_hz"});
-  c.coupling_w_per_rad = st["coupling_w_per_rad"].as_double_or(c.coupling_w_per_rad);
-  c.load_w_base = st["load_w_base"].as_double_or(c.load_w_base);
-  c.droop_rad_s_per_w = st["droop_rad_s_per_w"].as_double_or(c.droop_rad_s_per_w);
-  c.consensus_gain = st["consensus_gain"].as_double_or(c.consensus_gain);
-  if (st["sync_tolerance_hz"].present()) {
-    c.sync_tolerance_rad_s = 2.0 * 3.141592653589793 * st["sync_tolerance_hz"].as_double_in(0.0, 10.0);
-  }
-}
-
 void read_models(const YamlField& root, Scenario& s) {
   const YamlField plant = root["plant"];
   plant.allow_keys({"model", "standin", "emt", "command_limits"});
-  const YamlField limits = plant["command_limits"];
-  limits.allow_keys({"max_frequency_deviation_pct", "max_voltage_pu"});
-  if (limits["max_frequency_deviation_pct"].present()) {
-    s.command_limits.max_frequency_deviation_pct = limits["max_frequency_deviation_pct"].as_double_in(0.01, 50.0);
-  }
-  if (limits["max_voltage_pu"].present()) s.command_limits.max_voltage_pu = limits["max_voltage_pu"].as_double_in(1.0, 10.0);
+  params::read_section(plant["command_limits"], command_limit_parameters(), s.command_limits);
   s.plant_model = read_model_kind<PlantModelKind>(plant, {{"standin", PlantModelKind::Standin}, {"emt", PlantModelKind::Emt}});
-  read_standin(plant["standin"], s.standin);
+  params::read_section(plant["standin"], standin_parameters(), s.standin);
   s.plant_emt = section(plant["emt"]);
   const YamlField agents = root["agents"];
   agents.allow_keys({"model", "paper"});
@@ -187,9 +145,7 @@ void read_models(const YamlField& root, Scenario& s) {
   relays.allow_keys({"model", "paper"});
   s.relay_model = read_model_kind<RelayModelKind>(relays, {{"standin", RelayModelKind::Standin}, {"paper", RelayModelKind::Paper}});
   s.relays_paper = section(relays["paper"]);
-  const YamlField out = root["output"];
-  out.allow_keys({"decimation"});
-  if (out["decimation"].present()) s.record_decimation = static_cast<int>(out["decimation"].as_int_in(1, 1000000));
+  params::read_section(root["output"], output_parameters(), s);
 }
 
 }  // namespace

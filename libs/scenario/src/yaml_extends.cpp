@@ -1,5 +1,7 @@
 #include "nmg/scenario/yaml_extends.h"
 
+#include "yaml_extends_node.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <utility>

@@ -1,6 +1,8 @@
 #include "nmg/scenario/yaml_field.h"
 
-#include "nmg/scenario/yaml_extends.h"
+#include <yaml-cpp/yaml.h>
+
+#include "yaml_extends_node.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -21,35 +23,41 @@ std::string number_text(double v) {
 
 }  // namespace
 
-YamlField::YamlField(std::string file, std::string path, YAML::Node node)
-    : file_(std::move(file)), path_(std::move(path)), node_(std::move(node)) {}
+YamlField::YamlField(std::string file, std::string path, const YAML::Node& node)
+    : file_(std::move(file)), path_(std::move(path)), node_(std::make_shared<const YAML::Node>(node)) {}
 
 YamlField YamlField::load_file(const std::string& file) {
   ExtendedYaml loaded = load_yaml_with_extends(file);
   return YamlField(loaded.chain, "", loaded.root);
 }
 
+YamlField YamlField::absent(std::string file, std::string path) {
+  return YamlField(std::move(file), std::move(path), YAML::Node());
+}
+
+bool YamlField::present() const { return node_->IsDefined() && !node_->IsNull(); }
+
 std::string YamlField::where() const {
   std::string w = path_.empty() ? "(top level)" : path_;
-  if (node_.IsDefined() && node_.Mark().line >= 0) w += " (line " + std::to_string(node_.Mark().line + 1) + ")";
+  if (node_->IsDefined() && node_->Mark().line >= 0) w += " (line " + std::to_string(node_->Mark().line + 1) + ")";
   return w;
 }
 
 void YamlField::fail(const std::string& problem) const { throw InputError(file_, where(), problem); }
 
 void YamlField::expect_map() const {
-  if (!node_.IsMap()) fail("must be a mapping of fields");
+  if (!node_->IsMap()) fail("must be a mapping of fields");
 }
 
 void YamlField::expect_sequence() const {
-  if (!node_.IsSequence()) fail("must be a list");
+  if (!node_->IsSequence()) fail("must be a list");
 }
 
 YamlField YamlField::operator[](const std::string& key) const {
   const std::string child_path = path_.empty() ? key : path_ + "." + key;
   if (!present()) return YamlField(file_, child_path, YAML::Node());
   expect_map();
-  return YamlField(file_, child_path, node_[key]);
+  return YamlField(file_, child_path, (*node_)[key]);
 }
 
 YamlField YamlField::required(const std::string& key) const {
@@ -64,12 +72,12 @@ YamlField YamlField::required(const std::string& key) const {
 std::size_t YamlField::size() const {
   if (!present()) return 0;
   expect_sequence();
-  return node_.size();
+  return node_->size();
 }
 
 YamlField YamlField::at(std::size_t i) const {
   expect_sequence();
-  return YamlField(file_, path_ + "[" + std::to_string(i) + "]", node_[i]);
+  return YamlField(file_, path_ + "[" + std::to_string(i) + "]", (*node_)[i]);
 }
 
 void YamlField::for_each(const std::function<void(const YamlField&)>& f) const {
@@ -77,10 +85,14 @@ void YamlField::for_each(const std::function<void(const YamlField&)>& f) const {
 }
 
 void YamlField::allow_keys(std::initializer_list<const char*> keys) const {
+  allow_keys(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void YamlField::allow_keys(const std::vector<std::string>& keys) const {
   if (!present()) return;
   expect_map();
   std::set<std::string> allowed(keys.begin(), keys.end());
-  for (const auto& kv : node_) {
+  for (const auto& kv : *node_) {
     if (!kv.first.IsScalar()) YamlField(file_, path_, kv.first).fail("a field name must be a plain word");
     const std::string k = kv.first.as<std::string>();
     if (!allowed.count(k)) {
@@ -94,8 +106,8 @@ void YamlField::allow_keys(std::initializer_list<const char*> keys) const {
 
 std::string YamlField::as_string() const {
   if (!present()) fail("is required but missing");
-  if (!node_.IsScalar()) fail("must be a single value, not a list or mapping");
-  return node_.as<std::string>();
+  if (!node_->IsScalar()) fail("must be a single value, not a list or mapping");
+  return node_->as<std::string>();
 }
 
 bool YamlField::as_bool() const {

@@ -21,8 +21,8 @@ struct DapiParams {
   double eta = brief::kDapiEta;           // eta_i, dimensionless (brief)
   double kappa_s = brief::kDapiKappaS;    // kappa_i, s (brief, chosen)
   double xi = paper::kXi;                 // xi_i, dimensionless (Table II)
-  double a_gain = 1.0;                    // scales a_ij in {0,1}, dimensionless (Table II)
-  double b_gain_v = 1.0;                  // scales b_ij in {0,1}, V per unit Q ratio (Table II, SI)
+  double a_gain = paper::kEdgeGainA;      // scales a_ij in {0,1}, dimensionless (Table II)
+  double b_gain_v = paper::kEdgeGainBV;   // scales b_ij in {0,1}, V per unit Q ratio (Table II, SI)
 };
 
 struct DapiState {

@@ -17,6 +17,11 @@ inline constexpr double kDroopMRadSPerW = 1.0e-6;
 inline constexpr double kDroopNVPerVar = 48.0 * std::numbers::sqrt2 * std::numbers::inv_sqrt3 / 1.0e6;
 inline constexpr Nanoseconds kCommunicationPeriodNs = 1 * kNsPerSecond;  // T_com
 inline constexpr double kXi = 0.05;
+// Table II's edge weights a_ij, b_ij, d_ij are 0 or 1: a present edge counts
+// once, in the SI units of eqs. (6)-(8) (b: V per unit Q ratio, d: 1/s).
+inline constexpr double kEdgeGainA = 1.0;
+inline constexpr double kEdgeGainBV = 1.0;
+inline constexpr double kEdgeGainDPerS = 1.0;
 // Section IV: primary and secondary control step (22.2 ms is unstable there).
 inline constexpr Nanoseconds kControlPeriodNs = 11'100'000;
 // Section IV: V* ramps from 0 to nominal in 0.5 s.

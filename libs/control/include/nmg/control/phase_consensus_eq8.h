@@ -8,11 +8,12 @@
 #include <span>
 
 #include "nmg/control/neighbour_data.h"
+#include "nmg/control/paper_parameters.h"
 
 namespace nmg::control {
 
 struct PhaseConsensusParams {
-  double d_gain_per_s = 1.0;  // scales d_ij in {0,1}, 1/s (Table II, SI)
+  double d_gain_per_s = paper::kEdgeGainDPerS;  // scales d_ij in {0,1}, 1/s (Table II, SI)
 };
 
 struct PhaseConsensusState {

@@ -21,7 +21,7 @@ constexpr std::int64_t ceil_div(std::int64_t num, std::int64_t den) { return -fl
 
 // The control tick grid of the plant (the time master): tick k is at k * period.
 struct ControlClock {
-  std::int64_t period_ns = 11'100'000;
+  std::int64_t period_ns = 0;  // no default: the scenario's time.control_period_ms
 
   constexpr SimTimeNs time_of(Tick k) const { return k * period_ns; }
   // First tick at or after simulated time t.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "nmg/control/paper_parameters.h"
 #include "nmg/emt/simulation.hpp"
 #include "nmg/feeder/inverter_slot.hpp"
 #include "nmg/feeder/nmg_layout.hpp"
@@ -47,9 +48,9 @@ struct EmtPlantConfig {
   // EMT step, ns. Must divide control_period_ns. 20 us: the averaged bridge's default
   // (docs/inverter.md); use 5 us (5'000) for the switching bridge (20 steps per 10 kHz carrier).
   std::int64_t emt_step_ns = 20'000;
-  // Control period, ns: BRIEF section 2 (11.1 ms); advance() accepts any whole number of steps,
+  // Control period, ns (the paper's 11.1 ms); advance() accepts any whole number of steps,
   // this one is checked at construction because the lockstep clock uses it.
-  std::int64_t control_period_ns = 11'100'000;
+  std::int64_t control_period_ns = control::paper::kControlPeriodNs;
   inverter::BridgeModel bridge = inverter::BridgeModel::averaged;
   inverter::InverterParams inverter{};  // docs/inverter.md: every field with its source
   std::vector<IbrPlacement> ibrs = default_ibr_placement();

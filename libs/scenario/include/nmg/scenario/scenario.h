@@ -10,6 +10,7 @@
 #include "nmg/core/fault_schedule.h"
 #include "nmg/core/link_model.h"
 #include "nmg/core/sim_time.h"
+#include "nmg/control/paper_parameters.h"
 #include "nmg/scenario/yaml_field.h"
 
 namespace nmg {
@@ -21,7 +22,7 @@ enum class RelayModelKind { Standin, Paper };
 
 struct TimeConfig {
   ClockMode mode = ClockMode::Lockstep;
-  std::int64_t control_period_ns = 11'100'000;  // paper: 11.1 ms primary/secondary step
+  std::int64_t control_period_ns = control::paper::kControlPeriodNs;
   std::int64_t emt_step_ns = 20'000;            // must divide the control period
   std::int64_t duration_ns = 10 * kNsPerSecond;
   double realtime_scale = 1.0;                  // realtime mode: sim seconds per wall second

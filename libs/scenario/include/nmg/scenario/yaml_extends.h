@@ -3,19 +3,10 @@
 // relative to the file) with this file's fields laid over it. Maps merge key
 // by key, recursively; any other value (a sequence, a scalar) replaces the
 // base's whole. So a variant states only what it changes.
+// The merge itself is private to the library (src/yaml_extends_node.hpp).
 #include <string>
 
-#include <yaml-cpp/yaml.h>
-
 namespace nmg {
-
-struct ExtendedYaml {
-  YAML::Node root;
-  std::string chain;  // "variant.yaml (extends base.yaml)", for error messages
-};
-
-// Throws InputError for a missing base, a cycle, or `extends` that is not a string.
-ExtendedYaml load_yaml_with_extends(const std::string& file);
 
 // The file with its bases merged in, as YAML text that needs no base: what a
 // run's folder keeps as scenario.yaml.

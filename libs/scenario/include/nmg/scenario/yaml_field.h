@@ -1,27 +1,34 @@
 #pragma once
 // A YAML node that knows where it is (file, dotted path, line), so every
 // error names the file, the field and the problem. Unknown keys are errors:
-// a misspelt field must never be silently ignored.
+// a misspelt field must never be silently ignored. yaml-cpp stays private to
+// the scenario library: the node is held behind a pointer.
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
+#include <vector>
 
 #include "nmg/core/input_error.h"
+
+namespace YAML {
+class Node;
+}
 
 namespace nmg {
 
 class YamlField {
  public:
-  YamlField(std::string file, std::string path, YAML::Node node);
+  YamlField(std::string file, std::string path, const YAML::Node& node);
 
   // Loads a file; a missing or unparsable file is an InputError.
   static YamlField load_file(const std::string& file);
+  // A field that is not there: every read gives its fallback.
+  static YamlField absent(std::string file, std::string path);
 
-  bool present() const { return node_.IsDefined() && !node_.IsNull(); }
+  bool present() const;
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
 
@@ -36,6 +43,7 @@ class YamlField {
 
   // The map must hold only these keys.
   void allow_keys(std::initializer_list<const char*> keys) const;
+  void allow_keys(const std::vector<std::string>& keys) const;
 
   std::string as_string() const;
   bool as_bool() const;
@@ -59,7 +67,7 @@ class YamlField {
 
   std::string file_;
   std::string path_;
-  YAML::Node node_;
+  std::shared_ptr<const YAML::Node> node_;
 };
 
 }  // namespace nmg
