@@ -1,3 +1,9 @@
+# The launch plan alone (pure: no I/O, no DDS), so its test links nothing else.
+add_library(nmg_launch_plan STATIC launch_plan.cpp)
+target_include_directories(nmg_launch_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nmg_launch_plan PUBLIC nmg_core nmg_scenario)
+nmg_set_warnings(nmg_launch_plan)
+
 add_library(nmg_launcher STATIC
   supervisor.cpp
   domain_lock.cpp
@@ -11,7 +17,7 @@ add_library(nmg_launcher STATIC
   fault_command.cpp
   served_load_command.cpp)
 target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nmg_launcher PUBLIC nmg_dds nmg_sim nmg_models nmg_scenario
+target_link_libraries(nmg_launcher PUBLIC nmg_launch_plan nmg_dds nmg_sim nmg_models nmg_scenario
   PRIVATE nmg_results nmg_emt_plant nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
 nmg_set_warnings(nmg_launcher)
 
@@ -20,3 +26,4 @@ target_link_libraries(nmg PRIVATE nmg_launcher CLI11::CLI11)
 nmg_set_warnings(nmg)
 # nmg starts these: build them whenever nmg is built.
 add_dependencies(nmg plant ibr_agent breaker_relay)
+

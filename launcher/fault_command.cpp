@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "launch_plan.h"
 #include "nmg/core/input_error.h"
 
 namespace nmg::launcher {
@@ -14,6 +15,20 @@ namespace nmg::launcher {
 namespace fs = std::filesystem;
 
 std::string restart_request_dir(const std::string& out_dir) { return out_dir + "/requests"; }
+
+namespace {
+
+// The restart policy the run's launch plan gives `name` (processes.json's `plan`).
+bool restartable(const nlohmann::json& table, const std::string& name) {
+  const auto plan = table.find("plan");
+  if (plan == table.end()) return false;
+  for (const auto& e : *plan) {
+    if (e.value("name", "") == name) return e.value("restart", "") == to_string(RestartPolicy::OnRequest);
+  }
+  return false;
+}
+
+}  // namespace
 
 int fault_command(const FaultCommandOptions& opt) {
   const std::string table_path = opt.dir + "/processes.json";
@@ -36,7 +51,7 @@ int fault_command(const FaultCommandOptions& opt) {
   }
   const pid_t pid = entry->get<pid_t>();
   if (opt.action == "restart") {
-    if (opt.process.rfind("agent", 0) != 0) throw InputError(table_path, opt.process, "only agents can be restarted");
+    if (!restartable(table, opt.process)) throw InputError(table_path, opt.process, "only agents can be restarted");
     fs::create_directories(restart_request_dir(opt.dir));
     std::ofstream(restart_request_dir(opt.dir) + "/" + opt.process) << "\n";
     std::printf("nmg: asked the launcher to restart %s\n", opt.process.c_str());

@@ -15,6 +15,7 @@
 #include "domain_lock.h"
 #include "fault_actions.h"
 #include "fault_command.h"
+#include "launch_plan.h"
 #include "nmg/core/input_error.h"
 #include "nmg/core/replacement_slots.h"
 #include "nmg/scenario/scenario_loader.h"
@@ -58,16 +59,6 @@ void prepare_out_dir(const std::string& dir) {
     const std::string ext = e.path().extension().string();
     if (ext == ".csv" || ext == ".jsonl" || ext == ".json" || ext == ".log") fs::remove(e.path());
   }
-}
-
-std::vector<std::string> node_argv(const std::string& exe, const std::string& scenario, const std::string& out,
-                                   int domain, std::int64_t epoch, const dds::RunToken& token,
-                                   std::optional<std::uint16_t> id) {
-  std::vector<std::string> a{exe, "--scenario", scenario, "--out", out, "--domain", std::to_string(domain),
-                             "--run-epoch-ns", std::to_string(epoch), "--parent-pid", std::to_string(getpid()),
-                             "--run-token", dds::to_hex(token)};
-  if (id) a.insert(a.end(), {"--id", std::to_string(*id)});
-  return a;
 }
 
 class ProgressLine {
@@ -120,6 +111,7 @@ struct DdsRun {
   std::int64_t epoch;
   sim::EventLog& events;
   RunOutcome& outcome;
+  LaunchPlan plan = make_launch_plan(s);
 
   Tick current_tick() const {
     auto p = sim::read_progress(opt.out_dir);
@@ -142,34 +134,37 @@ struct DdsRun {
     Supervisor sup;
     ReplacementSlots replacement_slots(Wiring::kReplacementIds);  // each replacement's participant id
     const ProcessId plant{Role::Plant, 0};
-    auto spawn = [&](ProcessId who, const std::string& exe, std::optional<std::uint16_t> id) {
-      sup.spawn(who, node_argv(opt.bin_dir + "/" + exe, scenario_abs, opt.out_dir, lock.id(), epoch, token, id),
-                opt.out_dir + "/" + to_string(who) + ".log", false);
-    };
+    const RunValues values{opt.bin_dir,          scenario_abs,           opt.out_dir,          std::to_string(lock.id()),
+                           std::to_string(epoch), std::to_string(getpid()), dds::to_hex(token)};
+    auto log_path = [&](const LaunchEntry& e) { return opt.out_dir + "/" + to_string(e.who) + ".log"; };
     // A new process in place of a dead agent, or a restart_refused event when no participant id is free.
-    auto respawn = [&](ProcessId who, const std::string& why) {
-      const auto slot = replacement_slots.take(who, sup.running());
+    auto respawn = [&](const LaunchEntry& e, const std::string& why) {
+      const std::string name = to_string(e.who);
+      const auto slot = replacement_slots.take(e.who, sup.running());
       if (!slot) {
         events.log(current_tick(), "restart_refused",
-                   to_string(who) + ": all " + std::to_string(Wiring::kReplacementIds) +
+                   name + ": all " + std::to_string(Wiring::kReplacementIds) +
                        " participant ids for replacements are held by running replacements");
         return;
       }
       const int participant = make_wiring(s).replacement_participant_index(*slot);
-      std::vector<std::string> argv =
-          node_argv(opt.bin_dir + "/ibr_agent", scenario_abs, opt.out_dir, lock.id(), epoch, token, who.id);
-      argv.insert(argv.end(), {"--restarted", "--participant-id", std::to_string(participant)});
-      sup.spawn(who, argv, opt.out_dir + "/" + to_string(who) + ".log", true);
+      std::vector<std::string> argv = command_line(e, values);
+      const auto extra = replacement_arguments(std::to_string(participant));
+      argv.insert(argv.end(), extra.begin(), extra.end());
+      sup.spawn(e.who, argv, log_path(e), true);
       events.log(current_tick(), "process_restarted",
-                 to_string(who) + " (" + why + "; participant id " + std::to_string(participant) + ")");
-      write_process_table(sup);
+                 name + " (" + why + "; participant id " + std::to_string(participant) + ")");
+      write_process_table(sup, values);
     };
-    FaultActions faults(s.faults.processes, sup, [&](ProcessId who) { respawn(who, "scheduled restart"); });
-    spawn(plant, "plant", std::nullopt);
-    for (const auto& i : s.ibrs) spawn({Role::Agent, i.id}, "ibr_agent", i.id);
-    for (const auto& b : s.breakers) spawn({Role::Relay, b.id}, "breaker_relay", b.id);
-    write_process_table(sup);
-    events.log(0, "processes_started", std::to_string(1 + s.ibrs.size() + s.breakers.size()) + " processes");
+    // The scenario's loader admits `restart:` faults for agents only, the entries with RestartPolicy::OnRequest.
+    FaultActions faults(s.faults.processes, sup, [&](ProcessId who) {
+      if (const LaunchEntry* e = find_entry(plan, to_string(who)); e && e->restart == RestartPolicy::OnRequest) {
+        respawn(*e, "scheduled restart");
+      }
+    });
+    for (const auto& e : plan) sup.spawn(e.who, command_line(e, values), log_path(e), false);
+    write_process_table(sup, values);
+    events.log(0, "processes_started", std::to_string(plan.size()) + " processes");
 
     ProgressLine progress(!opt.quiet);
     const auto t0 = SteadyClock::now();
@@ -246,24 +241,34 @@ struct DdsRun {
     for (const auto& f : fs::directory_iterator(dir)) {
       const std::string name = f.path().filename().string();
       fs::remove(f.path());
-      const auto agent = std::find_if(s.ibrs.begin(), s.ibrs.end(),
-                                      [&](const IbrConfig& i) { return "agent" + std::to_string(i.id) == name; });
-      if (agent == s.ibrs.end()) continue;
-      const ProcessId who{Role::Agent, agent->id};
+      const LaunchEntry* e = find_entry(plan, name);
+      if (!e || e->restart != RestartPolicy::OnRequest) continue;
       const auto running = sup.running();
-      if (std::find(running.begin(), running.end(), who) != running.end()) {
+      if (std::find(running.begin(), running.end(), e->who) != running.end()) {
         events.log(current_tick(), "restart_refused", name + " is still running");
         continue;
       }
-      respawn(who, "on demand");
+      respawn(*e, "on demand");
     }
   }
 
-  void write_process_table(const Supervisor& sup) const {
+  // `launcher`, `domain_id` and `<name>: pid` are what `nmg fault` and the tests read; `plan` is
+  // the launch plan with the run's values filled in (docs/outputs.md).
+  void write_process_table(const Supervisor& sup, const RunValues& values) const {
     nlohmann::json j;
     j["launcher"] = getpid();
     j["domain_id"] = outcome.domain_id;
     for (const auto& who : sup.running()) j[to_string(who)] = *sup.pid_of(who);
+    nlohmann::json entries = nlohmann::json::array();
+    for (const auto& e : plan) {
+      const auto argv = command_line(e, values);
+      entries.push_back({{"name", to_string(e.who)},
+                         {"role", role_name(e.who.role)},
+                         {"executable", argv.front()},
+                         {"arguments", std::vector<std::string>(argv.begin() + 1, argv.end())},
+                         {"restart", to_string(e.restart)}});
+    }
+    j["plan"] = entries;
     std::ofstream(opt.out_dir + "/processes.json") << j.dump(2) << "\n";
   }
 };

@@ -171,7 +171,7 @@ std::vector<pid_t> child_pids(const std::string& out_dir) {
   std::vector<pid_t> pids;
   const nlohmann::json table = read_json(out_dir + "/processes.json");
   for (const auto& [name, pid] : table.items()) {
-    if (name != "launcher" && name != "domain_id") pids.push_back(pid.get<pid_t>());
+    if (name != "launcher" && name != "domain_id" && name != "plan") pids.push_back(pid.get<pid_t>());
   }
   return pids;
 }
