@@ -10,6 +10,7 @@
 #include "nmg/scenario/scenario_loader.h"
 #include "bench_command.h"
 #include "fault_command.h"
+#include "launch_plan.h"
 #include "network_commands.h"
 #include "report_command.h"
 #include "run_command.h"
@@ -19,12 +20,24 @@ namespace {
 
 std::string own_dir() { return std::filesystem::canonical("/proc/self/exe").parent_path().string(); }
 
-int validate(const std::string& path) {
+// With `plan`, also the command line of each process `nmg run` would start (docs/scenario.md).
+int validate(const std::string& path, bool plan) {
   const nmg::Scenario s = nmg::load_scenario(path);
   nmg::models::check_models(s);
   std::printf("%s: valid: '%s', %zu microgrids, %zu IBRs, %zu breakers, %lld control ticks of %.3f ms\n",
               path.c_str(), s.name.c_str(), s.microgrids.size(), s.ibrs.size(), s.breakers.size(),
               static_cast<long long>(s.last_tick()), static_cast<double>(s.time.control_period_ns) * 1e-6);
+  if (!plan) return 0;
+  namespace l = nmg::launcher;
+  l::RunValues values;
+  values.bin_dir = own_dir();
+  values.scenario = std::filesystem::absolute(path).string();
+  for (const l::LaunchEntry& e : l::make_launch_plan(s)) {
+    std::printf("%s (restart: %s): %s\n", nmg::to_string(e.who).c_str(), l::to_string(e.restart).c_str(),
+                l::joined(l::command_line(e, values)).c_str());
+  }
+  std::printf("a replacement (restart: on_request) appends: %s\n",
+              l::joined(l::replacement_arguments("<participant-id>")).c_str());
   return 0;
 }
 
@@ -52,6 +65,10 @@ int main(int argc, char** argv) {
   std::string validate_path;
   auto* validate_cmd = app.add_subcommand("validate", "Check a scenario file without running it");
   validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+  bool validate_plan = false;
+  validate_cmd->add_flag("--plan", validate_plan,
+                         "also print the launch plan: each process `nmg run` starts, its restart policy and its "
+                         "command line (<out>, <domain>, ... are known at run start)");
 
   nmg::launcher::BenchOptions bench;
   bench.bin_dir = run.bin_dir;
@@ -124,7 +141,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return nmg::launcher::run_scenario(run);
-    if (*validate_cmd) return validate(validate_path);
+    if (*validate_cmd) return validate(validate_path, validate_plan);
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*fs_cmd) return nmg::launcher::faultstudy_command(fs);
