@@ -27,3 +27,6 @@ nmg_set_warnings(nmg)
 # nmg starts these: build them whenever nmg is built.
 add_dependencies(nmg plant ibr_agent breaker_relay)
 
+# What the main job (scripts/run_main.sh, `nmg run`) needs and nothing else: no tests, no benchmarks.
+add_custom_target(nmg_main_job)
+add_dependencies(nmg_main_job nmg plant ibr_agent breaker_relay)
