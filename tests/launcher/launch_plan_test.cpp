@@ -53,15 +53,16 @@ void expect_plan_follows_scenario(const std::string& config) {
   }
 }
 
-// Both scenarios are the paper's 7 microgrids: 7 IBRs and 7 breakers, 15 processes.
+// Both scenarios are the paper's 7 microgrids: 7 IBRs and the 6 breakers between them, 14
+// children (15 processes with the launcher).
 TEST(LaunchPlan, FollowsTheMainScenario) {
   expect_plan_follows_scenario("configs/ieee123_nmg7.yaml");
-  EXPECT_EQ(make_launch_plan(load_scenario(NMG_SOURCE_DIR "/configs/ieee123_nmg7.yaml")).size(), 15u);
+  EXPECT_EQ(make_launch_plan(load_scenario(NMG_SOURCE_DIR "/configs/ieee123_nmg7.yaml")).size(), 14u);
 }
 
 TEST(LaunchPlan, FollowsTheStandInScenario) {
   expect_plan_follows_scenario("configs/standin_7mg.yaml");
-  EXPECT_EQ(make_launch_plan(load_scenario(NMG_SOURCE_DIR "/configs/standin_7mg.yaml")).size(), 15u);
+  EXPECT_EQ(make_launch_plan(load_scenario(NMG_SOURCE_DIR "/configs/standin_7mg.yaml")).size(), 14u);
 }
 
 TEST(LaunchPlan, CommandLineFillsInTheRunValues) {
