@@ -1,9 +1,10 @@
 #pragma once
 // The content of the samples as plain structs: the logic works on these, the
-// DDS nodes convert them to and from the generated IDL types.
+// DDS nodes convert them to and from the generated IDL types (nmg_dds).
 #include <cstdint>
 #include <vector>
 
+#include "nmg/core/messages.h"
 #include "nmg/core/process_id.h"
 #include "nmg/core/sim_time.h"
 
@@ -25,35 +26,12 @@ struct ClockData {
   bool finished() const { return tick >= last_tick; }
 };
 
-struct MeasurementData {
-  std::uint16_t ibr_id = 0;
-  double p_w = 0, q_var = 0, v_peak_v = 0, omega_rad_s = 0, theta_rad = 0;
-};
-
-struct CommandData {
-  std::uint16_t ibr_id = 0;
-  double omega_rad_s = 0, v_peak_v = 0, delta_rad = 0;
-};
-
-// Another MG's islanded setpoints, passed on hop by hop (setpoints_from: consensus).
-struct RelayedSetpointData {
-  std::uint16_t mg_id = 0;
-  double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
-};
-
-struct ConsensusData {
-  std::uint16_t ibr_id = 0;
-  double omega_secondary_rad_s = 0, q_ratio = 0, theta_rad = 0;
-  double omega_rad_s = 0;  // the sender's measured frequency when theta_rad was taken
-  double p_star_islanded_w = 0, q_star_islanded_var = 0, s_rated_va = 0;
-  std::vector<RelayedSetpointData> relayed;  // every other MG's the sender knows
-};
-
-struct SyncData {
-  std::uint16_t ibr_id = 0;
-  bool sync_local = false;
-  bool sync = false;
-  double theta_rad = 0, omega_rad_s = 0;  // PCC angle and frequency when sent
-};
+// The per-IBR messages are core's (nmg/core/messages.h), one type shared with
+// the control laws; named here too for the code that says sim::.
+using nmg::CommandData;
+using nmg::ConsensusData;
+using nmg::MeasurementData;
+using nmg::RelayedSetpointData;
+using nmg::SyncData;
 
 }  // namespace nmg::sim
