@@ -18,6 +18,8 @@ add_library(nmg_control STATIC
   src/participation.cpp
   src/ibr_controller.cpp)
 target_include_directories(nmg_control PUBLIC include)
+# For the message structs (nmg/core/messages.h) the laws read and write.
+target_link_libraries(nmg_control PUBLIC nmg_core)
 nmg_set_warnings(nmg_control)
 
 # The in-process reference mode: a quasi-static phasor network of ideal

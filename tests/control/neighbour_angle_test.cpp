@@ -36,7 +36,7 @@ struct TwoIslands {
   SyncCheckLocalResult check(double slip_hz, Nanoseconds age_ns, std::span<const AdjacentSync> adjacent = {}) {
     NeighbourConsensus n{2, SampleAge{true, false, age_ns}, {}};
     n.last = {.ibr_id = 2, .theta_rad = 0.0, .omega_rad_s = paper::kOmegaStarRadS + kTwoPi * slip_hz};
-    const IbrMeasurement own{0.0, 0.0, paper::kVStarPeakV, paper::kOmegaStarRadS, 0.0};
+    const MeasurementData own{.v_peak_v = paper::kVStarPeakV, .omega_rad_s = paper::kOmegaStarRadS};
     return controller.step(IbrControllerInputs{10 * kNsPerSecond, own, {&n, 1}, adjacent}, map).local_check;
   }
 };
@@ -69,14 +69,15 @@ TEST(ControlNeighbourAngle, AnAdjacentMicrogridsPerTickAngleWinsOverItsConsensus
   // The consensus sample (2.4 s old, no slip) says 0 deg; the sync sample of
   // the same IBR, one tick old, says 4 deg: the current angle is the latter.
   TwoIslands t;
-  const AdjacentSync adjacent{2, SampleAge{true, false, 11'100'000}, true, 4.0 * std::numbers::pi / 180.0,
-                              paper::kOmegaStarRadS};
+  const AdjacentSync adjacent{
+      2, SampleAge{true, false, 11'100'000},
+      {.ibr_id = 2, .sync_local = true, .theta_rad = 4.0 * std::numbers::pi / 180.0, .omega_rad_s = paper::kOmegaStarRadS}};
   const SyncCheckLocalResult r = t.check(0.0, 2400 * kNsPerMilli, {&adjacent, 1});
   EXPECT_NEAR(r.phase_sum_rad * 180.0 / std::numbers::pi, 4.0, 1e-9);
   EXPECT_FALSE(r.conditions_met);
   // A stale sync sample (1 s old, past sync_flag_max_age) is not used.
-  const AdjacentSync stale{2, SampleAge{true, false, kNsPerSecond}, true, 4.0 * std::numbers::pi / 180.0,
-                           paper::kOmegaStarRadS};
+  AdjacentSync stale = adjacent;
+  stale.age.age_ns = kNsPerSecond;
   EXPECT_NEAR(t.check(0.0, 2400 * kNsPerMilli, {&stale, 1}).phase_sum_rad, 0.0, 1e-12);
 }
 

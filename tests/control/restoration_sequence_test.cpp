@@ -86,7 +86,7 @@ TEST(ControlRestoration, AfterConnectionFrequencyRestoredAndPowerSharedByRating)
     EXPECT_NEAR(ibr.outputs.share.p_star_w, total_load_kw * 1e3 / 3.0, 1e-6);
     EXPECT_NEAR(ibr.measured.p_w, total_load_kw * 1e3 / 3.0, 0.01 * total_load_kw * 1e3 / 3.0);
     // Section IV: voltage within +-5 % of V*.
-    EXPECT_LT(std::abs(ibr.measured.v_v / paper::kVStarPeakV - 1.0), 0.05);
+    EXPECT_LT(std::abs(ibr.measured.v_peak_v / paper::kVStarPeakV - 1.0), 0.05);
   }
 }
 

@@ -155,14 +155,17 @@ TEST(ControlRejoin, ResumedControllerCommandsExactlyTheMeasuredOperatingPoint) {
   params.islanded = kMg[0];
   IbrController controller(params, 2, IbrControllerState{{0.3, -7.0}, {1.0}, {}});  // stale, far-off states
   // 5 s into the run, islanded, carrying 20 kW more than P* at 59.98 Hz and 1 % below V*.
-  const IbrMeasurement m{kMg[0].p_star_w + 2.0e4, kMg[0].q_star_var - 1.0e4, 0.99 * paper::kVStarPeakV,
-                         2.0 * std::numbers::pi * 59.98, 0.05};
+  const MeasurementData m{.p_w = kMg[0].p_star_w + 2.0e4,
+                          .q_var = kMg[0].q_star_var - 1.0e4,
+                          .v_peak_v = 0.99 * paper::kVStarPeakV,
+                          .omega_rad_s = 2.0 * std::numbers::pi * 59.98,
+                          .theta_rad = 0.05};
   const IbrControllerInputs in{5 * kNsPerSecond, m, {}, {}};
   controller.resume_from(in, map);
   const IbrControllerOutputs out = controller.step(in, map);
   // Independent of the controller: the droop of eqs. (4)-(5) must give what is measured.
   EXPECT_NEAR(out.droop.omega_rad_s, m.omega_rad_s, 1e-9);
-  EXPECT_NEAR(out.v_ref_v, m.v_v, 1e-9);
+  EXPECT_NEAR(out.v_ref_v, m.v_peak_v, 1e-9);
   EXPECT_NEAR(out.delta_ref_rad, m.theta_rad, 1e-12);
   EXPECT_FALSE(out.sync_local);  // the dwell starts over: no sync flag at once
 }

@@ -60,7 +60,7 @@ double IbrController::current_angle(const NeighbourConsensus& n, std::span<const
   const double omega_star = params_.droop.omega_star_rad_s;
   for (const AdjacentSync& a : adjacent) {
     if (a.ibr_id != n.ibr_id || classify_sample(a.age, params_.sync_flag_max_age_ns) != Freshness::fresh) continue;
-    return angle_now(a.theta_rad, a.omega_rad_s, omega_star, to_seconds(a.age.age_ns));
+    return angle_now(a.last.theta_rad, a.last.omega_rad_s, omega_star, to_seconds(a.age.age_ns));
   }
   return angle_now(n.last.theta_rad, n.last.omega_rad_s, omega_star, to_seconds(n.age.age_ns));
 }
@@ -68,7 +68,7 @@ double IbrController::current_angle(const NeighbourConsensus& n, std::span<const
 void IbrController::build_adjacent_flags(std::span<const AdjacentSync> adjacent) {
   adjacent_flags_.resize(adjacent.size());
   for (std::size_t j = 0; j < adjacent.size(); ++j) {
-    adjacent_flags_[j] = {adjacent[j].sync_local,
+    adjacent_flags_[j] = {adjacent[j].last.sync_local,
                           classify_sample(adjacent[j].age, params_.sync_flag_max_age_ns)};
   }
 }
@@ -82,11 +82,11 @@ ClusterShare IbrController::current_share(const ClusterMap& clusters) const {
 void IbrController::resume_from(const IbrControllerInputs& in, const ClusterMap& clusters) {
   learn_setpoints(in.consensus);
   const ClusterShare share = current_share(clusters);
-  const IbrMeasurement& m = in.measured;
+  const MeasurementData& m = in.measured;
   const double v_star = soft_start(params_.soft_start, in.time_ns).v_star_v;
   state_.dapi.omega_secondary_rad_s =
       (m.omega_rad_s - params_.droop.omega_star_rad_s) + params_.droop.m_rad_s_per_w * (m.p_w - share.p_star_w);
-  state_.dapi.e_v = (m.v_v - v_star) + params_.droop.n_v_per_var * (m.q_var - share.q_star_var);
+  state_.dapi.e_v = (m.v_peak_v - v_star) + params_.droop.n_v_per_var * (m.q_var - share.q_star_var);
   state_.phase.delta_rad = m.theta_rad;
   state_.sync_dwell = DwellState{};
 }
@@ -95,7 +95,7 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
                                          const ClusterMap& clusters) {
   IbrControllerOutputs out;
   const double h_s = to_seconds(params_.control_period_ns);
-  const IbrMeasurement& meas = in.measured;
+  const MeasurementData& meas = in.measured;
 
   const SoftStartOutputs ramp = soft_start(params_.soft_start, in.time_ns);
   out.soft_start_active = ramp.ramping;
@@ -118,21 +118,22 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
 
   out.local_check = sync_check_local(
       params_.sync_local, state_.sync_dwell,
-      SyncCheckLocalInputs{meas.omega_rad_s, params_.droop.omega_star_rad_s, meas.v_v,
+      SyncCheckLocalInputs{meas.omega_rad_s, params_.droop.omega_star_rad_s, meas.v_peak_v,
                            params_.soft_start.v_nominal_v, meas.theta_rad, theta_now_terms_,
                            !ramp.ramping, params_.control_period_ns});
   out.sync_local = out.local_check.sync_local;
   out.sync = sync_check_stage2(SyncStage2Inputs{out.sync_local, adjacent_flags_});
 
   const double q_ratio = meas.q_var / params_.q_ratio_base_var;
-  out.consensus = ConsensusSample{params_.id,
-                                  state_.dapi.omega_secondary_rad_s,
-                                  q_ratio,
-                                  meas.theta_rad,
-                                  meas.omega_rad_s,
-                                  params_.islanded.p_star_w,
-                                  params_.islanded.q_star_var,
-                                  params_.islanded.s_rated_va};
+  out.consensus = ConsensusData{.ibr_id = params_.id,
+                                .omega_secondary_rad_s = state_.dapi.omega_secondary_rad_s,
+                                .q_ratio = q_ratio,
+                                .theta_rad = meas.theta_rad,
+                                .omega_rad_s = meas.omega_rad_s,
+                                .p_star_islanded_w = params_.islanded.p_star_w,
+                                .q_star_islanded_var = params_.islanded.q_star_var,
+                                .s_rated_va = params_.islanded.s_rated_va,
+                                .relayed = {}};
 
   state_.dapi = dapi_step(params_.dapi, state_.dapi,
                           DapiInputs{out.droop.omega_error_rad_s, out.droop.v_error_v, q_ratio,

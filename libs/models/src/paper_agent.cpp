@@ -32,17 +32,6 @@ std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
   return links;
 }
 
-control::ConsensusSample to_control(const sim::ConsensusData& c, control::MgId mg) {
-  return {.ibr_id = mg,
-          .omega_secondary_rad_s = c.omega_secondary_rad_s,
-          .q_ratio = c.q_ratio,
-          .theta_rad = c.theta_rad,
-          .omega_rad_s = c.omega_rad_s,
-          .p_star_islanded_w = c.p_star_islanded_w,
-          .q_star_islanded_var = c.q_star_islanded_var,
-          .s_rated_va = c.s_rated_va};
-}
-
 }  // namespace
 
 PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
@@ -67,8 +56,8 @@ std::uint64_t PaperAgent::cluster_mask(IdMask breakers_closed) const {
 
 // Every other MG's islanded setpoints this agent knows, for its neighbours:
 // flooding, so the whole cluster's reach every member (T_com per hop).
-std::vector<sim::RelayedSetpointData> PaperAgent::relayed_setpoints() const {
-  std::vector<sim::RelayedSetpointData> out;
+std::vector<RelayedSetpointData> PaperAgent::relayed_setpoints() const {
+  std::vector<RelayedSetpointData> out;
   const control::SetpointLedger& ledger = controller_.ledger();
   for (std::size_t mg = 1; mg <= ledger.mg_count(); ++mg) {
     const auto& e = ledger.find(static_cast<control::MgId>(mg));
@@ -83,31 +72,36 @@ void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
   // What neighbours relay is static per MG: any sample that got through is good evidence.
   for (const auto& view : in.consensus) {
     if (!view.live || !view.latest) continue;
-    for (const sim::RelayedSetpointData& r : view.latest->value.relayed) {
+    for (const RelayedSetpointData& r : view.latest->value.relayed) {
       if (r.mg_id < 1 || r.mg_id > controller_.ledger().mg_count()) continue;
       controller_.ledger().record(r.mg_id, {r.p_star_islanded_w, r.q_star_islanded_var, r.s_rated_va});
     }
   }
+  // The samples go to the controller as received, under the sender's MG id.
   consensus_.resize(in.consensus.size());
   for (std::size_t j = 0; j < in.consensus.size(); ++j) {
     const auto& view = in.consensus[j];
-    const control::MgId mg = mg_of_ibr_[view.ibr_id];
-    consensus_[j] = {mg, sample_age(view, now, clock_),
-                     view.latest ? to_control(view.latest->value, mg) : control::ConsensusSample{}};
+    control::NeighbourConsensus& n = consensus_[j];
+    n.ibr_id = mg_of_ibr_[view.ibr_id];
+    n.age = sample_age(view, now, clock_);
+    // Assigned in place, so that the relayed list reuses its storage from tick to tick.
+    if (view.latest) {
+      n.last = view.latest->value;
+    } else {
+      n.last = ConsensusData{};
+    }
   }
   adjacent_.resize(in.sync.size());
   for (std::size_t j = 0; j < in.sync.size(); ++j) {
     const auto& view = in.sync[j];
-    const bool got = view.latest.has_value();
-    adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_), got && view.latest->value.sync_local,
-                    got ? view.latest->value.theta_rad : 0.0, got ? view.latest->value.omega_rad_s : 0.0};
+    adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_),
+                    view.latest ? view.latest->value : SyncData{}};
   }
 }
 
 control::IbrControllerInputs PaperAgent::controller_inputs(const sim::AgentTickInput& in) const {
-  const sim::MeasurementData& m = in.measurement;
   return {.time_ns = clock_.time_of(in.clock.tick),
-          .measured = {m.p_w, m.q_var, m.v_peak_v, m.omega_rad_s, m.theta_rad},
+          .measured = in.measurement,
           .consensus = consensus_,
           .adjacent = adjacent_};
 }
@@ -132,21 +126,14 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   clusters_.update(cluster_mask(in.clock.breakers_closed));
   follow_plant_openings(in.clock.breakers_reset);
   convert_inputs(in);
-  const sim::MeasurementData& m = in.measurement;
+  const MeasurementData& m = in.measurement;
   last_ = controller_.step(controller_inputs(in), clusters_);
 
-  const control::ConsensusSample& c = last_.consensus;
   sim::AgentTickOutput out;
   out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad};
-  out.consensus = {.ibr_id = m.ibr_id,
-                   .omega_secondary_rad_s = c.omega_secondary_rad_s,
-                   .q_ratio = c.q_ratio,
-                   .theta_rad = c.theta_rad,
-                   .omega_rad_s = c.omega_rad_s,
-                   .p_star_islanded_w = c.p_star_islanded_w,
-                   .q_star_islanded_var = c.q_star_islanded_var,
-                   .s_rated_va = c.s_rated_va,
-                   .relayed = relayed_setpoints()};
+  out.consensus = last_.consensus;
+  out.consensus.ibr_id = m.ibr_id;  // the controller knows its MG, the topic is per IBR
+  out.consensus.relayed = relayed_setpoints();
   out.sync = {m.ibr_id, last_.sync_local, last_.sync, m.theta_rad, m.omega_rad_s};
   if (was_ramping_ && !last_.soft_start_active) out.events.push_back({"soft_start_done", "V* at nominal"});
   was_ramping_ = last_.soft_start_active;

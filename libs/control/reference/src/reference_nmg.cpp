@@ -115,10 +115,10 @@ void ReferenceNmg::apply_plant(std::int64_t tick) {
   q_filtered_ += blend * (flows_.q_var - q_filtered_);
   for (std::size_t k = 0; k < agents_.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    IbrMeasurement& m = snapshot_.ibrs[k].measured;
+    MeasurementData& m = snapshot_.ibrs[k].measured;
     m.p_w = p_filtered_(i);
     m.q_var = q_filtered_(i);
-    m.v_v = flows_.pcc_v(i);
+    m.v_peak_v = flows_.pcc_v(i);
     m.theta_rad = flows_.pcc_theta_rad(i);
     m.omega_rad_s = spec_.ibrs[k].droop.omega_star_rad_s +
                     phase_difference(m.theta_rad, theta_previous_(i)) / h_s;
@@ -145,16 +145,19 @@ void ReferenceNmg::step_agents(std::int64_t tick) {
     for (std::size_t j = 0; j < agent.adjacent_mgs.size(); ++j) {
       const MgId id = agent.adjacent_mgs[j];
       const SyncPublished& s = sync_board_[id - 1u];
-      agent.adjacent_inputs[j] = {id, SampleAge{s.received, agents_[id - 1u].lost, period_ns_}, s.sync_local,
-                                  s.theta_rad, s.omega_rad_s};
+      agent.adjacent_inputs[j] = {id, SampleAge{s.received, agents_[id - 1u].lost, period_ns_}, s.sync};
     }
     const IbrControllerInputs in{time_ns, snapshot_.ibrs[k].measured, agent.consensus_inputs,
                                  agent.adjacent_inputs};
     agent.last_outputs = agent.controller.step(in, clusters_);
     agent.has_command = true;
     if (consensus_due) consensus_outbox_[k] = {true, tick, agent.last_outputs.consensus};
-    sync_outbox_[k] = {true, agent.last_outputs.sync_local, agent.last_outputs.sync,
-                       snapshot_.ibrs[k].measured.theta_rad, snapshot_.ibrs[k].measured.omega_rad_s};
+    const MeasurementData& m = snapshot_.ibrs[k].measured;
+    sync_outbox_[k] = {true, SyncData{.ibr_id = static_cast<MgId>(k + 1),
+                                      .sync_local = agent.last_outputs.sync_local,
+                                      .sync = agent.last_outputs.sync,
+                                      .theta_rad = m.theta_rad,
+                                      .omega_rad_s = m.omega_rad_s}};
     snapshot_.ibrs[k].outputs = agent.last_outputs;
     snapshot_.ibrs[k].state = agent.controller.state();
   }
@@ -169,7 +172,7 @@ void ReferenceNmg::step_relays() {
     const MgId ids[2] = {link.side_a, link.side_b};
     for (std::size_t s = 0; s < 2; ++s) {
       const SyncPublished& flags = sync_board_[ids[s] - 1u];
-      sides[s] = {ids[s], flags.sync, SampleAge{flags.received, agents_[ids[s] - 1u].lost, period_ns_}};
+      sides[s] = {ids[s], flags.sync.sync, SampleAge{flags.received, agents_[ids[s] - 1u].lost, period_ns_}};
     }
     const RelayLogicOutputs out = relay_logic_step(spec_.relay, latches_[b], RelayLogicInputs{sides, false});
     latches_[b] = out.latch;

@@ -21,6 +21,7 @@
 #include "nmg/control/soft_start.h"
 #include "nmg/control/sync_check_local_fig2.h"
 #include "nmg/control/topology_gains.h"
+#include "nmg/core/messages.h"
 
 namespace nmg::control {
 
@@ -49,43 +50,27 @@ struct IbrControllerParams {
   bool hand_over_setpoints = true;  // Section IV; false keeps the islanded setpoints
 };
 
-struct IbrMeasurement {
-  double p_w = 0.0;          // filtered active power
-  double q_var = 0.0;        // filtered reactive power
-  double v_v = 0.0;          // PCC voltage magnitude, peak phase
-  double omega_rad_s = 0.0;  // PCC angular frequency
-  double theta_rad = 0.0;    // PCC angle against the nominal-frequency frame
-};
-
-// The content of the Consensus topic.
-struct ConsensusSample {
-  MgId ibr_id = 0;
-  double omega_secondary_rad_s = 0.0;  // Omega_i
-  double q_ratio = 0.0;                // Q_i / Q_i^r
-  double theta_rad = 0.0;              // PCC angle when sent
-  double omega_rad_s = 0.0;            // PCC frequency when sent (brings theta to now)
-  double p_star_islanded_w = 0.0;
-  double q_star_islanded_var = 0.0;
-  double s_rated_va = 0.0;
-};
-
+// The samples are the messages themselves (nmg/core/messages.h): an agent
+// hands over what it received, the controller returns what to send.
+//
+// A communication neighbour's newest consensus sample, as sent (its ibr_id
+// is the sender's IBR id, unused here).
 struct NeighbourConsensus {
   MgId ibr_id = 0;  // a communication neighbour
   SampleAge age;
-  ConsensusSample last;  // meaningful when age.received
+  ConsensusData last;  // meaningful when age.received
 };
 
+// A physically adjacent MG's newest sync sample (every tick).
 struct AdjacentSync {
   MgId ibr_id = 0;  // the IBR of a physically adjacent MG
   SampleAge age;
-  bool sync_local = false;
-  double theta_rad = 0.0;    // its PCC angle when sent (every tick)
-  double omega_rad_s = 0.0;  // its PCC frequency when sent
+  SyncData last;  // its sync_local flag, PCC angle and frequency when sent; meaningful when age.received
 };
 
 struct IbrControllerInputs {
   Nanoseconds time_ns = 0;  // since the run's t = 0 (drives the soft start)
-  IbrMeasurement measured;
+  MeasurementData measured;  // ibr_id unused
   std::span<const NeighbourConsensus> consensus;  // every communication neighbour
   std::span<const AdjacentSync> adjacent;         // every physically adjacent MG
 };
@@ -101,8 +86,9 @@ struct IbrControllerOutputs {
   double omega_ref_rad_s = 0.0;
   double v_ref_v = 0.0;
   double delta_ref_rad = 0.0;
-  // Consensus sample to publish when the T_com schedule fires.
-  ConsensusSample consensus;
+  // Consensus sample to publish when the T_com schedule fires: ibr_id is the
+  // MG id and relayed is empty (both the agent's to fill).
+  ConsensusData consensus;
   // SyncStatus.
   bool sync_local = false;  // Fig. 2
   bool sync = false;        // Fig. 3

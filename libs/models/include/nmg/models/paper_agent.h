@@ -1,7 +1,8 @@
 #pragma once
-// The paper's IBR agent behind the agent core: converts what the link model
+// The paper's IBR agent behind the agent core: turns what the link model
 // delivered into the control library's inputs (IBR ids to MG ids, sample
-// ages, the breaker mask to electrical clusters) and the controller's outputs
+// ages, the breaker mask to electrical clusters; the samples themselves pass
+// as they are, one type: nmg/core/messages.h) and the controller's outputs
 // into the command, consensus and sync samples. No control law here.
 #include <cstdint>
 #include <vector>
@@ -29,7 +30,7 @@ class PaperAgent final : public sim::AgentLogic {
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
-  std::vector<sim::RelayedSetpointData> relayed_setpoints() const;
+  std::vector<RelayedSetpointData> relayed_setpoints() const;
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
   void follow_plant_openings(IdMask breakers_reset);

@@ -45,7 +45,7 @@ struct ReferenceNmgSpec {
 };
 
 struct IbrSnapshot {
-  IbrMeasurement measured;
+  MeasurementData measured;
   IbrControllerOutputs outputs;  // of this tick
   IbrControllerState state;      // after this tick
   bool lost = false;
@@ -81,13 +81,11 @@ class ReferenceNmg {
   struct Published {
     bool received = false;
     std::int64_t tick = 0;
-    ConsensusSample consensus;
+    ConsensusData consensus;
   };
   struct SyncPublished {
     bool received = false;
-    bool sync_local = false;
-    bool sync = false;
-    double theta_rad = 0.0, omega_rad_s = 0.0;  // the sender's PCC angle and frequency
+    SyncData sync;  // the sender's flags, PCC angle and frequency
   };
   struct Agent {
     IbrController controller;
