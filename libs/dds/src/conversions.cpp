@@ -1,70 +1,115 @@
 #include "nmg/dds/conversions.h"
 
+#include <concepts>
+#include <type_traits>
+
 namespace nmg::dds {
 
-sim::MeasurementData from_msg(const msg::Measurement& m) {
-  return sim::MeasurementData{m.ibr_id(), m.p_w(), m.q_var(), m.v_peak_v(), m.omega_rad_s(), m.theta_rad()};
+namespace {
+
+// The plain message and its IDL twin have the same fields by the same names;
+// each message's are listed once below, for both directions:
+// copy(plain field, IDL field), where the IDL's accessor is the generated one.
+template <class T, class U>
+concept Is = std::same_as<std::remove_const_t<T>, U>;
+
+void fields(Is<MeasurementData> auto& d, Is<msg::Measurement> auto& m, auto copy) {
+  copy(d.ibr_id, m.ibr_id());
+  copy(d.p_w, m.p_w());
+  copy(d.q_var, m.q_var());
+  copy(d.v_peak_v, m.v_peak_v());
+  copy(d.omega_rad_s, m.omega_rad_s());
+  copy(d.theta_rad, m.theta_rad());
 }
 
-void to_msg(const sim::MeasurementData& d, msg::Measurement& m) {
-  m.ibr_id(d.ibr_id);
-  m.p_w(d.p_w);
-  m.q_var(d.q_var);
-  m.v_peak_v(d.v_peak_v);
-  m.omega_rad_s(d.omega_rad_s);
-  m.theta_rad(d.theta_rad);
+void fields(Is<CommandData> auto& d, Is<msg::Command> auto& m, auto copy) {
+  copy(d.ibr_id, m.ibr_id());
+  copy(d.omega_rad_s, m.omega_rad_s());
+  copy(d.v_peak_v, m.v_peak_v());
+  copy(d.delta_rad, m.delta_rad());
 }
 
-sim::CommandData from_msg(const msg::Command& m) {
-  return sim::CommandData{m.ibr_id(), m.omega_rad_s(), m.v_peak_v(), m.delta_rad()};
+void fields(Is<RelayedSetpointData> auto& d, Is<msg::RelayedSetpoint> auto& m, auto copy) {
+  copy(d.mg_id, m.mg_id());
+  copy(d.p_star_islanded_w, m.p_star_islanded_w());
+  copy(d.q_star_islanded_var, m.q_star_islanded_var());
+  copy(d.s_rated_va, m.s_rated_va());
 }
 
-void to_msg(const sim::CommandData& d, msg::Command& m) {
-  m.ibr_id(d.ibr_id);
-  m.omega_rad_s(d.omega_rad_s);
-  m.v_peak_v(d.v_peak_v);
-  m.delta_rad(d.delta_rad);
+void fields(Is<ConsensusData> auto& d, Is<msg::Consensus> auto& m, auto copy) {
+  copy(d.ibr_id, m.ibr_id());
+  copy(d.omega_secondary_rad_s, m.omega_secondary_rad_s());
+  copy(d.q_ratio, m.q_ratio());
+  copy(d.theta_rad, m.theta_rad());
+  copy(d.omega_rad_s, m.omega_rad_s());
+  copy(d.p_star_islanded_w, m.p_star_islanded_w());
+  copy(d.q_star_islanded_var, m.q_star_islanded_var());
+  copy(d.s_rated_va, m.s_rated_va());
+  copy(d.relayed, m.relayed());
 }
 
-sim::ConsensusData from_msg(const msg::Consensus& m) {
-  sim::ConsensusData d{m.ibr_id(), m.omega_secondary_rad_s(), m.q_ratio(), m.theta_rad(), m.omega_rad_s(),
-                       m.p_star_islanded_w(), m.q_star_islanded_var(), m.s_rated_va(), {}};
-  for (const msg::RelayedSetpoint& r : m.relayed()) {
-    d.relayed.push_back({r.mg_id(), r.p_star_islanded_w(), r.q_star_islanded_var(), r.s_rated_va()});
+void fields(Is<SyncData> auto& d, Is<msg::SyncStatus> auto& m, auto copy) {
+  copy(d.ibr_id, m.ibr_id());
+  copy(d.sync_local, m.sync_local());
+  copy(d.sync, m.sync());
+  copy(d.theta_rad, m.theta_rad());
+  copy(d.omega_rad_s, m.omega_rad_s());
+}
+
+template <class Plain, class Idl>
+Plain from_idl(const Idl& m);
+template <class Plain, class Idl>
+void to_idl(const Plain& d, Idl& m);
+
+// One field each way: a number as it is, a sequence element by element.
+struct FromIdl {
+  template <class Plain, class Idl>
+  void operator()(Plain& plain, const Idl& idl) const {
+    if constexpr (std::is_arithmetic_v<Plain>) {
+      plain = idl;
+    } else {
+      plain.clear();
+      for (const auto& e : idl) plain.push_back(from_idl<typename Plain::value_type>(e));
+    }
   }
+};
+
+struct ToIdl {
+  template <class Plain, class Idl>
+  void operator()(const Plain& plain, Idl& idl) const {
+    if constexpr (std::is_arithmetic_v<Plain>) {
+      idl = plain;
+    } else {
+      idl.clear();
+      for (const auto& e : plain) to_idl(e, idl.emplace_back());
+    }
+  }
+};
+
+template <class Plain, class Idl>
+Plain from_idl(const Idl& m) {
+  Plain d;
+  fields(d, m, FromIdl{});
   return d;
 }
 
-void to_msg(const sim::ConsensusData& d, msg::Consensus& m) {
-  m.ibr_id(d.ibr_id);
-  m.omega_secondary_rad_s(d.omega_secondary_rad_s);
-  m.q_ratio(d.q_ratio);
-  m.theta_rad(d.theta_rad);
-  m.omega_rad_s(d.omega_rad_s);
-  m.p_star_islanded_w(d.p_star_islanded_w);
-  m.q_star_islanded_var(d.q_star_islanded_var);
-  m.s_rated_va(d.s_rated_va);
-  m.relayed().clear();
-  for (const sim::RelayedSetpointData& r : d.relayed) {
-    msg::RelayedSetpoint e;
-    e.mg_id(r.mg_id);
-    e.p_star_islanded_w(r.p_star_islanded_w);
-    e.q_star_islanded_var(r.q_star_islanded_var);
-    e.s_rated_va(r.s_rated_va);
-    m.relayed().push_back(e);
-  }
+template <class Plain, class Idl>
+void to_idl(const Plain& d, Idl& m) {
+  fields(d, m, ToIdl{});
 }
 
-sim::SyncData from_msg(const msg::SyncStatus& m) {
-  return sim::SyncData{m.ibr_id(), m.sync_local(), m.sync(), m.theta_rad(), m.omega_rad_s()};
-}
+}  // namespace
 
-void to_msg(const sim::SyncData& d, msg::SyncStatus& m) {
-  m.ibr_id(d.ibr_id);
-  m.sync_local(d.sync_local);
-  m.sync(d.sync);
-  m.theta_rad(d.theta_rad);
-  m.omega_rad_s(d.omega_rad_s);
-}
+MeasurementData from_msg(const msg::Measurement& m) { return from_idl<MeasurementData>(m); }
+void to_msg(const MeasurementData& d, msg::Measurement& m) { to_idl(d, m); }
+
+CommandData from_msg(const msg::Command& m) { return from_idl<CommandData>(m); }
+void to_msg(const CommandData& d, msg::Command& m) { to_idl(d, m); }
+
+ConsensusData from_msg(const msg::Consensus& m) { return from_idl<ConsensusData>(m); }
+void to_msg(const ConsensusData& d, msg::Consensus& m) { to_idl(d, m); }
+
+SyncData from_msg(const msg::SyncStatus& m) { return from_idl<SyncData>(m); }
+void to_msg(const SyncData& d, msg::SyncStatus& m) { to_idl(d, m); }
 
 }  // namespace nmg::dds

@@ -1,6 +1,8 @@
 #pragma once
-// Between the generated IDL types and the plain structs the logic works on.
+// Between the generated IDL types and the plain structs the logic works on
+// (nmg/core/messages.h, nmg/sim/sample_data.h): the one place they meet.
 #include "nmg.h"
+#include "nmg/core/messages.h"
 #include "nmg/sim/sample_data.h"
 
 namespace nmg::dds {
@@ -25,16 +27,16 @@ void clock_to_msg(const sim::ClockData& d, bool aborted, ClockFields& m) {
   if constexpr (requires { m.breaker_current_rms_a(); }) m.breaker_current_rms_a(d.breaker_current_rms_a);
 }
 
-sim::MeasurementData from_msg(const msg::Measurement& m);
-void to_msg(const sim::MeasurementData& d, msg::Measurement& m);
+MeasurementData from_msg(const msg::Measurement& m);
+void to_msg(const MeasurementData& d, msg::Measurement& m);
 
-sim::CommandData from_msg(const msg::Command& m);
-void to_msg(const sim::CommandData& d, msg::Command& m);
+CommandData from_msg(const msg::Command& m);
+void to_msg(const CommandData& d, msg::Command& m);
 
-sim::ConsensusData from_msg(const msg::Consensus& m);
-void to_msg(const sim::ConsensusData& d, msg::Consensus& m);
+ConsensusData from_msg(const msg::Consensus& m);
+void to_msg(const ConsensusData& d, msg::Consensus& m);
 
-sim::SyncData from_msg(const msg::SyncStatus& m);
-void to_msg(const sim::SyncData& d, msg::SyncStatus& m);
+SyncData from_msg(const msg::SyncStatus& m);
+void to_msg(const SyncData& d, msg::SyncStatus& m);
 
 }  // namespace nmg::dds
