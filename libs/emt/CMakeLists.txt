@@ -15,5 +15,5 @@ add_library(nmg_emt STATIC
   src/stamp.cpp
   src/transformer.cpp)
 target_include_directories(nmg_emt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nmg_emt PUBLIC Eigen3::Eigen PRIVATE nmg::klu)
+target_link_libraries(nmg_emt PUBLIC Eigen3::Eigen PRIVATE nmg_sparse)
 nmg_set_warnings(nmg_emt)

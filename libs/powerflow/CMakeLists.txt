@@ -10,5 +10,5 @@ add_library(nmg_powerflow
   src/short_circuit.cpp
   src/fault_csv.cpp)
 target_include_directories(nmg_powerflow PUBLIC include PRIVATE src)
-target_link_libraries(nmg_powerflow PUBLIC nmg_network PRIVATE nmg::klu)
+target_link_libraries(nmg_powerflow PUBLIC nmg_network PRIVATE nmg_sparse)
 nmg_set_warnings(nmg_powerflow)

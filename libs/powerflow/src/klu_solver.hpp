@@ -1,11 +1,13 @@
-// Complex sparse LU (SuiteSparse KLU, klu_z_*) of a square matrix given in compressed columns.
+// Complex sparse LU of a square matrix given in compressed columns: the powerflow's face of the
+// shared KLU wrapper (nmg/sparse/klu_factors.hpp, klu_z_*), which owns the condition checks.
 #pragma once
 
 #include <Eigen/SparseCore>
-#include <klu.h>
 
 #include <complex>
 #include <vector>
+
+#include "nmg/sparse/klu_factors.hpp"
 
 namespace nmg::powerflow::detail {
 
@@ -32,13 +34,9 @@ class KluComplex {
   double rcond() const { return rcond_; }
 
  private:
-  void release();
-  int n_;
   std::vector<int> col_start_, row_index_;
   std::vector<std::complex<double>> values_;
-  klu_common common_{};
-  klu_symbolic* symbolic_ = nullptr;
-  klu_numeric* numeric_ = nullptr;
+  sparse::KluFactors<std::complex<double>> klu_;
   double rcond_ = 0.0;
 };
 

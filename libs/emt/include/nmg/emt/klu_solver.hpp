@@ -1,14 +1,18 @@
 #pragma once
-// Thin owner of the KLU objects: analyze once, factor once, refactor numerically on a
-// topology change, solve in place. Every factorization is checked: a zero pivot or a
-// reciprocal condition estimate below the threshold throws, naming the column. A
-// refactorization keeps the pivot order of the last klu_factor, which a large change of
-// the values can make a poor one: then it factors afresh (new pivoting).
+// The EMT's face of the shared KLU wrapper (nmg/sparse/klu_factors.hpp, which owns the
+// condition-check and refactor-fallback policy) over a SparseSystem: analyze once, factor
+// once, refactor numerically on a topology change, solve in place. A failed check throws
+// (errors.hpp): a zero pivot, naming the column, or a reciprocal condition estimate below
+// the threshold.
 
 #include <memory>
 #include <span>
 
 #include "nmg/emt/sparse_system.hpp"
+
+namespace nmg::sparse {
+enum class FactorOutcome;
+}  // namespace nmg::sparse
 
 namespace nmg::emt {
 
@@ -35,13 +39,11 @@ class KluSolver {
   int singular_column() const { return singular_col_; }
 
  private:
-  void check(const char* what);
-  void check_status(const char* what);
-  void check_rcond(const char* what);
+  void check(sparse::FactorOutcome outcome, const char* what);
 
   SparseSystem& system_;
   double min_rcond_;
-  struct Klu;  // the KLU objects, kept out of this header
+  struct Klu;  // sparse::KluFactors<double>, kept out of this header
   std::unique_ptr<Klu> klu_;
   double rcond_ = 0.0;
   int singular_col_ = -1;

@@ -1,0 +1,7 @@
+# nmg_sparse: the one KLU wrapper (real for the EMT, complex for the phasor solvers): analysis
+# kept for the life of the matrix, factor / refactor with one condition-check policy.
+add_library(nmg_sparse STATIC
+  src/klu_factors.cpp)
+target_include_directories(nmg_sparse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nmg_sparse PUBLIC nmg::klu)
+nmg_set_warnings(nmg_sparse)
