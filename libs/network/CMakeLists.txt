@@ -8,7 +8,8 @@ add_library(nmg_network
   src/network_builder.cpp
   src/network.cpp
   src/opendss_reader.cpp
-  src/regulators.cpp)
+  src/regulators.cpp
+  src/transformer_conventions.cpp)
 target_include_directories(nmg_network PUBLIC include PRIVATE src)
 target_link_libraries(nmg_network PUBLIC Eigen3::Eigen)
 nmg_set_warnings(nmg_network)

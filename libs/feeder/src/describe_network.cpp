@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "nmg/network/transformer_conventions.hpp"
+
 namespace nmg::feeder {
 namespace {
 
@@ -137,16 +139,12 @@ class Describer {
     out_.shunts.push_back(std::move(s));
   }
 
-  // Leg connection of a winding, with OpenDSS's ANSI rule the phasor solver also follows: a
-  // delta is a-b, b-c, c-a, except on the high-voltage side of a delta-wye (a-c, b-a, c-b),
-  // so that the low side lags the high side by 30 degrees.
+  // Leg connection of a winding, with OpenDSS's ANSI rule the phasor solver also follows
+  // (network::delta_legs); a single-phase delta is one leg between its two conductors.
   static emt::WindingConnection leg_connection(const network::Transformer& t, std::size_t w) {
-    const network::Winding& me = t.windings[w];
-    if (me.connection == Connection::wye || t.phases == 1) return emt::WindingConnection::wye;
-    const network::Winding& other = t.windings[1 - w];
-    const bool high_side = me.kv_rated >= other.kv_rated;
-    return other.connection == Connection::wye && high_side ? emt::WindingConnection::delta_ac
-                                                            : emt::WindingConnection::delta_ab;
+    if (t.windings[w].connection == Connection::wye || t.phases == 1) return emt::WindingConnection::wye;
+    return network::delta_legs(t, w) == network::DeltaLegs::ac_ba_cb ? emt::WindingConnection::delta_ac
+                                                                     : emt::WindingConnection::delta_ab;
   }
 
   void add_transformers() {
@@ -162,7 +160,7 @@ class Describer {
       p.phases = t.phases;
       p.rated_va = t.windings[0].kva_rated * 1e3;
       p.frequency_hz = out_.frequency_hz;
-      p.x_pu = {t.xhl_percent / 100.0};
+      p.x_pu = {network::leakage_x_pu(t)};
       std::map<NodeIndex, double> antifloat_s;
       for (std::size_t w = 0; w < 2; ++w) {
         const network::Winding& nw = t.windings[w];
@@ -172,8 +170,7 @@ class Describer {
         ew.connection = leg_connection(t, w);
         ew.rated_v = nw.kv_rated * 1e3;
         ew.tap = nw.tap;
-        // OpenDSS gives %r on each winding's own kVA base, the EMT on the transformer's.
-        ew.r_pu = nw.r_percent / 100.0 * t.windings[0].kva_rated / nw.kva_rated;
+        ew.r_pu = network::winding_r_pu(t, w);  // OpenDSS's %r is on the winding's own kVA base
         const bool single_phase_delta = t.phases == 1 && nw.connection == Connection::delta;
         ew.nodes = {n[0], t.phases == 3 ? n[1] : emt::kGround, t.phases == 3 ? n[2] : emt::kGround};
         ew.neutral = single_phase_delta ? n[1] : n[static_cast<std::size_t>(t.phases)];
@@ -185,15 +182,14 @@ class Describer {
     }
   }
 
-  // OpenDSS's anti-floating device: ppm x 1e-6 / (2 Zbase) from both ends of every winding
-  // leg to ground, so that an ungrounded winding (XFM1's delta 480 V side) keeps a reference.
+  // OpenDSS's anti-floating device (network::antifloat_conductance_s) on every winding leg, so
+  // that an ungrounded winding (XFM1's delta 480 V side) keeps a reference.
   void add_antifloat(const network::Transformer& t, std::size_t w, const emt::Winding& ew,
                      std::map<NodeIndex, double>& g_per_node) const {
     if (t.ppm_antifloat <= 0.0) return;
     const network::Winding& nw = t.windings[w];
     const double s_phase_va = nw.kva_rated * 1e3 / t.phases;
-    const double v_leg = (nw.connection == Connection::wye && t.phases > 1) ? ew.rated_v / kSqrt3 : ew.rated_v;
-    const double g_s = t.ppm_antifloat * 1e-6 / (2.0 * v_leg * v_leg / s_phase_va);
+    const double g_s = network::antifloat_conductance_s(t, network::winding_leg_voltage_v(t, w), s_phase_va);
     for (int leg = 0; leg < t.phases; ++leg) {
       const auto [a, b] = leg_terminals(ew, t.phases, leg);
       for (NodeIndex end : {a, b})

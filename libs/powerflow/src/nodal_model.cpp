@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "nmg/network/transformer_conventions.hpp"
+
 namespace nmg::powerflow::detail {
 namespace {
 
@@ -124,35 +126,27 @@ class Assembler {
   }
 
   // Per phase: ideal ratio 1:t and the leakage impedance on winding 2's side, in winding
-  // voltages; then mapped onto the conductors (wye: phase to neutral; delta: phase k to k+1,
-  // or to k-1 when the delta is the high-voltage side of a delta-wye, so that the low side lags
-  // by 30 degrees as OpenDSS's default ANSI connection does).
+  // voltages; then mapped onto the conductors (wye: phase to neutral; delta: the legs OpenDSS's
+  // ANSI connection gives, network::delta_legs). Conventions: transformer_conventions.hpp.
   void add_transformers() {
     for (const network::Transformer& t : net_.transformers) {
       if (!energized(t.windings[0].terminal.bus)) continue;
       const int p = t.phases;
       const network::Winding& w1 = t.windings[0];
       const network::Winding& w2 = t.windings[1];
-      auto rated_v = [p](const network::Winding& w) {
-        return (w.connection == Connection::wye && p > 1) ? w.kv_rated * 1e3 / kSqrt3 : w.kv_rated * 1e3;
-      };
       const double s_phase = w1.kva_rated * 1e3 / p;
-      const Complex z_pu((w1.r_percent + w2.r_percent * w1.kva_rated / w2.kva_rated) / 100.0, t.xhl_percent / 100.0);
+      const Complex z_pu(network::leakage_r_pu(t), network::leakage_x_pu(t));
       if (z_pu == Complex{}) throw std::runtime_error("transformer " + t.name + " has zero leakage impedance");
-      const double v1 = rated_v(w1), v2 = rated_v(w2);
+      const double v1 = network::winding_leg_voltage_v(t, 0), v2 = network::winding_leg_voltage_v(t, 1);
       const Complex y = 1.0 / (z_pu * (v2 * v2 / s_phase));
       const double ratio = (v2 * w2.tap) / (v1 * w1.tap);
       Eigen::Matrix2cd yw;
       yw << y * ratio * ratio, -y * ratio, -y * ratio, y;
-      int delta_step = 1;
-      if (w1.connection != w2.connection) {
-        const network::Winding& high = w1.kv_rated >= w2.kv_rated ? w1 : w2;
-        if (high.connection == Connection::delta) delta_step = p - 1;  // k -> k-1 (mod p)
-      }
-      // OpenDSS's anti-floating device: a conductance of ppm / (2 Zbase) from both ends of
-      // every winding to ground, so that an ungrounded winding still has a reference.
-      const double g_ppm[2] = {t.ppm_antifloat * 1e-6 / (2.0 * v1 * v1 / s_phase),
-                               t.ppm_antifloat * 1e-6 / (2.0 * v2 * v2 / s_phase)};
+      int delta_step[2];  // leg k of a delta joins phases k and (k + step) mod p
+      for (std::size_t w = 0; w < 2; ++w)
+        delta_step[w] = network::delta_legs(t, w) == network::DeltaLegs::ac_ba_cb ? p - 1 : 1;
+      const double g_ppm[2] = {network::antifloat_conductance_s(t, v1, s_phase),
+                               network::antifloat_conductance_s(t, v2, s_phase)};
 
       const int conductors = p + 1;
       Eigen::MatrixXcd prim = Eigen::MatrixXcd::Zero(2 * conductors, 2 * conductors);
@@ -161,7 +155,7 @@ class Assembler {
         for (int w = 0; w < 2; ++w) {
           const bool delta = t.windings[static_cast<std::size_t>(w)].connection == Connection::delta;
           const int a = delta && p == 1 ? 0 : k;
-          const int b = delta ? (p == 1 ? 1 : (k + delta_step) % p) : p;
+          const int b = delta ? (p == 1 ? 1 : (k + delta_step[w]) % p) : p;
           ends[w][0] = w * conductors + a;
           ends[w][1] = w * conductors + b;
           prim(ends[w][0], ends[w][0]) += g_ppm[w];
