@@ -10,7 +10,7 @@ namespace nmg::feeder::test {
 
 network::Network ieee123_at_published_taps() {
   network::Network net = network::read_opendss(kFeederFile);
-  network::set_regulator_taps(net, network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5"));
+  network::set_regulator_taps(net, network::ieee123_published_taps());
   return net;
 }
 

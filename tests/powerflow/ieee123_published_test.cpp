@@ -18,9 +18,7 @@ namespace {
 const std::filesystem::path kSource(NMG_SOURCE_DIR);
 
 // Final tap positions printed in the IEEE 123 node test feeder document (results of 2004).
-network::TapSteps published_taps() {
-  return network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5");
-}
+network::TapSteps published_taps() { return network::ieee123_published_taps(); }
 
 struct Published {
   std::string node, bus;

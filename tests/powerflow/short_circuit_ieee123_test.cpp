@@ -23,8 +23,7 @@ const std::filesystem::path kSource(NMG_SOURCE_DIR);
 
 network::Network ieee123() {
   network::Network net = network::read_opendss(kSource / "configs/ieee123/IEEE123Master_IEEElengths.dss");
-  network::set_regulator_taps(net, network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 "
-                                                            "creg4b=1 creg4c=5"));
+  network::set_regulator_taps(net, network::ieee123_published_taps());
   return net;
 }
 

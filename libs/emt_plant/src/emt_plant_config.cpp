@@ -5,9 +5,7 @@
 
 namespace nmg::emt_plant {
 
-network::TapSteps published_regulator_taps() {
-  return network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5");
-}
+network::TapSteps published_regulator_taps() { return network::ieee123_published_taps(); }
 
 std::vector<std::string> brief_breaker_order() { return {"13-18", "13-152", "18-135", "60-160", "72-76", "97-197"}; }
 

@@ -28,6 +28,8 @@ void set_regulator_taps(Network& network, const TapSteps& steps) {
   }
 }
 
+TapSteps ieee123_published_taps() { return parse_tap_steps(kIeee123PublishedTaps); }
+
 TapSteps parse_tap_steps(std::string_view text) {
   TapSteps steps;
   std::size_t pos = 0;

@@ -18,8 +18,8 @@
 
 namespace nmg::emt_plant {
 
-// Regulator taps the IEEE 123 document publishes for its base case (steps from neutral):
-// creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5. The feeder's own
+// Regulator taps the IEEE 123 document publishes for its base case (steps from neutral,
+// network::kIeee123PublishedTaps). The feeder's own
 // grid-connected operating point, used as the default fixed taps of the islanded NMG too
 // (a choice: the paper gives no taps; the scenario may override them).
 network::TapSteps published_regulator_taps();

@@ -20,4 +20,11 @@ void set_regulator_taps(Network& network, const TapSteps& steps);
 // Throws std::invalid_argument on a malformed entry.
 TapSteps parse_tap_steps(std::string_view text);
 
+// Final tap positions printed in the IEEE 123 node test feeder document (results of 2004), in
+// steps from neutral: the feeder's grid-connected base case. The one copy of them.
+inline constexpr std::string_view kIeee123PublishedTaps =
+    "creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5";
+// parse_tap_steps(kIeee123PublishedTaps).
+TapSteps ieee123_published_taps();
+
 }  // namespace nmg::network
