@@ -8,50 +8,30 @@
 #include <string>
 #include <vector>
 
-#include "nmg/emt/klu_solver.hpp"
 #include "synthetic_feeder.hpp"
 #include "bench_times.h"
+#include "klu_bench_cases.h"
 
 namespace nmg::emt::bench {
 namespace {
 
 constexpr int kBuses = 130;
 constexpr double kStep_s = 20e-6;
+constexpr double kMinRcond = 1e-12;
 
 void BM_EmtStep(benchmark::State& state) {
   SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
-  for (int k = 0; k < 1000; ++k) f.sim->step();
-  for (auto _ : state) {
-    f.sim->step();
-    benchmark::DoNotOptimize(f.sim->solution().data());
-  }
-  state.counters["unknowns"] = f.sim->stats().unknowns;
-  state.counters["nonzeros"] = static_cast<double>(f.sim->stats().nonzeros);
+  nmg::bench::run_emt_steps(state, *f.sim);
 }
 
-// The same matrix, solved alone: copy of the system, its own KLU factors, and a fixed
-// right-hand side restored before each solve (a 3 kB copy, included in the time).
 void BM_BareKluSolve(benchmark::State& state) {
   SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
-  for (int k = 0; k < 1000; ++k) f.sim->step();
-  SparseSystem system = f.sim->system();
-  KluSolver solver(system, 1e-12);
-  solver.factor();
-  const std::vector<double> b(f.sim->solution().begin(), f.sim->solution().end());
-  std::vector<double> x(b.size());
-  for (auto _ : state) {
-    std::copy(b.begin(), b.end(), x.begin());
-    solver.solve_in_place(x);
-    benchmark::DoNotOptimize(x.data());
-  }
+  nmg::bench::run_bare_klu_solve(state, *f.sim, kMinRcond);
 }
 
 void BM_BareKluRefactor(benchmark::State& state) {
   SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
-  SparseSystem system = f.sim->system();
-  KluSolver solver(system, 1e-12);
-  solver.factor();
-  for (auto _ : state) solver.refactor();
+  nmg::bench::run_bare_klu_refactor(state, *f.sim, kMinRcond);
 }
 
 // One breaker event per iteration (toggle, then the step that applies it).

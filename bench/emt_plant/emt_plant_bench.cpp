@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "nmg/emt/klu_solver.hpp"
 #include "nmg/emt_plant/emt_plant_model.hpp"
+#include "klu_bench_cases.h"
 
 namespace nmg::emt_plant::bench {
 namespace {
@@ -67,19 +67,11 @@ void step_ratio_case() {
   const double step_us = run_periods(plant, kPeriods * kControlPeriod_ns * 1e-9) / (kPeriods * 555.0) * 1e6;
 
   // The same matrix alone, with its own factors; the rhs copy is in the time, as in bench/feeder.
-  emt::SparseSystem system = plant.simulation().system();
-  emt::KluSolver solver(system, 1e-14);
-  solver.factor();
-  const std::vector<double> b(plant.simulation().solution().begin(), plant.simulation().solution().end());
-  std::vector<double> x(b.size());
+  nmg::bench::BareKlu klu(plant.simulation(), 1e-14);
   constexpr int kSolves = 50'000;
   double sink = 0.0;
   const Clock::time_point t0 = Clock::now();
-  for (int k = 0; k < kSolves; ++k) {
-    std::copy(b.begin(), b.end(), x.begin());
-    solver.solve_in_place(x);
-    sink += x[0];
-  }
+  for (int k = 0; k < kSolves; ++k) sink += klu.solve()[0];
   const double solve_us = seconds_since(t0) / kSolves * 1e6;
   std::printf("7 inverters, averaged 20 us: EMT step %.2f us, bare klu_solve %.2f us (%d unknowns, %zu nonzeros): "
               "ratio %.2f%s\n",

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "nmg/emt/klu_solver.hpp"
 #include "nmg/emt/simulation.hpp"
 #include "nmg/feeder/assembled_circuit.hpp"
 #include "nmg/feeder/nmg_network.hpp"
@@ -18,11 +17,13 @@
 #include "nmg/network/regulators.hpp"
 #include "nmg/powerflow/powerflow.hpp"
 #include "bench_times.h"
+#include "klu_bench_cases.h"
 
 namespace nmg::feeder::bench {
 namespace {
 
 constexpr double kStep_s = 20e-6;  // the plant's averaged-model step
+constexpr double kMinRcond = 1e-14;
 
 struct NmgRun {
   AssembledCircuit circuit;  // handles into the simulation's components
@@ -33,7 +34,7 @@ struct NmgRun {
 NmgRun islanded_nmg() {
   network::Network feeder =
       network::read_opendss(std::filesystem::path(NMG_SOURCE_DIR) / "configs/ieee123/IEEE123Master_IEEElengths.dss");
-  network::set_regulator_taps(feeder, network::parse_tap_steps("creg1a=7 creg2a=-1 creg3a=0 creg3c=-1 creg4a=8 creg4b=1 creg4c=5"));
+  network::set_regulator_taps(feeder, network::ieee123_published_taps());
   const NmgNetwork nmg = build_nmg_network(std::move(feeder), default_nmg_layout());
   NmgRun run{build_emt_circuit(nmg.network), nullptr};
   const powerflow::PowerFlowResult pf =
@@ -45,38 +46,17 @@ NmgRun islanded_nmg() {
 
 void BM_NmgEmtStep(benchmark::State& state) {
   NmgRun run = islanded_nmg();
-  for (int k = 0; k < 1000; ++k) run.sim->step();
-  for (auto _ : state) {
-    run.sim->step();
-    benchmark::DoNotOptimize(run.sim->solution().data());
-  }
-  state.counters["unknowns"] = run.sim->stats().unknowns;
-  state.counters["nonzeros"] = static_cast<double>(run.sim->stats().nonzeros);
+  nmg::bench::run_emt_steps(state, *run.sim);
 }
 
-// The same matrix solved alone: a copy of the system with its own KLU factors, and a fixed
-// right-hand side restored before each solve (included in the time, as in bench/emt).
 void BM_BareKluSolve(benchmark::State& state) {
   NmgRun run = islanded_nmg();
-  for (int k = 0; k < 1000; ++k) run.sim->step();
-  emt::SparseSystem system = run.sim->system();
-  emt::KluSolver solver(system, 1e-14);
-  solver.factor();
-  const std::vector<double> b(run.sim->solution().begin(), run.sim->solution().end());
-  std::vector<double> x(b.size());
-  for (auto _ : state) {
-    std::copy(b.begin(), b.end(), x.begin());
-    solver.solve_in_place(x);
-    benchmark::DoNotOptimize(x.data());
-  }
+  nmg::bench::run_bare_klu_solve(state, *run.sim, kMinRcond);
 }
 
 void BM_BareKluRefactor(benchmark::State& state) {
   NmgRun run = islanded_nmg();
-  emt::SparseSystem system = run.sim->system();
-  emt::KluSolver solver(system, 1e-14);
-  solver.factor();
-  for (auto _ : state) solver.refactor();
+  nmg::bench::run_bare_klu_refactor(state, *run.sim, kMinRcond);
 }
 
 // One breaker event per iteration (toggle 13-18, then the step that applies it).
