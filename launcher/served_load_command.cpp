@@ -5,13 +5,14 @@
 #include "nmg/core/input_error.h"
 #include "nmg/emt_plant/served_load.hpp"
 #include "nmg/models/emt_plant_params.h"
+#include "nmg/models/model_registry.h"
 #include "nmg/scenario/scenario_loader.h"
 
 namespace nmg::launcher {
 
 int served_load_command(const ServedLoadOptions& opt) {
   const Scenario s = load_scenario(opt.scenario);
-  if (s.plant_model != PlantModelKind::Emt) {
+  if (s.plant_model.name != models::kEmtPlantName) {
     throw InputError(s.source_file, "plant.model", "served-load needs the EMT plant (model: emt)");
   }
   std::vector<emt_plant::ServedLoad> loads;

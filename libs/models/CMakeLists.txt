@@ -4,6 +4,7 @@
 # without DDS (reference and benchmark).
 add_library(nmg_models STATIC
   src/model_factory.cpp
+  src/model_registry.cpp
   src/model_checks.cpp
   src/emt_plant_params.cpp
   src/paper_params.cpp

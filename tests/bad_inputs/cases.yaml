@@ -39,6 +39,10 @@ cases:
      expect: ["plant.model (line 3)", "must be standin or emt, not 'emtp'"]}
   - {name: UnknownAgentModel, file: scenarios/unknown_agent_model.yaml,
      expect: ["agents.model (line 3)", "must be standin or paper, not 'papers'"]}
+  - {name: UnknownAgentSection, file: scenarios/unknown_agent_section.yaml,
+     expect: ["agents.papr (line 3)", "unknown field", "paper"]}
+  - {name: UnknownPlantSection, file: scenarios/unknown_plant_section.yaml,
+     expect: ["plant.emtt (line 3)", "unknown field", "emt"]}
   - {name: UnknownBridgeModel, file: scenarios/unknown_bridge.yaml,
      expect: ["plant.emt.bridge (line 5)", "must be averaged or switching, not 'average'"]}
   - {name: UnknownSwitchingDamping, file: scenarios/unknown_switching_damping.yaml,

@@ -87,8 +87,8 @@ void name_breakers(const Scenario& s, emt_plant::EmtPlantConfig& c) {
 }  // namespace
 
 emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
-  if (!s.plant_emt) throw InputError(s.source_file, "plant.emt", "is required with plant.model: emt");
-  const YamlField& f = *s.plant_emt;
+  const YamlField f = s.plant_model.section("emt");
+  if (!f.present()) throw InputError(s.source_file, "plant.emt", "is required with plant.model: emt");
   emt_plant::EmtPlantConfig c;
   params::read_section(f, emt_plant_parameters(), c, {"waveforms.nodes"});
   c.feeder_master_file = feeder_path(s, f.required("feeder"));

@@ -9,6 +9,7 @@
 #include "nmg/emt_plant/plant_circuit.hpp"
 #include "nmg/feeder/layout_check.hpp"
 #include "nmg/models/emt_plant_params.h"
+#include "nmg/models/model_registry.h"
 #include "nmg/models/paper_params.h"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
@@ -62,6 +63,8 @@ void check_ibr_buses(const Scenario& s, const emt_plant::EmtPlantConfig& config,
   }
 }
 
+}  // namespace
+
 void check_emt_plant(const Scenario& s) {
   const emt_plant::EmtPlantConfig config = emt_plant_config(s);
   check_ibr_buses(s, config, read_feeder(s, config));
@@ -80,11 +83,13 @@ void check_emt_plant(const Scenario& s) {
   }
 }
 
+namespace {
+
 // The droop's omega* must be the frequency the plant's inverters are built
 // for: the agents' references are deviations from it, and a different one
 // shifts every IBR's frequency and makes Table I's |f - f*| unreachable.
 void check_omega_star(const Scenario& s, const control::IbrControllerParams& p) {
-  const double plant_hz = s.plant_model == PlantModelKind::Emt ? emt_plant_config(s).inverter.rating.frequency_hz
+  const double plant_hz = s.plant_model.name == kEmtPlantName ? emt_plant_config(s).inverter.rating.frequency_hz
                                                                : sim::kNominalOmega / (2.0 * std::numbers::pi);
   const double f_star_hz = p.droop.omega_star_rad_s / (2.0 * std::numbers::pi);
   if (std::abs(f_star_hz - plant_hz) > 1e-9 * plant_hz) {
@@ -95,27 +100,39 @@ void check_omega_star(const Scenario& s, const control::IbrControllerParams& p) 
   }
 }
 
-// The stand-in plant has no circuit to short.
-void check_shorts_have_a_circuit(const Scenario& s) {
-  if (s.plant_model == PlantModelKind::Emt || s.faults.shorts.empty()) return;
-  throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.front().fault_index) + "].short",
-                   "needs plant.model: emt (the stand-in plant has no circuit to short)");
+// A section that names no registered model is a misspelt field.
+template <class Entry>
+void check_sections(const ModelChoice& choice, const std::vector<Entry>& entries) {
+  std::vector<std::string> allowed = choice.own_keys;
+  for (const Entry& e : entries) allowed.push_back(e.name);
+  choice.map.allow_keys(allowed);
 }
 
 }  // namespace
 
+// The stand-in plant has no circuit to short.
+void check_standin_plant(const Scenario& s) {
+  if (s.faults.shorts.empty()) return;
+  throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.front().fault_index) + "].short",
+                   "needs plant.model: emt (the stand-in plant has no circuit to short)");
+}
+
+void check_paper_agents(const Scenario& s) {
+  check_one_ibr_per_mg(s);
+  for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));
+}
+
+void check_paper_relays(const Scenario& s) { (void)paper_relay_section(s); }
+
 void check_models(const Scenario& s) {
-  check_shorts_have_a_circuit(s);
-  if (s.agent_model == AgentModelKind::Paper) {
-    check_one_ibr_per_mg(s);
-    for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));
-    (void)paper_setpoint_source(s);
-  }
-  if (s.relay_model == RelayModelKind::Paper) {
-    (void)paper_relay_params(s);
-    (void)paper_relay_protection(s);
-  }
-  if (s.plant_model == PlantModelKind::Emt) check_emt_plant(s);
+  check_sections(s.plant_model, plant_models());
+  check_sections(s.agent_model, agent_models());
+  check_sections(s.relay_model, relay_models());
+  // The controllers' checks first: they name the scenario's own fields, where
+  // the plant's circuit build would report the same mistake as its symptom.
+  chosen_model(agent_models(), s.agent_model).check(s);
+  chosen_model(relay_models(), s.relay_model).check(s);
+  chosen_model(plant_models(), s.plant_model).check(s);
 }
 
 }  // namespace nmg::models

@@ -224,10 +224,6 @@ const Table<emt_plant::EmtPlantConfig>& emt_plant_parameters() {
 
 namespace {
 
-YamlField section_or_absent(const std::optional<YamlField>& f, const Scenario& s, const std::string& path) {
-  return f ? *f : YamlField::absent(s.source_file, path);
-}
-
 }  // namespace
 
 double connected_share_var(const Scenario& s, const IbrConfig& ibr) {
@@ -241,7 +237,7 @@ double connected_share_var(const Scenario& s, const IbrConfig& ibr) {
 
 PaperAgentSection paper_agent_section(const Scenario& s) {
   PaperAgentSection p;
-  const YamlField f = section_or_absent(s.agents_paper, s, "agents.paper");
+  const YamlField f = s.agent_model.section("paper");
   read_section(f, paper_agent_parameters(), p);
   // Consensus comes every T_com: a limit at or below it makes every sample
   // stale before the next arrives, and the sums silently drop their neighbours.
@@ -261,7 +257,7 @@ PaperAgentSection paper_agent_section(const Scenario& s) {
 
 PaperRelaySection paper_relay_section(const Scenario& s) {
   PaperRelaySection p;
-  read_section(section_or_absent(s.relays_paper, s, "relays.paper"), paper_relay_parameters(), p);
+  read_section(s.relay_model.section("paper"), paper_relay_parameters(), p);
   return p;
 }
 

@@ -25,7 +25,7 @@ double q_ratio_base_var(const Scenario& s, QRatioBase base, const IbrConfig& ibr
   if (base == QRatioBase::rated) return ibr.rating_va;
   const double share_var = connected_share_var(s, ibr);
   if (!(share_var > 0.0)) {
-    const YamlField section = s.agents_paper ? *s.agents_paper : YamlField::absent(s.source_file, "agents.paper");
+    const YamlField section = s.agent_model.section("paper");
     section["dapi"]["q_ratio_base"].fail("IBR " + std::to_string(ibr.id) + "'s share of the islanded Q* of every MG is " +
                                          std::to_string(share_var) +
                                          " var: Q_i/Q_i* needs Q_i* > 0; use q_ratio_base: rated");

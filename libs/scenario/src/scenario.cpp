@@ -2,6 +2,11 @@
 
 namespace nmg {
 
+YamlField ModelChoice::section(const std::string& model) const {
+  const auto found = sections.find(model);
+  return found != sections.end() ? found->second : map[model];
+}
+
 std::vector<std::uint16_t> Scenario::ibr_ids() const {
   std::vector<std::uint16_t> ids;
   for (const IbrConfig& i : ibrs) ids.push_back(i.id);

@@ -1,5 +1,7 @@
 #include "nmg/scenario/scenario_loader.h"
 
+#include <algorithm>
+
 #include "nmg/scenario/fault_loader.h"
 #include "nmg/scenario/scenario_checks.h"
 #include "nmg/scenario/scenario_parameters.h"
@@ -112,39 +114,28 @@ void read_topology(const YamlField& root, Scenario& s) {
   });
 }
 
-std::optional<YamlField> section(const YamlField& f) {
-  if (!f.present()) return std::nullopt;
-  return f;
-}
-
-// Reads "model: <name>" of a section; the first choice is the default.
-template <class Kind>
-Kind read_model_kind(const YamlField& section, std::initializer_list<std::pair<const char*, Kind>> choices) {
-  const YamlField f = section["model"];
-  const std::string name = f.as_string_or(choices.begin()->first);
-  std::string names;
-  for (const auto& [choice, kind] : choices) {
-    if (name == choice) return kind;
-    names += names.empty() ? choice : std::string(" or ") + choice;
+// `model: <name>` of a map and its models' sections: the registry (libs/models)
+// knows the names, so check_models refuses unknown ones, listing the known.
+ModelChoice read_model_choice(const YamlField& map, std::vector<std::string> own_keys) {
+  ModelChoice c;
+  c.map = map;
+  c.name_field = map["model"];
+  c.name = c.name_field.as_string_or(c.name);
+  own_keys.push_back("model");
+  for (const std::string& key : map.keys()) {
+    if (std::find(own_keys.begin(), own_keys.end(), key) == own_keys.end()) c.sections.emplace(key, map[key]);
   }
-  f.fail("must be " + names + ", not '" + name + "'");
+  c.own_keys = std::move(own_keys);
+  return c;
 }
 
 void read_models(const YamlField& root, Scenario& s) {
   const YamlField plant = root["plant"];
-  plant.allow_keys({"model", "standin", "emt", "command_limits"});
   params::read_section(plant["command_limits"], command_limit_parameters(), s.command_limits);
-  s.plant_model = read_model_kind<PlantModelKind>(plant, {{"standin", PlantModelKind::Standin}, {"emt", PlantModelKind::Emt}});
   params::read_section(plant["standin"], standin_parameters(), s.standin);
-  s.plant_emt = section(plant["emt"]);
-  const YamlField agents = root["agents"];
-  agents.allow_keys({"model", "paper"});
-  s.agent_model = read_model_kind<AgentModelKind>(agents, {{"standin", AgentModelKind::Standin}, {"paper", AgentModelKind::Paper}});
-  s.agents_paper = section(agents["paper"]);
-  const YamlField relays = root["relays"];
-  relays.allow_keys({"model", "paper"});
-  s.relay_model = read_model_kind<RelayModelKind>(relays, {{"standin", RelayModelKind::Standin}, {"paper", RelayModelKind::Paper}});
-  s.relays_paper = section(relays["paper"]);
+  s.plant_model = read_model_choice(plant, {"standin", "command_limits"});
+  s.agent_model = read_model_choice(root["agents"], {});
+  s.relay_model = read_model_choice(root["relays"], {});
   params::read_section(root["output"], output_parameters(), s);
 }
 

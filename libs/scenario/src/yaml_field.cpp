@@ -84,6 +84,17 @@ void YamlField::for_each(const std::function<void(const YamlField&)>& f) const {
   for (std::size_t i = 0; i < size(); ++i) f(at(i));
 }
 
+std::vector<std::string> YamlField::keys() const {
+  std::vector<std::string> out;
+  if (!present()) return out;
+  expect_map();
+  for (const auto& kv : *node_) {
+    if (!kv.first.IsScalar()) YamlField(file_, path_, kv.first).fail("a field name must be a plain word");
+    out.push_back(kv.first.as<std::string>());
+  }
+  return out;
+}
+
 void YamlField::allow_keys(std::initializer_list<const char*> keys) const {
   allow_keys(std::vector<std::string>(keys.begin(), keys.end()));
 }

@@ -7,6 +7,14 @@
 
 namespace nmg::models {
 
+// The registered models' checks for the models the scenario names
+// (model_registry.h), and a refusal of any section no model owns.
 void check_models(const Scenario& s);
+
+// Each registered model's own check (model_registry.cpp).
+void check_standin_plant(const Scenario& s);
+void check_emt_plant(const Scenario& s);
+void check_paper_agents(const Scenario& s);
+void check_paper_relays(const Scenario& s);
 
 }  // namespace nmg::models

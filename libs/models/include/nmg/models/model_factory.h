@@ -1,5 +1,6 @@
 #pragma once
-// Builds the plant model, agent logic and relay logic the scenario names.
+// Builds the plant model, agent logic and relay logic the scenario names
+// (model_registry.h).
 // Throws InputError for a bad model section (model_checks.h runs the same
 // parsing before anything starts).
 #include <cstdint>

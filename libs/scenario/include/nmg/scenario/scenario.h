@@ -3,6 +3,7 @@
 // every field with its unit and default). Times are kept as integer ns.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +17,20 @@
 namespace nmg {
 
 enum class ClockMode { Lockstep, Realtime };
-enum class PlantModelKind { Standin, Emt };
-enum class AgentModelKind { Standin, Paper };
-enum class RelayModelKind { Standin, Paper };
+// A model chosen by name (`plant.model`, `agents.model`, `relays.model`) from
+// the models library's registry (libs/models/model_registry.cpp,
+// docs/extending.md). The map's other keys, apart from those the scenario reads
+// itself (`own_keys`), are models' own sections, e.g. `agents.paper`: they travel
+// here unread until that model parses them through its declarations.
+struct ModelChoice {
+  std::string name = "standin";  // every kind has a stand-in (libs/sim/standin.h)
+  YamlField name_field = YamlField::absent("", "model");  // for errors: the `model` field
+  YamlField map = YamlField::absent("", "");              // the whole `agents` map, for errors
+  std::vector<std::string> own_keys;                      // read by the scenario itself
+  std::map<std::string, YamlField> sections;              // by model name
+  // The model's own section; absent when the scenario has none.
+  YamlField section(const std::string& model) const;
+};
 
 struct TimeConfig {
   ClockMode mode = ClockMode::Lockstep;
@@ -165,17 +177,11 @@ struct Scenario {
   std::vector<MicrogridConfig> microgrids;
   std::vector<IbrConfig> ibrs;
   std::vector<BreakerConfig> breakers;
-  PlantModelKind plant_model = PlantModelKind::Standin;
-  AgentModelKind agent_model = AgentModelKind::Standin;
-  RelayModelKind relay_model = RelayModelKind::Standin;
+  ModelChoice plant_model;
+  ModelChoice agent_model;
+  ModelChoice relay_model;
   StandinConfig standin;
   CommandLimits command_limits;
-  // The model-specific sections (plant.emt, agents.paper, relays.paper) are
-  // read by the models library (libs/models), next to the models and their
-  // defaults, so each parameter is defined once. Unset: the section is absent.
-  std::optional<YamlField> plant_emt;
-  std::optional<YamlField> agents_paper;
-  std::optional<YamlField> relays_paper;
   int record_decimation = 1;  // record every n-th control tick
   FaultsConfig faults;
   PolicyConfig policies;

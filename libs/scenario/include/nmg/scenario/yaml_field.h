@@ -41,6 +41,9 @@ class YamlField {
   YamlField at(std::size_t i) const;
   void for_each(const std::function<void(const YamlField&)>& f) const;
 
+  // A map's keys in file order; none when absent.
+  std::vector<std::string> keys() const;
+
   // The map must hold only these keys.
   void allow_keys(std::initializer_list<const char*> keys) const;
   void allow_keys(const std::vector<std::string>& keys) const;
