@@ -6,7 +6,7 @@
 #include "nmg/dds/endpoint_report.h"
 #include "nmg/dds/topics.h"
 #include "nmg/models/model_factory.h"
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
 namespace nmg {
 
@@ -16,10 +16,10 @@ RelayNode::RelayNode(const dds::NodeArgs& args, const Scenario& s)
     : FollowerNode(args, s, ProcessId{Role::Relay, args.id}, ClockSource::ClockTopic),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
-      core_(s, wiring_, link_, args.id, models::make_relay_logic(s, args.id), event_sink()),
+      core_(s, wiring_, link_, args.id, models::make_relay_model(s, args.id), event_sink()),
       command_writer_(ctx_.writer<msg::BreakerCommandPubSubType>(dds::breaker_command_topic(args.id),
                                                                   QosClass::TickStream, 1)),
-      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
+      recorder_(recording::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
                 args.restarted) {
   for (auto j : core_.sources()) {
     sync_readers_.push_back(input_reader<msg::SyncStatusPubSubType>(dds::sync_topic(j), {Role::Agent, j}, 1));

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "nmg/dds/follower_node.h"
-#include "nmg/sim/csv_recorder.h"
+#include "nmg/recording/csv_recorder.h"
 #include "nmg/sim/relay_core.h"
 #include "nmgPubSubTypes.h"
 
@@ -27,7 +27,7 @@ class RelayNode : public dds::FollowerNode {
   sim::RelayCore core_;
   std::vector<dds::Reader<msg::SyncStatus>> sync_readers_;
   dds::Writer<msg::BreakerCommand> command_writer_;
-  sim::CsvRecorder recorder_;
+  recording::CsvRecorder recorder_;
   msg::BreakerCommand command_msg_;
 };
 

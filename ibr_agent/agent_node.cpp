@@ -6,7 +6,7 @@
 #include "nmg/dds/endpoint_report.h"
 #include "nmg/dds/topics.h"
 #include "nmg/models/model_factory.h"
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
 namespace nmg {
 
@@ -20,7 +20,7 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
     : FollowerNode(args, s, ProcessId{Role::Agent, args.id}, ClockSource::OwnInput),
       wiring_(make_wiring(s)),
       link_(make_link_model(s)),
-      core_(s, wiring_, link_, args.id, models::make_agent_logic(s, args.id), event_sink()),
+      core_(s, wiring_, link_, args.id, models::make_agent_model(s, args.id), event_sink()),
       measurement_reader_(input_reader<msg::MeasurementPubSubType>(dds::measurement_topic(args.id), {Role::Plant, 0}, 1)),
       command_writer_(ctx_.writer<msg::CommandPubSubType>(dds::command_topic(args.id), QosClass::TickStream, 1)),
       sync_writer_(ctx_.writer<msg::SyncStatusPubSubType>(
@@ -28,7 +28,7 @@ AgentNode::AgentNode(const dds::NodeArgs& args, const Scenario& s)
           as_int(wiring_.physical_neighbours(args.id).size() + wiring_.relays_reading(args.id).size()))),
       consensus_writer_(ctx_.writer<msg::ConsensusPubSubType>(dds::consensus_topic(args.id), QosClass::TickStream,
                                                                as_int(wiring_.comm_neighbours(args.id).size()))),
-      recorder_(sim::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
+      recorder_(recording::timeseries_path(args.out_dir, self_), core_.logic(), s.clock(), s.record_decimation,
                 args.restarted) {
   for (auto j : core_.consensus_sources()) {
     consensus_readers_.push_back(input_reader<msg::ConsensusPubSubType>(dds::consensus_topic(j), {Role::Agent, j}, 1));

@@ -8,7 +8,7 @@
 
 #include "nmg/dds/follower_node.h"
 #include "nmg/sim/agent_core.h"
-#include "nmg/sim/csv_recorder.h"
+#include "nmg/recording/csv_recorder.h"
 #include "nmgPubSubTypes.h"
 
 namespace nmg {
@@ -34,7 +34,7 @@ class AgentNode : public dds::FollowerNode {
   dds::Writer<msg::SyncStatus> sync_writer_;
   dds::Writer<msg::Consensus> consensus_writer_;
   std::map<Tick, sim::MeasurementData> measurements_;
-  sim::CsvRecorder recorder_;
+  recording::CsvRecorder recorder_;
   msg::Command command_msg_;
   msg::SyncStatus sync_msg_;
   msg::Consensus consensus_msg_;

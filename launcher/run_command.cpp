@@ -21,11 +21,11 @@
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/scenario/yaml_extends.h"
-#include "nmg/sim/event_log.h"
+#include "nmg/recording/event_log.h"
 #include "nmg/models/in_process_run.h"
 #include "nmg/models/model_checks.h"
-#include "nmg/sim/output_files.h"
-#include "nmg/sim/progress_file.h"
+#include "nmg/recording/output_files.h"
+#include "nmg/recording/progress_file.h"
 #include "results.h"
 #include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/writer_owner.h"
@@ -67,7 +67,7 @@ class ProgressLine {
   void update(const std::string& out_dir) {
     if (!enabled_ || SteadyClock::now() - last_ < std::chrono::milliseconds(500)) return;
     last_ = SteadyClock::now();
-    if (auto p = sim::read_progress(out_dir)) {
+    if (auto p = recording::read_progress(out_dir)) {
       const double rtf = p->wall_time_s > 0 ? p->sim_time_s / p->wall_time_s : 0.0;
       std::fprintf(stderr, "\rnmg: t = %.2f s of %.2f s, real-time factor %.2f   ", p->sim_time_s,
                    p->sim_time_s * static_cast<double>(p->last_tick) / static_cast<double>(std::max<std::int64_t>(p->tick, 1)),
@@ -89,7 +89,7 @@ class PlantWatch {
  public:
   explicit PlantWatch(const Scenario& s)
       : limit_(std::chrono::nanoseconds(s.dds.stall_timeout_ns + s.dds.lease_ns)) {}
-  bool stalled(const std::optional<sim::Progress>& p) {
+  bool stalled(const std::optional<recording::Progress>& p) {
     if (!p) return false;  // not started: the start-up timeout governs
     if (p->tick != last_tick_) {
       last_tick_ = p->tick;
@@ -109,12 +109,12 @@ struct DdsRun {
   const RunOptions& opt;
   std::string scenario_abs;
   std::int64_t epoch;
-  sim::EventLog& events;
+  recording::EventLog& events;
   RunOutcome& outcome;
   LaunchPlan plan = make_launch_plan(s);
 
   Tick current_tick() const {
-    auto p = sim::read_progress(opt.out_dir);
+    auto p = recording::read_progress(opt.out_dir);
     return p ? p->tick : 0;
   }
 
@@ -188,7 +188,7 @@ struct DdsRun {
           faults.on_exit(e, current_tick());
           // Before tick 0 the others are still matching against it: they
           // would wait for it until the start-up timeout. Fail at once.
-          if (!sim::read_progress(opt.out_dir)) {
+          if (!recording::read_progress(opt.out_dir)) {
             stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log)";
           }
         }
@@ -196,7 +196,7 @@ struct DdsRun {
       faults.on_progress(current_tick());
       take_restart_requests(sup, respawn);
       if (g_interrupted) stop_reason = "interrupted by a signal";
-      if (plant_watch.stalled(sim::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
+      if (plant_watch.stalled(recording::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
       if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
         stop_reason = "wall-clock timeout";
       }
@@ -281,11 +281,11 @@ int run_scenario(const RunOptions& opt) {
   prepare_out_dir(opt.out_dir);
   std::ofstream(opt.out_dir + "/scenario.yaml") << resolved_yaml_text(opt.scenario_path);
   install_interrupt_handlers();
-  const std::int64_t epoch = sim::wall_clock_ns();
+  const std::int64_t epoch = recording::wall_clock_ns();
   RunOutcome outcome;
   int code = 1;
   {
-    sim::EventLog events(sim::events_path(opt.out_dir, {Role::Launcher, 0}), "launcher", epoch, s.clock());
+    recording::EventLog events(recording::events_path(opt.out_dir, {Role::Launcher, 0}), "launcher", epoch, s.clock());
     if (opt.in_process) {
       outcome.in_process = true;
       const auto t0 = SteadyClock::now();

@@ -15,8 +15,8 @@
 #include "nmg/dds/topics.h"
 #include "nmg/models/model_factory.h"
 #include "nmg/models/paper_params.h"
-#include "nmg/sim/output_files.h"
-#include "nmg/sim/progress_file.h"
+#include "nmg/recording/output_files.h"
+#include "nmg/recording/progress_file.h"
 
 namespace nmg {
 
@@ -42,7 +42,7 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       args_(args),
       wiring_(make_wiring(s)),
       ctx_(dds::participant_spec(args, s, ProcessId{Role::Plant, 0}), s.dds),
-      events_(sim::events_path(args.out_dir, {Role::Plant, 0}), "plant", args.run_epoch_ns, s.clock()),
+      events_(recording::events_path(args.out_dir, {Role::Plant, 0}), "plant", args.run_epoch_ns, s.clock()),
       heartbeat_(ctx_),
       status_(ctx_),
       control_(ctx_),
@@ -53,9 +53,9 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, relay_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
       status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
-      recorder_(sim::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
-      waveform_recorder_(sim::open_waveform_recorder(args.out_dir, core_.waveforms())),
-      closings_(sim::closings_path(args.out_dir), s.clock()) {
+      recorder_(recording::timeseries_path(args.out_dir, {Role::Plant, 0}), core_, s.clock(), s.record_decimation),
+      waveform_recorder_(recording::open_waveform_recorder(args.out_dir, core_.waveforms())),
+      closings_(recording::closings_path(args.out_dir), s.clock()) {
   // Only agent i writes nmg/command/<i>, only relay b nmg/breaker_command/<b> (docs/protocol.md, "Who may write").
   const dds::ForeignWriterSink foreign = [this](const std::string& detail) {
     events_.log(core_.tick(), "foreign_writer", detail);
@@ -241,7 +241,7 @@ void PlantNode::report_progress(bool force) {
   if (!force && now - last_progress_ < std::chrono::milliseconds(200)) return;
   last_progress_ = now;
   const double wall_s = std::chrono::duration<double>(now - run_start_).count();
-  sim::write_progress(args_.out_dir, {core_.tick(), core_.clock().last_tick, scenario_.clock().seconds_of(core_.tick()), wall_s});
+  recording::write_progress(args_.out_dir, {core_.tick(), core_.clock().last_tick, scenario_.clock().seconds_of(core_.tick()), wall_s});
 }
 
 void PlantNode::write_timing() const {

@@ -12,11 +12,11 @@
 #include "nmg/dds/every.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
-#include "nmg/sim/csv_recorder.h"
-#include "nmg/sim/event_log.h"
-#include "nmg/sim/closings_file.h"
+#include "nmg/recording/csv_recorder.h"
+#include "nmg/recording/event_log.h"
+#include "nmg/recording/closings_file.h"
 #include "nmg/sim/plant_core.h"
-#include "nmg/sim/waveform_recorder.h"
+#include "nmg/recording/waveform_recorder.h"
 #include "nmgPubSubTypes.h"
 
 namespace nmg {
@@ -51,7 +51,7 @@ class PlantNode {
   Wiring wiring_;
   dds::ArrivalSignal answers_;  // before ctx_: it outlives the readers that call it
   dds::DdsContext ctx_;
-  sim::EventLog events_;
+  recording::EventLog events_;
   dds::HeartbeatPublisher heartbeat_;
   dds::StatusWriter status_;
   dds::RunControlReader control_;
@@ -65,9 +65,9 @@ class PlantNode {
   std::vector<dds::Reader<msg::Command>> command_readers_;
   std::vector<dds::Reader<msg::BreakerCommand>> breaker_command_readers_;
   dds::Reader<msg::ProcessStatus> status_reader_;
-  sim::CsvRecorder recorder_;
-  std::unique_ptr<sim::WaveformRecorder> waveform_recorder_;  // only when the plant records waveforms
-  sim::ClosingsFile closings_;
+  recording::CsvRecorder recorder_;
+  std::unique_ptr<recording::WaveformRecorder> waveform_recorder_;  // only when the plant records waveforms
+  recording::ClosingsFile closings_;
   IdMask ready_agents_ = 0, ready_relays_ = 0;
   bool stop_ = false;
   std::vector<std::int64_t> exchange_ns_;

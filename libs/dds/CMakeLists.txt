@@ -11,7 +11,7 @@ add_library(nmg_dds STATIC
   src/shm_cleanup.cpp
   src/writer_owner.cpp)
 target_include_directories(nmg_dds PUBLIC include)
-target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
+target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_recording nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
   PRIVATE spdlog::spdlog)
 nmg_set_warnings(nmg_dds)
 

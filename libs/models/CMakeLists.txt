@@ -14,5 +14,5 @@ add_library(nmg_models STATIC
   src/paper_relay.cpp
   src/in_process_run.cpp)
 target_include_directories(nmg_models PUBLIC include)
-target_link_libraries(nmg_models PUBLIC nmg_sim nmg_scenario nmg_control nmg_emt_plant)
+target_link_libraries(nmg_models PUBLIC nmg_sim nmg_scenario nmg_control nmg_emt_plant PRIVATE nmg_recording)
 nmg_set_warnings(nmg_models)

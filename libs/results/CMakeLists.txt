@@ -28,5 +28,5 @@ add_library(nmg_results STATIC
   src/event_order.cpp
   src/closings.cpp)
 target_include_directories(nmg_results PUBLIC include)
-target_link_libraries(nmg_results PUBLIC nmg_scenario nmg_core nlohmann_json::nlohmann_json PRIVATE nmg_sim)
+target_link_libraries(nmg_results PUBLIC nmg_scenario nmg_core nlohmann_json::nlohmann_json PRIVATE nmg_sim nmg_recording)
 nmg_set_warnings(nmg_results)

@@ -15,7 +15,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "nmg/sim/progress_file.h"
+#include "nmg/recording/progress_file.h"
 #include "nmg/dds/shm_cleanup.h"
 
 namespace nmg::test {
@@ -159,7 +159,7 @@ std::string scenario_extending(const std::string& base, const std::string& name,
 bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (auto p = sim::read_progress(out_dir); p && p->tick >= tick) return true;
+    if (auto p = recording::read_progress(out_dir); p && p->tick >= tick) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;

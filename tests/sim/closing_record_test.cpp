@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "nmg/sim/closing_record.h"
-#include "nmg/sim/closings_file.h"
+#include "nmg/recording/closings_file.h"
 
 namespace nmg::sim {
 namespace {
@@ -93,9 +93,9 @@ TEST(ClosingVerdict, WhatIsNotMeasuredNeverFails) {
 TEST(ClosingsFile, ARowHasEveryHeaderFieldAndNanForTheUnmeasured) {
   ClosingMeasurement m = closing(12.0, 0.0, 0.0);
   m.angle_diff_deg[2] = ClosingMeasurement::kNotMeasured;  // a two-pole breaker
-  const std::string row = closings_row(judge_closing(m, cluster_of(3e6)), ControlClock{11'100'000});
+  const std::string row = recording::closings_row(judge_closing(m, cluster_of(3e6)), ControlClock{11'100'000});
   const auto fields = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
-  EXPECT_EQ(fields(row), fields(closings_header()));
+  EXPECT_EQ(fields(row), fields(recording::closings_header()));
   std::vector<std::string> f;
   for (std::size_t at = 0, next; at <= row.size(); at = next + 1) {
     next = std::min(row.find(',', at), row.size());

@@ -8,7 +8,7 @@
 #include "nmg/dds/conversions.h"
 #include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
 namespace nmg::dds {
 
@@ -18,7 +18,7 @@ FollowerNode::FollowerNode(const NodeArgs& args, const Scenario& s, ProcessId se
       runner_([this] { step(); }),
       input_listener_(*this),
       ctx_(participant_spec(args, s, self), s.dds),
-      events_(sim::events_path(args.out_dir, self), to_string(self), args.run_epoch_ns, s.clock(), args.restarted),
+      events_(recording::events_path(args.out_dir, self), to_string(self), args.run_epoch_ns, s.clock(), args.restarted),
       heartbeat_(ctx_),
       status_(ctx_),
       control_(ctx_),

@@ -6,18 +6,19 @@
 
 #include "nmg/models/model_factory.h"
 #include "nmg/models/paper_params.h"
-#include "nmg/sim/closings_file.h"
+#include "nmg/recording/closings_file.h"
 #include "nmg/sim/agent_core.h"
-#include "nmg/sim/csv_recorder.h"
-#include "nmg/sim/waveform_recorder.h"
-#include "nmg/sim/event_log.h"
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/csv_recorder.h"
+#include "nmg/recording/waveform_recorder.h"
+#include "nmg/recording/event_log.h"
+#include "nmg/recording/output_files.h"
 #include "nmg/sim/plant_core.h"
 #include "nmg/sim/relay_core.h"
 
 namespace nmg::models {
 
-using namespace nmg::sim;  // the cores this runner drives
+using namespace nmg::sim;        // the cores this runner drives
+using namespace nmg::recording;  // and the files they write, as the DDS nodes do
 
 InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns) {
   const Wiring wiring = make_wiring(s);
@@ -48,10 +49,10 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
   std::vector<EventSink> agent_sinks;  // kept: a restarted agent continues its predecessor's log
   for (const auto& i : s.ibrs) {
     agent_sinks.push_back(sink_of({Role::Agent, i.id}));
-    agents.emplace_back(s, wiring, link, i.id, make_agent_logic(s, i.id), agent_sinks.back());
+    agents.emplace_back(s, wiring, link, i.id, make_agent_model(s, i.id), agent_sinks.back());
   }
   for (const auto& b : s.breakers) {
-    relays.emplace_back(s, wiring, link, b.id, make_relay_logic(s, b.id), sink_of({Role::Relay, b.id}));
+    relays.emplace_back(s, wiring, link, b.id, make_relay_model(s, b.id), sink_of({Role::Relay, b.id}));
   }
 
   // One recorder per agent and per relay; a restarted agent's replaces its
@@ -81,7 +82,7 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
       if (!mask_has(clock.live_agents, who.id)) continue;  // killed or paused: it sends nothing
       if (faults.restarts_at(who, clock.tick)) {
         recorders[a].reset();  // flushes the predecessor's rows first
-        agents[a] = AgentCore(s, wiring, link, who.id, make_agent_logic(s, who.id), agent_sinks[a]);
+        agents[a] = AgentCore(s, wiring, link, who.id, make_agent_model(s, who.id), agent_sinks[a]);
         recorders[a] = recorder_of(who, agents[a].logic(), true);
       }
       if (!agents[a].ready(clock)) throw std::logic_error("in-process agent not ready: protocol error");

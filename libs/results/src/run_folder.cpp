@@ -6,7 +6,7 @@
 
 #include "nmg/core/input_error.h"
 #include "nmg/results/csv_table.h"
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
 namespace nmg::results {
 
@@ -24,11 +24,11 @@ Table read_csv_table(const std::string& path) {
 
 RunTables load_run_tables(const std::string& dir, const Scenario& s) {
   RunTables t;
-  const std::string plant = sim::timeseries_path(dir, {Role::Plant, 0});
+  const std::string plant = recording::timeseries_path(dir, {Role::Plant, 0});
   if (!std::filesystem::exists(plant)) throw InputError(plant, "file", "missing: not the folder of a run");
   t.plant = read_csv_table(plant);
   const auto load_if_present = [&](std::map<std::uint16_t, Table>& into, Role role, std::uint16_t id) {
-    const std::string path = sim::timeseries_path(dir, {role, id});
+    const std::string path = recording::timeseries_path(dir, {role, id});
     if (std::filesystem::exists(path)) into.emplace(id, read_csv_table(path));
   };
   for (const IbrConfig& i : s.ibrs) load_if_present(t.agents, Role::Agent, i.id);

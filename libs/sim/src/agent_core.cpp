@@ -4,7 +4,7 @@
 namespace nmg::sim {
 
 AgentCore::AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
-                     std::unique_ptr<AgentLogic> logic, EventSink events)
+                     std::unique_ptr<AgentModel> logic, EventSink events)
     : id_(ibr_id),
       consensus_schedule_(s.clock(), s.communication.t_com_ns),
       consensus_ids_(w.comm_neighbours(ibr_id)),

@@ -4,7 +4,7 @@
 namespace nmg::sim {
 
 RelayCore::RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t breaker_id,
-                     std::unique_ptr<RelayLogic> logic, EventSink events)
+                     std::unique_ptr<RelayModel> logic, EventSink events)
     : id_(breaker_id), source_ids_(w.relay_inputs(breaker_id)), logic_(std::move(logic)), events_(std::move(events)) {
   const PeriodicSchedule every_tick(s.clock(), s.time.control_period_ns);
   for (auto j : source_ids_) {

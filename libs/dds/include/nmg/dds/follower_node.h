@@ -26,7 +26,7 @@
 #include "nmg/core/coalescing_runner.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
-#include "nmg/sim/event_log.h"
+#include "nmg/recording/event_log.h"
 #include "nmg/sim/event_sink.h"
 #include "nmg/sim/sample_data.h"
 
@@ -97,7 +97,7 @@ class FollowerNode {
 
  protected:
   DdsContext ctx_;
-  sim::EventLog events_;
+  recording::EventLog events_;
 
  private:
   bool in_run(const sim::ClockData& c) const;

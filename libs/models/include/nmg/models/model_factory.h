@@ -7,14 +7,14 @@
 #include <memory>
 
 #include "nmg/scenario/scenario.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 #include "nmg/sim/plant_model.h"
-#include "nmg/sim/relay_logic.h"
+#include "nmg/sim/relay_model.h"
 
 namespace nmg::models {
 
 std::unique_ptr<sim::PlantModel> make_plant_model(const Scenario& s);
-std::unique_ptr<sim::AgentLogic> make_agent_logic(const Scenario& s, std::uint16_t ibr_id);
-std::unique_ptr<sim::RelayLogic> make_relay_logic(const Scenario& s, std::uint16_t breaker_id);
+std::unique_ptr<sim::AgentModel> make_agent_model(const Scenario& s, std::uint16_t ibr_id);
+std::unique_ptr<sim::RelayModel> make_relay_model(const Scenario& s, std::uint16_t breaker_id);
 
 }  // namespace nmg::models

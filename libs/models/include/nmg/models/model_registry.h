@@ -11,9 +11,9 @@
 
 #include "nmg/core/input_error.h"
 #include "nmg/scenario/scenario.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 #include "nmg/sim/plant_model.h"
-#include "nmg/sim/relay_logic.h"
+#include "nmg/sim/relay_model.h"
 
 namespace nmg::models {
 
@@ -32,8 +32,8 @@ struct ModelEntry {
 };
 
 using PlantModelEntry = ModelEntry<sim::PlantModel>;
-using AgentModelEntry = ModelEntry<sim::AgentLogic, std::uint16_t>;
-using RelayModelEntry = ModelEntry<sim::RelayLogic, std::uint16_t>;
+using AgentModelEntry = ModelEntry<sim::AgentModel, std::uint16_t>;
+using RelayModelEntry = ModelEntry<sim::RelayModel, std::uint16_t>;
 
 const std::vector<PlantModelEntry>& plant_models();
 const std::vector<AgentModelEntry>& agent_models();

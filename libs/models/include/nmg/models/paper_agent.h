@@ -9,11 +9,11 @@
 
 #include "nmg/control/ibr_controller.h"
 #include "nmg/scenario/scenario.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 
 namespace nmg::models {
 
-class PaperAgent final : public sim::AgentLogic {
+class PaperAgent final : public sim::AgentModel {
  public:
   // Throws InputError for a bad agents.paper section or a missing setpoint.
   PaperAgent(const Scenario& s, std::uint16_t ibr_id);

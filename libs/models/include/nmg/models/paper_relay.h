@@ -7,11 +7,11 @@
 #include "nmg/control/overcurrent_50_51.h"
 #include "nmg/control/relay_logic.h"
 #include "nmg/scenario/scenario.h"
-#include "nmg/sim/relay_logic.h"
+#include "nmg/sim/relay_model.h"
 
 namespace nmg::models {
 
-class PaperRelay final : public sim::RelayLogic {
+class PaperRelay final : public sim::RelayModel {
  public:
   PaperRelay(const Scenario& s, std::uint16_t breaker_id);
 

@@ -4,7 +4,7 @@
 // run, and how old the newest one is in simulated time.
 #include "nmg/control/neighbour_data.h"
 #include "nmg/core/sim_time.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 
 namespace nmg::models {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parses the CSV text of one time series as sim::CsvRecorder writes it: a
+// Parses the CSV text of one time series as recording::CsvRecorder writes it: a
 // header `tick,time_s,<columns>`, then one line of numbers per row (%.17g,
 // so also nan, -nan, inf). A process killed mid-write leaves a last line
 // without its newline: that line is dropped, whatever it holds (an empty

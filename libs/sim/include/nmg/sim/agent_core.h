@@ -9,7 +9,7 @@
 
 #include "nmg/core/periodic_schedule.h"
 #include "nmg/scenario/wiring.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 #include "nmg/sim/peer_inbox_set.h"
 
 namespace nmg::sim {
@@ -24,7 +24,7 @@ class AgentCore {
  public:
   // `events` hears the logic's milestones and every change of the two sync flags.
   AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
-            std::unique_ptr<AgentLogic> logic, EventSink events = {});
+            std::unique_ptr<AgentModel> logic, EventSink events = {});
 
   std::uint16_t id() const { return id_; }
   const std::vector<std::uint16_t>& consensus_sources() const { return consensus_ids_; }
@@ -37,7 +37,7 @@ class AgentCore {
   bool ready(const ClockData& clock) const;
   AgentPublish handle(const ClockData& clock, const MeasurementData& m);
 
-  const AgentLogic& logic() const { return *logic_; }
+  const AgentModel& logic() const { return *logic_; }
 
  private:
   void report(Tick tick, const AgentTickOutput& out);
@@ -48,7 +48,7 @@ class AgentCore {
   PeerInboxSet<ConsensusData> consensus_in_;
   PeerInboxSet<SyncData> sync_in_;
   AgentTickInput input_;  // reused every tick
-  std::unique_ptr<AgentLogic> logic_;
+  std::unique_ptr<AgentModel> logic_;
   EventSink events_;
   SyncData last_sync_;  // flags of the previous tick: both start low
   Tick last_handled_ = -1;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "nmg/core/peer_inbox.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 
 namespace nmg::sim {
 

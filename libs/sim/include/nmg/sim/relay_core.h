@@ -6,7 +6,7 @@
 #include "nmg/scenario/wiring.h"
 #include "nmg/sim/event_sink.h"
 #include "nmg/sim/peer_inbox_set.h"
-#include "nmg/sim/relay_logic.h"
+#include "nmg/sim/relay_model.h"
 
 namespace nmg::sim {
 
@@ -14,7 +14,7 @@ class RelayCore {
  public:
   // `events` hears every change of the close decision.
   RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t breaker_id,
-            std::unique_ptr<RelayLogic> logic, EventSink events = {});
+            std::unique_ptr<RelayModel> logic, EventSink events = {});
 
   std::uint16_t id() const { return id_; }
   const std::vector<std::uint16_t>& sources() const { return source_ids_; }
@@ -24,14 +24,14 @@ class RelayCore {
   // The close decision for this tick, and whether its open is a trip.
   BreakerDecision handle(const ClockData& clock);
 
-  const RelayLogic& logic() const { return *logic_; }
+  const RelayModel& logic() const { return *logic_; }
 
  private:
   std::uint16_t id_;
   std::vector<std::uint16_t> source_ids_;
   PeerInboxSet<SyncData> sync_in_;
   RelayTickInput input_;  // reused every tick
-  std::unique_ptr<RelayLogic> logic_;
+  std::unique_ptr<RelayModel> logic_;
   EventSink events_;
   bool last_close_ = false;
   bool last_trip_ = false;

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "nmg/scenario/scenario.h"
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 #include "nmg/sim/plant_model.h"
 #include "nmg/sim/plant_nominal.h"
-#include "nmg/sim/relay_logic.h"
+#include "nmg/sim/relay_model.h"
 
 namespace nmg::sim {
 
@@ -54,7 +54,7 @@ class StandinPlant : public PlantModel {
   std::vector<Closing> closings_;
 };
 
-class StandinAgent : public AgentLogic {
+class StandinAgent : public AgentModel {
  public:
   StandinAgent(const Scenario& s, std::uint16_t ibr_id);
   AgentTickOutput step(const AgentTickInput& in) override;
@@ -70,7 +70,7 @@ class StandinAgent : public AgentLogic {
   bool sync_local_ = false, sync_ = false;
 };
 
-class StandinRelay : public RelayLogic {
+class StandinRelay : public RelayModel {
  public:
   bool step(const RelayTickInput& in) override;
   std::vector<std::string> record_columns() const override { return {"close"}; }

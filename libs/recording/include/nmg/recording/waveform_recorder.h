@@ -9,11 +9,11 @@
 
 #include "nmg/sim/waveform_source.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 class WaveformRecorder {
  public:
-  WaveformRecorder(const std::string& path, const WaveformSource& source);
+  WaveformRecorder(const std::string& path, const sim::WaveformSource& source);
   ~WaveformRecorder();
   WaveformRecorder(const WaveformRecorder&) = delete;
   WaveformRecorder& operator=(const WaveformRecorder&) = delete;
@@ -24,12 +24,12 @@ class WaveformRecorder {
 
  private:
   std::FILE* file_;
-  const WaveformSource& source_;
+  const sim::WaveformSource& source_;
   std::size_t row_width_;
   std::string line_;
 };
 
 // The run's waveforms.csv when the plant records waveforms (source not null), else null.
-std::unique_ptr<WaveformRecorder> open_waveform_recorder(const std::string& out_dir, const WaveformSource* source);
+std::unique_ptr<WaveformRecorder> open_waveform_recorder(const std::string& out_dir, const sim::WaveformSource* source);
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

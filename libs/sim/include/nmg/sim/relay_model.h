@@ -2,7 +2,7 @@
 // One breaker relay's close logic, called once per control tick.
 #include <vector>
 
-#include "nmg/sim/agent_logic.h"
+#include "nmg/sim/agent_model.h"
 
 namespace nmg::sim {
 
@@ -12,7 +12,7 @@ struct RelayTickInput {
   std::vector<NeighbourView<SyncData>> sides;  // IBRs of the two MGs
 };
 
-class RelayLogic : public Recordable {
+class RelayModel : public Recordable {
  public:
   // True: close (or keep closed) the breaker.
   virtual bool step(const RelayTickInput& in) = 0;

@@ -1,11 +1,11 @@
-#include "nmg/sim/event_log.h"
+#include "nmg/recording/event_log.h"
 
 #include <chrono>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 std::int64_t wall_clock_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -39,4 +39,4 @@ void EventLog::flush() {
   if (file_) std::fflush(file_);
 }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -1,12 +1,12 @@
-#include "nmg/sim/waveform_recorder.h"
+#include "nmg/recording/waveform_recorder.h"
 
 #include <stdexcept>
 
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
-WaveformRecorder::WaveformRecorder(const std::string& path, const WaveformSource& source)
+WaveformRecorder::WaveformRecorder(const std::string& path, const sim::WaveformSource& source)
     : file_(std::fopen(path.c_str(), "w")), source_(source), row_width_(1 + source.waveform_columns().size()) {
   if (!file_) throw std::runtime_error("cannot write waveforms " + path);
   std::string header = "time_s";
@@ -33,8 +33,8 @@ void WaveformRecorder::record() {
 
 void WaveformRecorder::flush() { std::fflush(file_); }
 
-std::unique_ptr<WaveformRecorder> open_waveform_recorder(const std::string& out_dir, const WaveformSource* source) {
+std::unique_ptr<WaveformRecorder> open_waveform_recorder(const std::string& out_dir, const sim::WaveformSource* source) {
   return source ? std::make_unique<WaveformRecorder>(waveforms_path(out_dir), *source) : nullptr;
 }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

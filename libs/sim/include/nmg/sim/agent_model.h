@@ -34,7 +34,7 @@ struct AgentTickOutput {
   std::vector<LogicEvent> events;  // milestones of this tick (AgentCore adds the sync flags' own)
 };
 
-class AgentLogic : public Recordable {
+class AgentModel : public Recordable {
  public:
   virtual AgentTickOutput step(const AgentTickInput& in) = 0;
   // Called before step() when this agent is in the run again after missing

@@ -8,7 +8,7 @@
 #include "nmg/core/sim_time.h"
 #include "nmg/sim/closing_record.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 class ClosingsFile {
  public:
@@ -17,7 +17,7 @@ class ClosingsFile {
   ClosingsFile(const ClosingsFile&) = delete;
   ClosingsFile& operator=(const ClosingsFile&) = delete;
 
-  void write(const std::vector<ClosingRecord>& records);
+  void write(const std::vector<sim::ClosingRecord>& records);
 
  private:
   std::FILE* file_;
@@ -26,6 +26,6 @@ class ClosingsFile {
 
 // The row of one record, without its newline (exposed for tests).
 std::string closings_header();
-std::string closings_row(const ClosingRecord& r, ControlClock clock);
+std::string closings_row(const sim::ClosingRecord& r, ControlClock clock);
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -1,9 +1,9 @@
-#include "nmg/sim/closings_file.h"
+#include "nmg/recording/closings_file.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 namespace {
 
@@ -22,8 +22,8 @@ std::string closings_header() {
          "ieee1547_max_slip_hz,ieee1547_max_dv_pct,ieee1547_max_angle_deg,ieee1547_ok,table1_ok,flags";
 }
 
-std::string closings_row(const ClosingRecord& r, ControlClock clock) {
-  const ClosingMeasurement& m = r.measured;
+std::string closings_row(const sim::ClosingRecord& r, ControlClock clock) {
+  const sim::ClosingMeasurement& m = r.measured;
   std::string row = std::to_string(m.breaker_id) + "," + std::to_string(r.tick) + "," +
                     field(clock.seconds_of(r.tick)) + "," + std::to_string(r.mg_a) + "," + std::to_string(r.mg_b) +
                     "," + field(r.cluster_rating_va);
@@ -51,9 +51,9 @@ ClosingsFile::~ClosingsFile() {
   if (file_) std::fclose(file_);
 }
 
-void ClosingsFile::write(const std::vector<ClosingRecord>& records) {
-  for (const ClosingRecord& r : records) std::fputs((closings_row(r, clock_) + "\n").c_str(), file_);
+void ClosingsFile::write(const std::vector<sim::ClosingRecord>& records) {
+  for (const sim::ClosingRecord& r : records) std::fputs((closings_row(r, clock_) + "\n").c_str(), file_);
   if (!records.empty()) std::fflush(file_);
 }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

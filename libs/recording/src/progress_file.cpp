@@ -1,11 +1,11 @@
-#include "nmg/sim/progress_file.h"
+#include "nmg/recording/progress_file.h"
 
 #include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 std::optional<Progress> read_progress(const std::string& out_dir) {
   std::ifstream in(out_dir + "/progress.json");
@@ -30,4 +30,4 @@ void write_progress(const std::string& out_dir, const Progress& p) {
   std::rename(tmp.c_str(), (out_dir + "/progress.json").c_str());
 }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -1,10 +1,10 @@
-#include "nmg/sim/csv_recorder.h"
+#include "nmg/recording/csv_recorder.h"
 
 #include <stdexcept>
 
-namespace nmg::sim {
+namespace nmg::recording {
 
-CsvRecorder::CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation,
+CsvRecorder::CsvRecorder(const std::string& path, const sim::Recordable& source, ControlClock clock, int decimation,
                          bool append)
     : file_(std::fopen(path.c_str(), append ? "a" : "w")), source_(source), clock_(clock), decimation_(decimation) {
   if (!file_) throw std::runtime_error("cannot write time series " + path);
@@ -36,4 +36,4 @@ void CsvRecorder::record(Tick k) {
 
 void CsvRecorder::flush() { std::fflush(file_); }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -1,6 +1,6 @@
-#include "nmg/sim/output_files.h"
+#include "nmg/recording/output_files.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 std::string timeseries_path(const std::string& out_dir, ProcessId p) { return out_dir + "/" + to_string(p) + ".csv"; }
 
@@ -12,4 +12,4 @@ std::string waveforms_path(const std::string& out_dir) { return out_dir + "/wave
 
 std::string closings_path(const std::string& out_dir) { return out_dir + "/closings.csv"; }
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -8,13 +8,13 @@
 #include "nmg/core/sim_time.h"
 #include "nmg/sim/recordable.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 class CsvRecorder {
  public:
   // append: a restarted process continues the file of the one it replaces
   // (the header is written only to an empty file).
-  CsvRecorder(const std::string& path, const Recordable& source, ControlClock clock, int decimation,
+  CsvRecorder(const std::string& path, const sim::Recordable& source, ControlClock clock, int decimation,
               bool append = false);
   ~CsvRecorder();
   CsvRecorder(const CsvRecorder&) = delete;
@@ -26,11 +26,11 @@ class CsvRecorder {
 
  private:
   std::FILE* file_;
-  const Recordable& source_;
+  const sim::Recordable& source_;
   ControlClock clock_;
   int decimation_;
   std::vector<double> row_;
   std::string line_;
 };
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

@@ -6,7 +6,7 @@
 
 #include "nmg/core/sim_time.h"
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 class EventLog {
  public:
@@ -31,4 +31,4 @@ class EventLog {
 
 std::int64_t wall_clock_ns();
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording

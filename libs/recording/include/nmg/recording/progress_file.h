@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-namespace nmg::sim {
+namespace nmg::recording {
 
 struct Progress {
   std::int64_t tick = 0;
@@ -17,4 +17,4 @@ struct Progress {
 std::optional<Progress> read_progress(const std::string& out_dir);
 void write_progress(const std::string& out_dir, const Progress& p);
 
-}  // namespace nmg::sim
+}  // namespace nmg::recording
