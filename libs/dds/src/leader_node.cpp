@@ -1,4 +1,4 @@
-#include "plant_node.h"
+#include "nmg/dds/leader_node.h"
 
 #include <algorithm>
 #include <bit>
@@ -13,12 +13,10 @@
 #include "nmg/dds/duration.h"
 #include "nmg/dds/every.h"
 #include "nmg/dds/topics.h"
-#include "nmg/models/model_factory.h"
-#include "nmg/models/paper_params.h"
 #include "nmg/recording/output_files.h"
 #include "nmg/recording/progress_file.h"
 
-namespace nmg {
+namespace nmg::dds {
 
 using dds::QosClass;
 using SteadyClock = std::chrono::steady_clock;
@@ -37,7 +35,8 @@ int relay_count(const Scenario& s) { return static_cast<int>(s.breakers.size());
 
 }  // namespace
 
-PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
+LeaderNode::LeaderNode(const NodeArgs& args, const Scenario& s, std::unique_ptr<sim::PlantModel> model,
+                       const sim::ClosingLimits& closing_limits)
     : scenario_(s),
       args_(args),
       wiring_(make_wiring(s)),
@@ -47,9 +46,9 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
       status_(ctx_),
       control_(ctx_),
       watch_(ctx_, watched_processes(s)),
-      core_(s, wiring_, models::make_plant_model(s),
+      core_(s, wiring_, std::move(model),
             [this](Tick k, const std::string& kind, const std::string& detail) { events_.log(k, kind, detail); },
-            models::table1_closing_limits(s)),
+            closing_limits),
       clock_writer_(ctx_.writer<msg::ClockPubSubType>(dds::kClockTopic, QosClass::TickStream, relay_count(s))),
       breaker_status_writer_(ctx_.writer<msg::BreakerStatusPubSubType>(dds::kBreakerStatusTopic, QosClass::State, 0)),
       status_reader_(ctx_.reader<msg::ProcessStatusPubSubType>(dds::kProcessStatusTopic, QosClass::State, 0)),
@@ -80,7 +79,7 @@ PlantNode::PlantNode(const dds::NodeArgs& args, const Scenario& s)
   exchange_ns_.reserve(static_cast<std::size_t>(s.last_tick()) + 1);
 }
 
-bool PlantNode::start() {
+bool LeaderNode::start() {
   auto all_ready = [&] {
     status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo&) {
       if (st.state() != msg::PROCESS_READY) return;
@@ -106,7 +105,7 @@ bool PlantNode::start() {
   return true;
 }
 
-void PlantNode::publish_tick() {
+void LeaderNode::publish_tick() {
   const Tick k = core_.tick();
   for (const auto& who : watched_processes(scenario_)) {
     if (scenario_.faults.processes.leaves_at(who, k) == ProcessFaultKind::Kill) {
@@ -117,7 +116,7 @@ void PlantNode::publish_tick() {
   publish_clock(wiring_.all_agents, stop_);
 }
 
-void PlantNode::publish_clock(IdMask to_agents, bool aborted) {
+void LeaderNode::publish_clock(IdMask to_agents, bool aborted) {
   const Tick k = core_.tick();
   // Every agent, in the run or not: one out learns it from its clock.
   const auto& ms = core_.measurements();
@@ -131,7 +130,7 @@ void PlantNode::publish_clock(IdMask to_agents, bool aborted) {
   clock_writer_.publish(clock_msg_, k);
 }
 
-void PlantNode::take_answers() {
+void LeaderNode::take_answers() {
   for (auto& r : command_readers_) {
     r.take_all([&](const msg::Command& c, const dds::fdds::SampleInfo&) {
       core_.on_command(c.header().tick(), dds::from_msg(c));
@@ -144,11 +143,11 @@ void PlantNode::take_answers() {
   }
 }
 
-int PlantNode::answers_missing() const {
+int LeaderNode::answers_missing() const {
   return std::popcount(core_.barrier().waiting_agents()) + std::popcount(core_.barrier().waiting_relays());
 }
 
-void PlantNode::drop(ProcessId who, const std::string& reason) {
+void LeaderNode::drop(ProcessId who, const std::string& reason) {
   const sim::ClockData before = core_.clock();
   core_.drop(who, reason);
   // Republish this tick's clock with the smaller live set: a follower still
@@ -158,7 +157,7 @@ void PlantNode::drop(ProcessId who, const std::string& reason) {
   }
 }
 
-bool PlantNode::handle_control_and_liveness() {
+bool LeaderNode::handle_control_and_liveness() {
   if (dds::stop_requested()) {
     events_.log(core_.tick(), "stopped", "stop signal");
     return false;
@@ -184,14 +183,14 @@ bool PlantNode::handle_control_and_liveness() {
 // A process that joined at this tick may have matched after the tick's clock
 // and its measurement went out (a restarted one): send them again while it owes
 // its answer.
-void PlantNode::resend_to_joiners() {
+void LeaderNode::resend_to_joiners() {
   const IdMask agents = core_.joined_agents() & core_.barrier().waiting_agents();
   const IdMask relays = core_.joined_relays() & core_.barrier().waiting_relays();
   if (agents == 0 && relays == 0) return;
   publish_clock(agents, stop_);
 }
 
-bool PlantNode::wait_for_answers() {
+bool LeaderNode::wait_for_answers() {
   const auto t_start = SteadyClock::now();
   const bool realtime = scenario_.time.mode == ClockMode::Realtime;
   const auto deadline = run_start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
@@ -226,7 +225,7 @@ bool PlantNode::wait_for_answers() {
   }
 }
 
-void PlantNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& changes) {
+void LeaderNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& changes) {
   for (const auto& c : changes) {
     msg::BreakerStatus st;
     st.breaker_id(c.breaker_id);
@@ -236,7 +235,7 @@ void PlantNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& c
   }
 }
 
-void PlantNode::report_progress(bool force) {
+void LeaderNode::report_progress(bool force) {
   const auto now = SteadyClock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(200)) return;
   last_progress_ = now;
@@ -244,7 +243,7 @@ void PlantNode::report_progress(bool force) {
   recording::write_progress(args_.out_dir, {core_.tick(), core_.clock().last_tick, scenario_.clock().seconds_of(core_.tick()), wall_s});
 }
 
-void PlantNode::write_timing() const {
+void LeaderNode::write_timing() const {
   nlohmann::json j;
   j["ticks"] = exchange_ns_.size();
   j["exchange_median_us"] = static_cast<double>(percentile(exchange_ns_, 0.5)) * 1e-3;
@@ -252,7 +251,7 @@ void PlantNode::write_timing() const {
   std::ofstream(args_.out_dir + "/plant_timing.json") << j.dump(2) << "\n";
 }
 
-int PlantNode::run() {
+int LeaderNode::run() {
   if (!start()) {
     status_.publish(msg::PROCESS_FAILED, "start-up failed");
     return 1;
@@ -287,7 +286,7 @@ int PlantNode::run() {
   return code;
 }
 
-void PlantNode::wait_until_the_final_clock_is_delivered() {
+void LeaderNode::wait_until_the_final_clock_is_delivered() {
   // The participant must not go before every follower has the final clock:
   // the relays on the clock topic, the agents in their measurements. Agents
   // out of the run are left out (a dead one would never acknowledge); a dead
@@ -305,4 +304,4 @@ void PlantNode::wait_until_the_final_clock_is_delivered() {
   }
 }
 
-}  // namespace nmg
+}  // namespace nmg::dds

@@ -1,9 +1,12 @@
 #pragma once
-// The plant process, time master of the run. Each tick: publish the
+// The plant process's side of the lockstep exchange, beside the followers'
+// (follower_node.h): the time master of the run. Each tick: publish the
 // measurements and the clock, wait (lockstep) until every live agent and
 // relay has answered, apply the answers and advance the physics one control
 // period. Drops processes that die (DDS liveliness, the launcher's word, or a
-// stall) so that the run never hangs.
+// stall) so that the run never hangs. The plant model is given to it
+// (plant/main.cpp builds the one the scenario names), so the node framework
+// knows no concrete model.
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -12,18 +15,22 @@
 #include "nmg/dds/every.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
+#include "nmg/recording/closings_file.h"
 #include "nmg/recording/csv_recorder.h"
 #include "nmg/recording/event_log.h"
-#include "nmg/recording/closings_file.h"
-#include "nmg/sim/plant_core.h"
 #include "nmg/recording/waveform_recorder.h"
+#include "nmg/sim/closing_record.h"
+#include "nmg/sim/plant_core.h"
+#include "nmg/sim/plant_model.h"
 #include "nmgPubSubTypes.h"
 
-namespace nmg {
+namespace nmg::dds {
 
-class PlantNode {
+class LeaderNode {
  public:
-  PlantNode(const dds::NodeArgs& args, const Scenario& s);
+  // `closing_limits`: the verdict of the closing records (Table I and IEEE 1547).
+  LeaderNode(const NodeArgs& args, const Scenario& s, std::unique_ptr<sim::PlantModel> model,
+             const sim::ClosingLimits& closing_limits);
   // 0: the run completed; 1: it was stopped or failed.
   int run();
 
@@ -76,4 +83,4 @@ class PlantNode {
   msg::Measurement measurement_msg_;
 };
 
-}  // namespace nmg
+}  // namespace nmg::dds
