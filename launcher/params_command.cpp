@@ -9,6 +9,14 @@
 
 namespace nmg::launcher {
 
+namespace {
+
+void print_section(const std::string& section) {
+  std::printf("## `%s`\n\n%s\n", section.c_str(), models::parameter_markdown(section).c_str());
+}
+
+}  // namespace
+
 int params_command(const ParamsOptions& opt) {
   if (!opt.update_docs.empty()) {
     std::ifstream in(opt.update_docs);
@@ -25,15 +33,15 @@ int params_command(const ParamsOptions& opt) {
     std::printf("%s: parameter tables %s\n", opt.update_docs.c_str(), updated == text.str() ? "up to date" : "rewritten");
     return 0;
   }
-  for (const std::string& section : models::parameter_sections()) {
-    if (!opt.section.empty() && section != opt.section) continue;
-    std::printf("## `%s`\n\n%s\n", section.c_str(), models::parameter_markdown(section).c_str());
-  }
   if (!opt.section.empty()) {
-    bool known = false;
-    for (const std::string& section : models::parameter_sections()) known = known || section == opt.section;
-    if (!known) throw InputError("(command line)", "section", "no parameters are declared for '" + opt.section + "'");
+    try {
+      print_section(opt.section);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("(command line)", "section", e.what());
+    }
+    return 0;
   }
+  for (const std::string& section : models::parameter_sections()) print_section(section);
   return 0;
 }
 

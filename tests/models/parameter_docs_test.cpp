@@ -36,8 +36,7 @@ TEST(ParameterDocs, ScenarioMdHoldsTheDeclaredTables) {
 
 TEST(ParameterDocs, EveryKeyIsUniqueAndHasAMeaning) {
   for (const std::string& section : parameter_sections()) {
-    std::vector<params::DocRow> rows = scenario_doc_rows(section);
-    if (rows.empty()) rows = model_doc_rows(section);
+    const std::vector<params::DocRow> rows = section_doc_rows(section);
     ASSERT_FALSE(rows.empty()) << section;
     std::set<std::string> seen;
     for (const params::DocRow& r : rows) {

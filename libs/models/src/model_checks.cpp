@@ -88,10 +88,10 @@ namespace {
 // The droop's omega* must be the frequency the plant's inverters are built
 // for: the agents' references are deviations from it, and a different one
 // shifts every IBR's frequency and makes Table I's |f - f*| unreachable.
-void check_omega_star(const Scenario& s, const control::IbrControllerParams& p) {
+void check_omega_star(const Scenario& s, const control::DroopParams& p) {
   const double plant_hz = s.plant_model.name == kEmtPlantName ? emt_plant_config(s).inverter.rating.frequency_hz
                                                                : sim::kNominalOmega / (2.0 * std::numbers::pi);
-  const double f_star_hz = p.droop.omega_star_rad_s / (2.0 * std::numbers::pi);
+  const double f_star_hz = p.omega_star_rad_s / (2.0 * std::numbers::pi);
   if (std::abs(f_star_hz - plant_hz) > 1e-9 * plant_hz) {
     std::ostringstream problem;
     problem << "is " << f_star_hz << " Hz, but the plant's inverters are built for " << plant_hz
@@ -119,7 +119,9 @@ void check_standin_plant(const Scenario& s) {
 
 void check_paper_agents(const Scenario& s) {
   check_one_ibr_per_mg(s);
-  for (const IbrConfig& i : s.ibrs) check_omega_star(s, paper_controller_params(s, i.id));
+  // Each IBR's own values (setpoints, Q* share); omega* is the section's, one for all.
+  for (const IbrConfig& i : s.ibrs) (void)paper_controller_params(s, i.id);
+  check_omega_star(s, paper_agent_section(s).controller.droop);
 }
 
 void check_paper_relays(const Scenario& s) { (void)paper_relay_section(s); }

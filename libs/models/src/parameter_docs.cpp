@@ -20,12 +20,14 @@ std::vector<std::string> parameter_sections() {
           "plant.emt", "agents.paper", "relays.paper"};
 }
 
-std::string parameter_markdown(const std::string& section) {
+std::vector<params::DocRow> section_doc_rows(const std::string& section) {
   std::vector<params::DocRow> rows = scenario_doc_rows(section);
   if (rows.empty()) rows = model_doc_rows(section);
   if (rows.empty()) throw std::invalid_argument("no parameters are declared for section '" + section + "'");
-  return params::markdown_table(rows);
+  return rows;
 }
+
+std::string parameter_markdown(const std::string& section) { return params::markdown_table(section_doc_rows(section)); }
 
 std::string with_parameter_tables(const std::string& text) {
   std::string out;

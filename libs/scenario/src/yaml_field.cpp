@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "nmg/scenario/parameter_table.h"
 #include "yaml_extends_node.hpp"
 
 #include <cmath>
@@ -11,17 +12,6 @@
 #include <sstream>
 
 namespace nmg {
-
-namespace {
-
-// A limit as a person writes it: 0.001 and 1000000, not 0.001000 and 1000000.000000.
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << std::setprecision(12) << v;
-  return out.str();
-}
-
-}  // namespace
 
 YamlField::YamlField(std::string file, std::string path, const YAML::Node& node)
     : file_(std::move(file)), path_(std::move(path)), node_(std::make_shared<const YAML::Node>(node)) {}
@@ -154,7 +144,7 @@ std::int64_t YamlField::as_int() const {
 
 double YamlField::as_double_in(double lo, double hi) const {
   const double v = as_double();
-  if (v < lo || v > hi) fail("must be between " + number_text(lo) + " and " + number_text(hi));
+  if (v < lo || v > hi) fail("must be between " + params::number_text(lo) + " and " + params::number_text(hi));
   return v;
 }
 
@@ -166,7 +156,7 @@ std::int64_t YamlField::as_int_in(std::int64_t lo, std::int64_t hi) const {
 
 std::int64_t YamlField::as_duration_ns(double unit_ns, double min_value) const {
   const double v = as_double();
-  if (v < min_value) fail("must be at least " + number_text(min_value));
+  if (v < min_value) fail("must be at least " + params::number_text(min_value));
   const double ns = v * unit_ns;
   if (ns > 9.0e18) fail("is too large");
   return std::llround(ns);

@@ -7,10 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "nmg/scenario/parameter_table.h"
+
 namespace nmg::models {
 
 // Every section with declared parameters, in the docs' order.
 std::vector<std::string> parameter_sections();
+
+// The docs' rows of one section, wherever it is declared; std::invalid_argument
+// for a section without declarations.
+std::vector<params::DocRow> section_doc_rows(const std::string& section);
 
 // The Markdown table of one section; std::invalid_argument for an unknown one.
 std::string parameter_markdown(const std::string& section);
