@@ -66,11 +66,17 @@ agents:
       {max_frequency_error_hz: 0.01, max_voltage_error_percent: 1.0, max_phase_sum_deg: 2.5, dwell_s: 1.0}
     consensus_max_age_ms: 2500             # chosen: one lost T_com sample plus 0.5 s
     sync_flag_max_age_ms: 500              # chosen, as the relay's
+    # Not in the paper: ANSI 25A voltage matching at the ties (docs/control.md). The Fig. 2 checks
+    # hold each PCC at V*; the tie ends still differ by up to 4.2 % in V1. false: as published.
+    tie_matching: {enabled: true, gain_per_s: 5.0, max_trim_percent: 2.5, release_s: 1.0}
     hand_over_setpoints: true              # Sec. IV participation factors
     setpoints_from: scenario               # Sec. IV: "determined by the operator at the tertiary level
                                            # beforehand"; consensus: learnt hop by hop (docs/control.md)
 relays:
   model: paper
-  paper: {sync_max_age_ms: 500}            # chosen: 45 ticks; refuses a silent agent in 0.5 s
+  paper:
+    sync_max_age_ms: 500                   # chosen: 45 ticks; refuses a silent agent in 0.5 s
+    # Not in the paper: the voltage element of an ANSI 25 check across the breaker; 0: off.
+    tie_voltage_check: {max_difference_percent: 2.0}
 output:
   decimation: 1

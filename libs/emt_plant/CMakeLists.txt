@@ -9,6 +9,8 @@ add_library(nmg_emt_plant STATIC
   src/served_load.cpp
   src/short_circuit.cpp
   src/short_circuit_monitor.cpp
+  src/sliding_phasors.cpp
+  src/tie_voltage_meter.cpp
   src/waveform_probe.cpp)
 target_include_directories(nmg_emt_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nmg_emt_plant PUBLIC nmg_feeder nmg_inverter nmg_sim nmg_network nmg_emt)

@@ -37,7 +37,7 @@ struct TwoIslands {
     NeighbourConsensus n{2, SampleAge{true, false, age_ns}, {}};
     n.last = {.ibr_id = 2, .theta_rad = 0.0, .omega_rad_s = paper::kOmegaStarRadS + kTwoPi * slip_hz};
     const MeasurementData own{.v_peak_v = paper::kVStarPeakV, .omega_rad_s = paper::kOmegaStarRadS};
-    return controller.step(IbrControllerInputs{10 * kNsPerSecond, own, {&n, 1}, adjacent}, map).local_check;
+    return controller.step(IbrControllerInputs{10 * kNsPerSecond, own, {&n, 1}, adjacent, {}}, map).local_check;
   }
 };
 

@@ -35,13 +35,15 @@ struct LocalCase {
   std::vector<NeighbourTerm> thetas{{0.0, 1.0, Freshness::fresh}};
   double theta_i = 0.0;
   bool soft_start_done = true;
+  double trim_fraction = 0.0;  // tie voltage trim of V*
 };
 
 bool conditions_met(const LocalCase& c) {
   const SyncCheckLocalParams params;
   const SyncCheckLocalInputs in{paper::kOmegaStarRadS + kTwoPi * c.df_hz, paper::kOmegaStarRadS,
                                 paper::kVStarPeakV * (1.0 + c.dv_fraction), paper::kVStarPeakV,
-                                c.theta_i, c.thetas, c.soft_start_done, kTick};
+                                paper::kVStarPeakV * c.trim_fraction, c.theta_i, c.thetas, c.soft_start_done,
+                                kTick};
   return sync_check_local(params, DwellState{}, in).conditions_met;
 }
 
@@ -70,6 +72,18 @@ TEST(ControlSyncCheckLocal, EachTableOneConditionIsNecessary) {
   EXPECT_FALSE(conditions_met({.soft_start_done = false}));
 }
 
+TEST(ControlSyncCheckLocal, ATieVoltageTrimStretchesTheVoltageBandToTheMatchedVStar) {
+  // Trim +2.5 %: on target from V* to V* + 2.5 %, so within 1 % of that stretch passes.
+  EXPECT_TRUE(conditions_met({.dv_fraction = 0.025, .trim_fraction = 0.025}));   // at the matched V*
+  EXPECT_TRUE(conditions_met({.dv_fraction = 0.0, .trim_fraction = 0.025}));     // held at V* (in a cluster)
+  EXPECT_TRUE(conditions_met({.dv_fraction = 0.0349, .trim_fraction = 0.025}));
+  EXPECT_FALSE(conditions_met({.dv_fraction = 0.0351, .trim_fraction = 0.025}));
+  EXPECT_FALSE(conditions_met({.dv_fraction = -0.0101, .trim_fraction = 0.025}));  // below V*: no stretch
+  // A negative trim stretches downwards only.
+  EXPECT_TRUE(conditions_met({.dv_fraction = -0.0349, .trim_fraction = -0.025}));
+  EXPECT_FALSE(conditions_met({.dv_fraction = 0.0101, .trim_fraction = -0.025}));
+}
+
 TEST(ControlSyncCheckLocal, StaleOrMissingPhaseDataFailsLostNeighbourIsDropped) {
   const NeighbourTerm good{0.0, 1.0, Freshness::fresh};
   EXPECT_FALSE(conditions_met({.thetas = {good, {0.0, 1.0, Freshness::stale}}}));
@@ -84,7 +98,7 @@ TEST(ControlSyncCheckLocal, FlagRisesOnlyAfterConditionsHeldForDwell) {
   const SyncCheckLocalParams params;  // 1 s dwell
   const std::vector<NeighbourTerm> thetas{{0.0, 1.0, Freshness::fresh}};
   SyncCheckLocalInputs in{paper::kOmegaStarRadS, paper::kOmegaStarRadS, paper::kVStarPeakV,
-                          paper::kVStarPeakV, 0.0, thetas, true, kTick};
+                          paper::kVStarPeakV, 0.0, 0.0, thetas, true, kTick};
   DwellState dwell;
   Nanoseconds held = 0;
   int ticks = 0;

@@ -122,7 +122,7 @@ TEST(ControlParticipation, ControllerHandsOverSetpointsAtConnection) {
   NeighbourConsensus neighbour{2, SampleAge{true, false, 0}, {}};
   neighbour.last = {.ibr_id = 2, .p_star_islanded_w = kMg[2].p_star_w, .q_star_islanded_var = kMg[2].q_star_var,
                    .s_rated_va = kMg[2].s_rated_va};
-  const IbrControllerInputs in{kNsPerSecond, {}, {&neighbour, 1}, {}};
+  const IbrControllerInputs in{kNsPerSecond, {}, {&neighbour, 1}, {}, {}};
 
   IbrControllerOutputs out = controller.step(in, map);
   EXPECT_DOUBLE_EQ(out.share.p_star_w, kMg[0].p_star_w);
@@ -160,7 +160,7 @@ TEST(ControlRejoin, ResumedControllerCommandsExactlyTheMeasuredOperatingPoint) {
                           .v_peak_v = 0.99 * paper::kVStarPeakV,
                           .omega_rad_s = 2.0 * std::numbers::pi * 59.98,
                           .theta_rad = 0.05};
-  const IbrControllerInputs in{5 * kNsPerSecond, m, {}, {}};
+  const IbrControllerInputs in{5 * kNsPerSecond, m, {}, {}, {}};
   controller.resume_from(in, map);
   const IbrControllerOutputs out = controller.step(in, map);
   // Independent of the controller: the droop of eqs. (4)-(5) must give what is measured.

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "nmg/emt/phasor.hpp"
@@ -43,7 +44,13 @@ Terminals terminals_13_18(const EmtPlantModel& plant) {
 // Per phase (a, b, c): angle of side a minus side b, deg, and |V_a| - |V_b| in % of 2401.8 V rms.
 struct Reference {
   std::array<double, 3> angle_deg{}, v_diff_pct{};
+  double v1_a_pu = 0.0, v1_b_pu = 0.0;  // |V1| of each side over nominal
 };
+
+double positive_sequence_pu(const std::array<std::complex<double>, 3>& v, double v_nom_peak) {
+  const std::complex<double> a = std::polar(1.0, 2.0 * std::numbers::pi / 3.0);
+  return std::abs((v[0] + a * v[1] + a * a * v[2]) / 3.0) / v_nom_peak;
+}
 Reference reference_phasors(EmtPlantModel& plant, const Terminals& t) {
   const emt::Simulation& sim = plant.simulation();
   const SimTimeNs step_ns = std::llround(sim.step_s() * 1e9);
@@ -59,13 +66,18 @@ Reference reference_phasors(EmtPlantModel& plant, const Terminals& t) {
   }
   const double v_nom_peak = 4160.0 / std::sqrt(3.0) * std::numbers::sqrt2;
   Reference r;
+  std::array<std::complex<double>, 3> side_a{}, side_b{};
   for (std::size_t p = 0; p < t.a.size(); ++p) {
     const auto va = emt::fundamental_phasor(a[p], first_s, sim.step_s(), 60.0);
     const auto vb = emt::fundamental_phasor(b[p], first_s, sim.step_s(), 60.0);
     const auto pole = static_cast<std::size_t>(t.phase[p] - 1);
     r.angle_deg[pole] = std::arg(va * std::conj(vb)) * kDeg;
     r.v_diff_pct[pole] = (std::abs(va) - std::abs(vb)) / v_nom_peak * 100.0;
+    side_a[pole] = va;
+    side_b[pole] = vb;
   }
+  r.v1_a_pu = positive_sequence_pu(side_a, v_nom_peak);
+  r.v1_b_pu = positive_sequence_pu(side_b, v_nom_peak);
   return r;
 }
 
@@ -129,8 +141,21 @@ TEST(ClosingRecords, AngleAcrossTheBreakerIsTheCommandedDeltaAndSetsTheInrush) {
            in_phase.angle_deg[p] - at_rest.angle_deg[p], std::to_string(kDeltaTol_deg) + " around it");
     EXPECT_NEAR(in_phase.angle_deg[p], at_rest.angle_deg[p] - offset_deg, kDeltaTol_deg);
   }
+  // What the synchronizers read every tick (TieVoltageMeter, a sliding one-cycle DFT) is
+  // the positive sequence of the three-cycle reference phasors: within the image term of
+  // the rounded window (4e-4), as for the record.
+  std::vector<double> side_v_pu;
+  plant.breaker_side_v_pu(side_v_pu);
+  ASSERT_GE(side_v_pu.size(), 2u);  // breaker 1 first
+  report("13-18 side a |V1| pu (reference " + std::to_string(in_phase.v1_a_pu) + ")", side_v_pu[0], "1e-3");
+  report("13-18 side b |V1| pu (reference " + std::to_string(in_phase.v1_b_pu) + ")", side_v_pu[1], "1e-3");
+  EXPECT_NEAR(side_v_pu[0], in_phase.v1_a_pu, 1e-3);
+  EXPECT_NEAR(side_v_pu[1], in_phase.v1_b_pu, 1e-3);
+  EXPECT_GT(in_phase.v1_a_pu, 0.9);  // energized: not a comparison of two zeros
   const sim::ClosingMeasurement r0 = close_and_record(plant);
   expect_record_matches(r0, in_phase, "in phase");
+  // The record's V1 difference is the same quantity, from its own DFT at the closing instant.
+  EXPECT_NEAR(r0.voltage_diff_pos_seq_pct, 100.0 * (side_v_pu[0] - side_v_pu[1]), 0.05);
 
   // A new plant, IBR1 turned by 60 deg - offset.
   EmtPlantModel plant60(test_config());

@@ -1,5 +1,6 @@
 // The closing record can fail: with the sync check opened wide (Table I limits
-// far past the paper's, no phase consensus, no DAPI) and IBR 3 told to carry
+// far past the paper's, no phase consensus, no DAPI, no tie matching or voltage
+// check across the breaker, so every PCC stays at V*) and IBR 3 told to carry
 // 300 kW less than its microgrid's load, MG3 runs off-nominal and breaker 3
 // (18-135) closes tens of degrees out of phase. Its record must say so, and
 // its slip must be the droop's, m (P - P*) / 2 pi, an independent figure.
@@ -27,7 +28,9 @@ std::string out_of_phase_scenario() {
                             "  - {id: 7, mg: 7, bus: \"105\", rating_kva: 1000, p_star_kw: 308.3, q_star_kvar: 166.0}\n"
                             "agents: {paper: {dapi: {enabled: false}, phase_consensus: {d_gain_per_s: 0},\n"
                             "  sync_check: {max_phase_sum_deg: 360, max_frequency_error_hz: 5,\n"
-                            "               max_voltage_error_percent: 50, dwell_s: 2.0}}}\n");
+                            "               max_voltage_error_percent: 50, dwell_s: 2.0},\n"
+                            "  tie_matching: {enabled: false}}}\n"
+                            "relays: {paper: {tie_voltage_check: {max_difference_percent: 0}}}\n");
 }
 
 TEST(ClosingRecordRun, ABreakerClosedOutOfPhaseIsFlaggedWithTheDroopsSlip) {

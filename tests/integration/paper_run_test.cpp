@@ -40,8 +40,12 @@ double last_value(const std::string& csv, const std::string& name) {
 TEST(PaperRun, FifteenProcessesOnTheEmtPlantEqualTheInProcessRunAndStartEveryMicrogrid) {
   // 2.5 s: past the 0.5 s soft start and the settling of the islands.
   // With raw waveforms of MG1's PCC bus over the last 0.5 s, every 50th 20 us step (1 ms).
-  const std::string scenario = averaged_paper_scenario(
-      "paper_short", "2.5", "waveforms: {nodes: [\"8\"], every_n_steps: 50, from_s: 2.0}");
+  // Without tie voltage matching, which would move the PCCs off V* for the open ties, so
+  // that the islands' power can be checked against the served load at V* below.
+  const std::string scenario = scenario_extending(
+      averaged_paper_scenario("paper_short_base", "2.5",
+                              "waveforms: {nodes: [\"8\"], every_n_steps: 50, from_s: 2.0}"),
+      "paper_short.yaml", "agents: {paper: {tie_matching: {enabled: false}}}");
   const std::string dds = fresh_dir("paper_dds"), ref = fresh_dir("paper_ref");
   const Finished run = run_nmg({"run", scenario, "--out", dds, "--quiet"}, std::chrono::seconds(200));
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
@@ -135,7 +139,28 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
       EXPECT_LT(std::abs(c[pole].get<double>()), 10.0) << "breaker " << c["breaker_id"] << " " << pole;
     }
     EXPECT_LT(std::abs(c["slip_hz"].get<double>()), 0.1) << "breaker " << c["breaker_id"];
+    // Tie voltage matching (docs/control.md) brings the tie ends' V1 together: within
+    // IEEE 1547's 3 % by far; the test below shows they are not without it.
+    EXPECT_LT(std::abs(c["dv_pos_seq_pct"].get<double>()), 1.0) << "breaker " << c["breaker_id"];
   }
+}
+
+// The negative control of the V1 figure above: the paper's scheme as published (no tie
+// matching, no voltage check across the breaker) closes a tie whose ends differ by more
+// than IEEE 1547's 3 % in positive sequence (72-76, MG5-MG6: 4.2 %), with every PCC at V*.
+TEST(PaperRun, WithoutTieMatchingATieClosesWithItsEndsMoreThanThreePercentApart) {
+  const std::string published = scenario_extending(
+      averaged_paper_scenario("as_published_base", "6.0"), "as_published.yaml",
+      "agents: {paper: {tie_matching: {enabled: false}}}\n"
+      "relays: {paper: {tie_voltage_check: {max_difference_percent: 0}}}");
+  const std::string out = fresh_dir("as_published");
+  const Finished run = run_nmg({"run", published, "--out", out, "--in-process", "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto s = read_json(out + "/summary.json");
+  ASSERT_EQ(s["closings_total"].get<int>(), 6);
+  double worst_v1_pct = 0.0;
+  for (const auto& c : s["closings"]) worst_v1_pct = std::max(worst_v1_pct, std::abs(c["dv_pos_seq_pct"].get<double>()));
+  EXPECT_GT(worst_v1_pct, 3.0);
 }
 
 // Issue 4: the islanded setpoints learnt over the consensus topic alone, relayed hop by

@@ -89,6 +89,7 @@ void IbrController::resume_from(const IbrControllerInputs& in, const ClusterMap&
   state_.dapi.e_v = (m.v_peak_v - v_star) + params_.droop.n_v_per_var * (m.q_var - share.q_star_var);
   state_.phase.delta_rad = m.theta_rad;
   state_.sync_dwell = DwellState{};
+  state_.tie_trim_fraction = 0.0;
 }
 
 IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
@@ -102,9 +103,11 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
 
   learn_setpoints(in.consensus);
   out.share = current_share(clusters);
+  // The matched V* (tie_voltage_matching.h): nominal plus this IBR's trim.
+  const double v_trim_v = state_.tie_trim_fraction * params_.soft_start.v_nominal_v;
 
   out.droop = droop_step(params_.droop, DroopInputs{meas.p_w, meas.q_var, out.share.p_star_w,
-                                                    out.share.q_star_var, ramp.v_star_v,
+                                                    out.share.q_star_var, ramp.v_star_v + v_trim_v,
                                                     state_.dapi.omega_secondary_rad_s,
                                                     state_.dapi.e_v});
 
@@ -119,7 +122,7 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   out.local_check = sync_check_local(
       params_.sync_local, state_.sync_dwell,
       SyncCheckLocalInputs{meas.omega_rad_s, params_.droop.omega_star_rad_s, meas.v_peak_v,
-                           params_.soft_start.v_nominal_v, meas.theta_rad, theta_now_terms_,
+                           params_.soft_start.v_nominal_v, v_trim_v, meas.theta_rad, theta_now_terms_,
                            !ramp.ramping, params_.control_period_ns});
   out.sync_local = out.local_check.sync_local;
   out.sync = sync_check_stage2(SyncStage2Inputs{out.sync_local, adjacent_flags_});
@@ -141,6 +144,8 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
                           h_s);
   state_.phase = phase_consensus_step(params_.phase, state_.phase, phase_in, h_s);
   state_.sync_dwell = out.local_check.dwell;
+  state_.tie_trim_fraction =
+      ramp.ramping ? 0.0 : tie_trim_step(params_.tie_matching, state_.tie_trim_fraction, in.open_ties, h_s);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "nmg/control/relay_logic.h"
 
+#include <cmath>
+
 namespace nmg::control {
 
 namespace {
@@ -21,7 +23,9 @@ RelayLogicOutputs relay_logic_step(const RelayLogicParams& params, const Breaker
                                    const RelayLogicInputs& in) {
   RelayLogicOutputs out;
   out.all_sides_synced = all_sides_fresh_and_synced(params, in.sides);
-  out.latch = breaker_latch_step(latch, {out.all_sides_synced, in.open_command});
+  out.tie_voltage_ok = params.max_tie_voltage_difference <= 0.0 || std::isnan(in.tie_voltage_difference) ||
+                       std::abs(in.tie_voltage_difference) <= params.max_tie_voltage_difference;
+  out.latch = breaker_latch_step(latch, {out.all_sides_synced && out.tie_voltage_ok, in.open_command});
   out.close_command = out.latch.close;
   return out;
 }

@@ -1,5 +1,6 @@
 #include "nmg/control/sync_check_local_fig2.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,6 +28,16 @@ PhaseSum absolute_phase_sum(double theta_rad, std::span<const NeighbourTerm> nei
   return result;
 }
 
+// V against V*, or, with a tie voltage trim, against the stretch from V* to the matched V*:
+// V anywhere on it is on target (0 off).
+double voltage_off_target_v(const SyncCheckLocalInputs& in) {
+  const double low = std::min(in.v_star_v, in.v_star_v + in.v_trim_v);
+  const double high = std::max(in.v_star_v, in.v_star_v + in.v_trim_v);
+  if (in.v_measured_v < low) return in.v_measured_v - low;
+  if (in.v_measured_v > high) return in.v_measured_v - high;
+  return 0.0;
+}
+
 }  // namespace
 
 SyncCheckLocalResult sync_check_local(const SyncCheckLocalParams& params,
@@ -34,7 +45,7 @@ SyncCheckLocalResult sync_check_local(const SyncCheckLocalParams& params,
   SyncCheckLocalResult out;
   out.frequency_error_hz =
       (in.omega_measured_rad_s - in.omega_star_rad_s) / (2.0 * std::numbers::pi);
-  out.voltage_error_fraction = (in.v_measured_v - in.v_star_v) / in.v_star_v;
+  out.voltage_error_fraction = voltage_off_target_v(in) / in.v_star_v;
   const PhaseSum phase = absolute_phase_sum(in.theta_rad, in.theta_neighbours);
   out.phase_sum_rad = phase.sum_rad;
   out.phase_data_complete = phase.complete;

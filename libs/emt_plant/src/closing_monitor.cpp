@@ -27,11 +27,6 @@ sim::ClosingMeasurement fresh_record(std::uint16_t breaker_id, const std::vector
   return r;
 }
 
-std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>& v) {
-  const std::complex<double> a = std::polar(1.0, kTwoPi / 3.0);
-  return (v[0] + a * v[1] + a * a * v[2]) / 3.0;
-}
-
 void measure_positive_sequence(const std::array<std::complex<double>, 3>& side_a,
                                const std::array<std::complex<double>, 3>& side_b, double nominal_peak_v,
                                sim::ClosingMeasurement& out) {
@@ -42,6 +37,11 @@ void measure_positive_sequence(const std::array<std::complex<double>, 3>& side_a
 }
 
 }  // namespace
+
+std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>& v) {
+  const std::complex<double> a = std::polar(1.0, kTwoPi / 3.0);
+  return (v[0] + a * v[1] + a * a * v[2]) / 3.0;
+}
 
 int samples_per_cycle(std::int64_t step_ns, double frequency_hz) {
   const auto n = std::llround(1e9 / (frequency_hz * static_cast<double>(step_ns)));

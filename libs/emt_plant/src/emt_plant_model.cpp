@@ -36,6 +36,7 @@ EmtPlantModel::EmtPlantModel(const EmtPlantConfig& config)
   for (std::size_t k = 0; k < ibrs_.size(); ++k) meters.push_back({ibrs_[k].ibr_id, &inverters_[k]->measurements().p_w});
   const std::vector<BreakerPoles> poles = breaker_poles(plant_, config.breaker_ids);
   currents_ = std::make_unique<BreakerCurrentMeter>(poles, step_ns_, plant_.circuit.description.frequency_hz);
+  tie_voltages_ = std::make_unique<TieVoltageMeter>(poles, step_ns_, plant_.circuit.description.frequency_hz);
   closings_ = std::make_unique<ClosingMonitor>(poles, std::move(meters), step_ns_,
                                                plant_.circuit.description.frequency_hz);
   std::vector<BridgeCurrent> bridges;
@@ -109,6 +110,7 @@ void EmtPlantModel::run_steps(std::int64_t steps) {
     closings_->after_step(*simulation_);
     shorts_->after_step();
     currents_->after_step(simulation_->step_index());
+    tie_voltages_->after_step(*simulation_);
   }
 }
 

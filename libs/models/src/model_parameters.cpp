@@ -98,6 +98,21 @@ const Table<PaperAgentSection>& paper_agent_parameters() {
           "2.5 T_com (2500)"),
       duration<S>("sync_flag_max_age_ms", [](auto& s) -> auto& { return s.controller.sync_flag_max_age_ns; },
                   kNsPerMs, 0.0, "ms", "an older neighbour sync flag is not used (chosen, docs/control.md)"),
+      flag<S>("tie_matching.enabled", [](auto& s) -> auto& { return s.controller.tie_matching.enabled; },
+              "tie voltage matching, an addition to the paper (ANSI 25A's voltage matching): each IBR trims its V* "
+              "until the voltages on the two sides of its MG's open breakers agree (docs/control.md); false is "
+              "the paper's scheme as published"),
+      real<S>("tie_matching.gain_per_s", [](auto& s) -> auto& { return s.controller.tie_matching.gain_per_s; }, 0.0,
+              kMaxWeight, "1/s",
+              "trim rate per unit of tie mismatch, each side half: a 0.2 s time constant between two one-IBR "
+              "islands, faster than the 1 s dwell, slower than the voltage loop (chosen)"),
+      real<S>("tie_matching.max_trim_percent",
+              [](auto& s) -> auto& { return s.controller.tie_matching.max_trim_fraction; }, 0.0, 10.0, "% of V*",
+              "largest trim per IBR: two sides cover 5 %, above the main job's worst tie (4.2 %); with Fig. 2's "
+              "1 % a PCC stays within ANSI C84.1 range A, +-5 % (chosen)",
+              kPercentToFraction),
+      real<S>("tie_matching.release_s", [](auto& s) -> auto& { return s.controller.tie_matching.release_s; }, 0.0,
+              1.0e3, "s", "once no open tie of the MG is live, the trim decays with this time constant (chosen)"),
       flag<S>("hand_over_setpoints", [](auto& s) -> auto& { return s.controller.hand_over_setpoints; },
               "participation factors at connection (Sec. IV); false keeps the islanded setpoints"),
       choice<S>("setpoints_from", [](auto& s) -> auto& { return s.setpoints_from; },
@@ -115,6 +130,12 @@ const Table<PaperRelaySection>& paper_relay_parameters() {
   static const Table<S> table{
       duration<S>("sync_max_age_ms", [](auto& s) -> auto& { return s.logic.sync_max_age_ns; }, kNsPerMs, 0.0, "ms",
                   "an older IBR_SYNC sample does not count for the Fig. 4 latch (chosen)"),
+      real<S>("tie_voltage_check.max_difference_percent",
+              [](auto& s) -> auto& { return s.logic.max_tie_voltage_difference; }, 0.0, 100.0, "% of V_nom",
+              "the latch sets only while the two sides' voltages (|V1| for three poles) differ by at most this: "
+              "twice Table I's 1 % (chosen; IEEE 1547 allows 3 % above 1.5 MVA); 0 turns the check off, the "
+              "paper's scheme as published (docs/control.md)",
+              kPercentToFraction),
       real<S>("overcurrent.pickup_a", [](auto& s) -> auto& { return s.overcurrent.pickup_a; }, 0.0, 1.0e6, "A, RMS",
               "51 element on the largest pole's one-cycle fundamental RMS: 1.5 x one 1 MVA IBR's rated current at "
               "4.16 kV (IEEE Std 242's 125-150 %; docs/protection.md); 0 turns it off"),

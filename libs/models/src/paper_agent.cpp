@@ -1,5 +1,6 @@
 #include "nmg/models/paper_agent.h"
 
+#include <algorithm>
 
 #include "nmg/models/paper_params.h"
 #include "nmg/models/sample_age.h"
@@ -26,6 +27,19 @@ IdMask breakers_of_mg(const Scenario& s, std::uint16_t ibr_id) {
   return out;
 }
 
+std::vector<PaperAgent::MyTie> ties_of_mg(const Scenario& s, std::uint16_t ibr_id) {
+  std::vector<PaperAgent::MyTie> out;
+  for (const IbrConfig& i : s.ibrs) {
+    if (i.id != ibr_id) continue;
+    for (const BreakerConfig& b : s.breakers) {
+      const std::size_t side_a = 2 * (b.id - 1u), side_b = side_a + 1;
+      if (b.mg_a == i.mg) out.push_back({b.id, side_a, side_b});
+      else if (b.mg_b == i.mg) out.push_back({b.id, side_b, side_a});
+    }
+  }
+  return out;
+}
+
 std::vector<control::BreakerLink> breaker_links(const Scenario& s) {
   std::vector<control::BreakerLink> links;
   for (const BreakerConfig& b : s.breakers) links.push_back({b.mg_a, b.mg_b});
@@ -39,6 +53,7 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
       mg_of_ibr_(mg_of_ibr(s)),
       breaker_ids_(s.breaker_ids()),
       my_breakers_(breakers_of_mg(s, ibr_id)),
+      my_ties_(ties_of_mg(s, ibr_id)),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
   // Farther MGs: preloaded from the scenario, or learnt hop by hop (relayed_setpoints()).
@@ -97,13 +112,26 @@ void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
     adjacent_[j] = {mg_of_ibr_[view.ibr_id], sample_age(view, now, clock_),
                     view.latest ? view.latest->value : SyncData{}};
   }
+  read_open_ties(in.clock);
+}
+
+// The open breakers of this MG as the plant measured their sides (none from a
+// plant without a circuit: then there is nothing to match).
+void PaperAgent::read_open_ties(const sim::ClockData& clock) {
+  open_ties_.clear();
+  const std::vector<double>& v = clock.breaker_side_v_pu;
+  for (const MyTie& t : my_ties_) {
+    if (mask_has(clock.breakers_closed, t.breaker_id) || std::max(t.own_slot, t.far_slot) >= v.size()) continue;
+    open_ties_.push_back({v[t.own_slot], v[t.far_slot]});
+  }
 }
 
 control::IbrControllerInputs PaperAgent::controller_inputs(const sim::AgentTickInput& in) const {
   return {.time_ns = clock_.time_of(in.clock.tick),
           .measured = in.measurement,
           .consensus = consensus_,
-          .adjacent = adjacent_};
+          .adjacent = adjacent_,
+          .open_ties = open_ties_};
 }
 
 void PaperAgent::rejoin(const sim::AgentTickInput& in) {
@@ -143,7 +171,7 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
 std::vector<std::string> PaperAgent::record_columns() const {
   return {"omega_secondary_rad_s", "e_v", "delta_ref_rad", "omega_ref_rad_s", "v_ref_v",
           "p_star_w", "q_star_var", "sync_local", "sync", "soft_start_active",
-          "freq_error_hz", "voltage_error_fraction", "phase_sum_rad"};
+          "freq_error_hz", "voltage_error_fraction", "phase_sum_rad", "tie_trim_fraction"};
 }
 
 void PaperAgent::record_values(std::vector<double>& out) const {
@@ -153,7 +181,8 @@ void PaperAgent::record_values(std::vector<double>& out) const {
   out.insert(out.end(), {st.dapi.omega_secondary_rad_s, st.dapi.e_v, last_.delta_ref_rad, last_.omega_ref_rad_s,
                          last_.v_ref_v, last_.share.p_star_w, last_.share.q_star_var, flag(last_.sync_local),
                          flag(last_.sync), flag(last_.soft_start_active), last_.local_check.frequency_error_hz,
-                         last_.local_check.voltage_error_fraction, last_.local_check.phase_sum_rad});
+                         last_.local_check.voltage_error_fraction, last_.local_check.phase_sum_rad,
+                         st.tie_trim_fraction});
 }
 
 }  // namespace nmg::models

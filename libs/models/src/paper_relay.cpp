@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "nmg/models/paper_params.h"
 #include "nmg/models/sample_age.h"
@@ -19,6 +20,13 @@ double largest_pole_a(const sim::ClockData& clock, std::uint16_t breaker_id) {
   if (clock.breaker_current_rms_a.size() < first + 3) return 0.0;
   const auto* poles = clock.breaker_current_rms_a.data() + first;
   return std::max({poles[0], poles[1], poles[2]});
+}
+
+// Side a minus side b, per unit; NaN from a plant without side voltages.
+double tie_voltage_difference(const sim::ClockData& clock, std::uint16_t breaker_id) {
+  const std::size_t first = 2 * (breaker_id - 1u);
+  if (clock.breaker_side_v_pu.size() < first + 2) return std::numeric_limits<double>::quiet_NaN();
+  return clock.breaker_side_v_pu[first] - clock.breaker_side_v_pu[first + 1];
 }
 
 }  // namespace
@@ -40,8 +48,9 @@ bool PaperRelay::step(const sim::RelayTickInput& in) {
     tripping_ = true;
     trip_current_a_ = current_a_;
   }
+  tie_dv_pu_ = tie_voltage_difference(in.clock, breaker_id_);
   last_ = control::relay_logic_step(params_, latch_,
-                                    control::RelayLogicInputs{sides_, opened_by_plant || tripping_});
+                                    control::RelayLogicInputs{sides_, opened_by_plant || tripping_, tie_dv_pu_});
   latch_ = last_.latch;
   return last_.close_command;
 }
@@ -54,13 +63,13 @@ std::string PaperRelay::trip_cause() const {
 }
 
 std::vector<std::string> PaperRelay::record_columns() const {
-  return {"close", "all_sides_synced", "armed", "current_a", "overcurrent_progress"};
+  return {"close", "all_sides_synced", "armed", "current_a", "overcurrent_progress", "tie_dv_pu", "tie_voltage_ok"};
 }
 
 void PaperRelay::record_values(std::vector<double>& out) const {
   const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
   out.insert(out.end(), {flag(last_.close_command), flag(last_.all_sides_synced), flag(latch_.armed), current_a_,
-                         overcurrent_.inverse_progress});
+                         overcurrent_.inverse_progress, tie_dv_pu_, flag(last_.tie_voltage_ok)});
 }
 
 }  // namespace nmg::models

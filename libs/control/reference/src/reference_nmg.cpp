@@ -147,8 +147,9 @@ void ReferenceNmg::step_agents(std::int64_t tick) {
       const SyncPublished& s = sync_board_[id - 1u];
       agent.adjacent_inputs[j] = {id, SampleAge{s.received, agents_[id - 1u].lost, period_ns_}, s.sync};
     }
+    // The reference network has no tie voltages: nothing for tie matching to act on.
     const IbrControllerInputs in{time_ns, snapshot_.ibrs[k].measured, agent.consensus_inputs,
-                                 agent.adjacent_inputs};
+                                 agent.adjacent_inputs, {}};
     agent.last_outputs = agent.controller.step(in, clusters_);
     agent.has_command = true;
     if (consensus_due) consensus_outbox_[k] = {true, tick, agent.last_outputs.consensus};

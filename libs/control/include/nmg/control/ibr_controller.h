@@ -20,6 +20,7 @@
 #include "nmg/control/phase_consensus_eq8.h"
 #include "nmg/control/soft_start.h"
 #include "nmg/control/sync_check_local_fig2.h"
+#include "nmg/control/tie_voltage_matching.h"
 #include "nmg/control/topology_gains.h"
 #include "nmg/core/messages.h"
 
@@ -40,6 +41,7 @@ struct IbrControllerParams {
   PhaseConsensusParams phase;
   SoftStartParams soft_start;
   SyncCheckLocalParams sync_local;
+  TieVoltageMatchingParams tie_matching;  // an addition to the paper's scheme
   Nanoseconds control_period_ns = paper::kControlPeriodNs;  // 11.1 ms (Section IV)
   // A consensus sample (every T_com = 1 s) older than this is not used: 2.5
   // T_com tolerates one lost sample plus 0.5 s of latency (chosen).
@@ -73,12 +75,14 @@ struct IbrControllerInputs {
   MeasurementData measured;  // ibr_id unused
   std::span<const NeighbourConsensus> consensus;  // every communication neighbour
   std::span<const AdjacentSync> adjacent;         // every physically adjacent MG
+  std::span<const TieSides> open_ties;            // every open breaker of this MG
 };
 
 struct IbrControllerState {
   DapiState dapi;
   PhaseConsensusState phase;
   DwellState sync_dwell;
+  double tie_trim_fraction = 0.0;  // V* trim of the tie voltage matching, of nominal
 };
 
 struct IbrControllerOutputs {

@@ -33,6 +33,11 @@ struct SyncCheckLocalInputs {
   double omega_star_rad_s = paper::kOmegaStarRadS;
   double v_measured_v = 0.0;           // PCC, peak phase
   double v_star_v = paper::kVStarPeakV;  // nominal V*, not the ramp value
+  // The tie voltage trim (tie_voltage_matching.h), V: V from V* to V* + v_trim_v is on
+  // target. An IBR inside a cluster cannot move its PCC to its own matched V* (the
+  // cluster's other IBRs hold it), so the band is stretched rather than moved; what
+  // the tie itself must meet is the relay's voltage check.
+  double v_trim_v = 0.0;
   double theta_rad = 0.0;              // own PCC angle
   std::span<const NeighbourTerm> theta_neighbours;  // theta_j, weight d_ij
   bool soft_start_done = false;

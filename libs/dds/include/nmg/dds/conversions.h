@@ -8,11 +8,12 @@
 namespace nmg::dds {
 
 // The clock's fields, in a Clock or in the Measurement that carries it to an agent.
-// The breaker currents travel only in the Clock (the relays' input), not to the agents.
+// The breaker currents travel only in the Clock (the relays' input), not to the agents;
+// the breakers' side voltages in both.
 template <class ClockFields>
 sim::ClockData clock_from_msg(const ClockFields& m) {
   sim::ClockData d{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.breakers_reset(),
-                   m.last_tick(), m.state() == msg::RUN_ABORTED, {}};
+                   m.last_tick(), m.state() == msg::RUN_ABORTED, {}, m.breaker_side_v_pu()};
   if constexpr (requires { m.breaker_current_rms_a(); }) d.breaker_current_rms_a = m.breaker_current_rms_a();
   return d;
 }
@@ -25,6 +26,7 @@ void clock_to_msg(const sim::ClockData& d, bool aborted, ClockFields& m) {
   m.breakers_reset(d.breakers_reset);
   m.last_tick(d.last_tick);
   if constexpr (requires { m.breaker_current_rms_a(); }) m.breaker_current_rms_a(d.breaker_current_rms_a);
+  m.breaker_side_v_pu(d.breaker_side_v_pu);
 }
 
 MeasurementData from_msg(const msg::Measurement& m);

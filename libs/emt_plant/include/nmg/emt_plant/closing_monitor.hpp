@@ -12,6 +12,7 @@
 // ending at the closing instant and the cycle before it. After closing: the pole currents and
 // every IBR's filtered P over kClosingWindowNs.
 
+#include <array>
 #include <complex>
 #include <cstdint>
 #include <span>
@@ -36,6 +37,9 @@ int samples_per_cycle(std::int64_t step_ns, double frequency_hz);
 // A |sin(N omega h)| / (N |sin(omega h)|) (about A |1 - N h / T|); window_phasor_error_bound.
 std::complex<double> window_phasor(std::span<const double> samples, double first_phase_rad, double omega_step_rad);
 double window_phasor_error_bound(int samples, double omega_step_rad);
+
+// V1 = (Va + a Vb + a^2 Vc) / 3, a = exp(j 2 pi / 3): the positive-sequence phasor.
+std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>& v);
 
 // One breaker as the monitor sees it: its poles and their nodes on the side of mg_a and mg_b.
 struct BreakerPoles {

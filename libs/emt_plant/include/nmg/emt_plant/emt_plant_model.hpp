@@ -24,6 +24,7 @@
 #include "nmg/emt_plant/emt_plant_config.hpp"
 #include "nmg/emt_plant/plant_circuit.hpp"
 #include "nmg/emt_plant/short_circuit_monitor.hpp"
+#include "nmg/emt_plant/tie_voltage_meter.hpp"
 #include "nmg/sim/plant_model.h"
 
 namespace nmg::emt_plant {
@@ -58,6 +59,8 @@ class EmtPlantModel final : public sim::PlantModel {
 
   // The one-cycle fundamental RMS of every breaker pole (breaker_current_meter.hpp).
   void breaker_current_rms_a(std::vector<double>& out) const override { currents_->rms_a(out); }
+  // Each side's one-cycle voltage magnitude, per unit (tie_voltage_meter.hpp).
+  void breaker_side_v_pu(std::vector<double>& out) const override { tie_voltages_->side_v_pu(out); }
   std::optional<sim::ShortMeasurement> short_measurement(std::size_t k) const override {
     return shorts_->measurement(k);
   }
@@ -92,6 +95,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::unique_ptr<ClosingMonitor> closings_;
   std::unique_ptr<ShortCircuitMonitor> shorts_;
   std::unique_ptr<BreakerCurrentMeter> currents_;
+  std::unique_ptr<TieVoltageMeter> tie_voltages_;
 };
 
 }  // namespace nmg::emt_plant

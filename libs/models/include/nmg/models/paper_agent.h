@@ -22,11 +22,18 @@ class PaperAgent final : public sim::AgentModel {
   void rejoin(const sim::AgentTickInput& in) override;
 
   // omega_secondary_rad_s, e_v, delta_ref_rad, omega_ref_rad_s, v_ref_v, p_star_w, q_star_var,
-  // sync_local, sync, soft_start_active, freq_error_hz, voltage_error_fraction, phase_sum_rad.
+  // sync_local, sync, soft_start_active, freq_error_hz, voltage_error_fraction, phase_sum_rad,
+  // tie_trim_fraction.
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
 
   const control::IbrControllerOutputs& last_outputs() const { return last_; }
+
+  // A breaker of this IBR's MG: where its sides sit in ClockData::breaker_side_v_pu.
+  struct MyTie {
+    std::uint16_t breaker_id = 0;
+    std::size_t own_slot = 0, far_slot = 0;
+  };
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
@@ -34,17 +41,21 @@ class PaperAgent final : public sim::AgentModel {
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
   void follow_plant_openings(IdMask breakers_reset);
+  void read_open_ties(const sim::ClockData& clock);
+
 
   ControlClock clock_;
   std::vector<control::MgId> mg_of_ibr_;  // indexed by IBR id
   std::vector<std::uint16_t> breaker_ids_;  // breaker id of each ClusterMap link, in order
   IdMask my_breakers_ = 0;  // the breakers of this IBR's MG
+  std::vector<MyTie> my_ties_;
   IdMask seen_reset_ = 0;   // the clock's breakers_reset at the previous tick
   control::ClusterMap clusters_;
   control::IbrController controller_;
   // Per-tick inputs, sized once.
   std::vector<control::NeighbourConsensus> consensus_;
   std::vector<control::AdjacentSync> adjacent_;
+  std::vector<control::TieSides> open_ties_;
   control::IbrControllerOutputs last_;
   bool was_ramping_ = true;  // for the soft_start_done event
 };

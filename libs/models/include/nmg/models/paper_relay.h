@@ -32,6 +32,7 @@ class PaperRelay final : public sim::RelayModel {
   control::OvercurrentParams protection_;
   control::OvercurrentState overcurrent_;
   double current_a_ = 0.0;  // this tick's largest pole RMS
+  double tie_dv_pu_ = 0.0;  // this tick's side a - side b voltage, per unit
   // A trip holds the open until the clock shows the breaker open.
   bool tripping_ = false;
   double trip_current_a_ = 0.0;

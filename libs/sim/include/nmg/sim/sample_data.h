@@ -23,6 +23,10 @@ struct ClockData {
   // 3 per breaker (id - 1), poles a, b, c: each pole's fundamental RMS current
   // over the cycle ending at t_k, A; empty from a model without currents.
   std::vector<double> breaker_current_rms_a;
+  // 2 per breaker (id - 1), side a (mg_a's) then side b: the one-cycle voltage
+  // magnitude a synchronizer matches, per unit of nominal (|V1| for three
+  // poles); empty from a model without a circuit. Agents and relays get it.
+  std::vector<double> breaker_side_v_pu;
   bool finished() const { return tick >= last_tick; }
 };
 
