@@ -46,7 +46,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(idl)
-foreach(lib core scenario control sparse network powerflow emt inverter feeder sim recording emt_plant models results dds)
+foreach(lib core scenario control sparse network powerflow emt inverter feeder sim recording emt_plant models results sweep dds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/libs/${lib}/CMakeLists.txt)
     add_subdirectory(libs/${lib})
   endif()

@@ -16,9 +16,12 @@ add_library(nmg_launcher STATIC
   fault_actions.cpp
   fault_command.cpp
   served_load_command.cpp
-  params_command.cpp)
+  params_command.cpp
+  sweep_local.cpp
+  sweep_slurm.cpp
+  sweep_command.cpp)
 target_include_directories(nmg_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nmg_launcher PUBLIC nmg_launch_plan nmg_dds nmg_sim nmg_models nmg_scenario
+target_link_libraries(nmg_launcher PUBLIC nmg_launch_plan nmg_sweep nmg_dds nmg_sim nmg_models nmg_scenario
   PRIVATE nmg_results nmg_emt_plant nmg_feeder nmg_powerflow nmg_network nlohmann_json::nlohmann_json)
 nmg_set_warnings(nmg_launcher)
 

@@ -16,6 +16,7 @@
 #include "report_command.h"
 #include "run_command.h"
 #include "served_load_command.h"
+#include "sweep_command.h"
 
 namespace {
 
@@ -141,6 +142,28 @@ int main(int argc, char** argv) {
                                                   "(docs/outputs.md), and print a short summary");
   report_cmd->add_option("dir", report.dir, "the run's output folder (what --out named)")->required();
 
+  nmg::launcher::SweepOptions sweep;
+  sweep.bin_dir = run.bin_dir;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Run a base scenario over varied fields and seeds (docs/sweeps.md): "
+                                                "each run in DIR/runs/<id>/, one row each in DIR/sweep.csv, plots in "
+                                                "DIR/plots/; the same command again resumes");
+  sweep_cmd->add_option("sweep", sweep.sweep_file, "sweep YAML file");
+  sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder (created; runs with a result in it are not run again)");
+  sweep_cmd->add_option("--backend", sweep.backend, "local (default): runs on this machine; slurm: a job array")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep_cmd->add_option("--jobs", sweep.jobs, "local: runs at once (default 1)")->check(CLI::Range(1, 1024));
+  sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "run again the runs that failed or timed out");
+  sweep_cmd->add_option("--collect", sweep.collect_dir,
+                        "gather the results in this sweep folder into sweep.csv and plots/ (after a Slurm job)");
+  sweep_cmd->add_flag("--no-submit", sweep.no_submit, "slurm: write DIR/slurm/ but do not call sbatch");
+  sweep_cmd->add_option("--slurm-cpus", sweep.slurm.cpus_per_task, "slurm: --cpus-per-task of each run (default 1)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--slurm-mem", sweep.slurm.mem, "slurm: --mem of each run (default 2G)");
+  sweep_cmd->add_option("--slurm-partition", sweep.slurm.partition, "slurm: --partition (default: the cluster's)");
+  sweep_cmd->add_option("--slurm-max-parallel", sweep.slurm.max_parallel,
+                        "slurm: at most this many tasks at once (the array's %N; default: no limit)")
+      ->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -158,6 +181,7 @@ int main(int argc, char** argv) {
     if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
     if (*params_cmd) return nmg::launcher::params_command(params);
+    if (*sweep_cmd) return nmg::launcher::sweep_command(sweep);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

@@ -1,0 +1,122 @@
+// `nmg sweep` end to end: a tiny sweep of the stand-in scenario in process,
+// two runs at once, one point that fails the run's own validation; then the
+// same command again, which must run nothing, and a grown sweep, which must
+// run only its new point.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "nmg_process.h"
+
+namespace nmg::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> fields_of(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false;
+  for (char c : row) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) {
+      out.push_back(cell);
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  out.push_back(cell);
+  return out;
+}
+
+// Column name -> value, for each data row of sweep.csv.
+std::vector<std::map<std::string, std::string>> sweep_table(const std::string& dir) {
+  const auto rows = csv_rows(dir + "/sweep.csv");
+  std::vector<std::map<std::string, std::string>> out;
+  if (rows.empty()) return out;
+  const auto header = fields_of(rows[0]);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = fields_of(rows[i]);
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < header.size() && k < f.size(); ++k) row[header[k]] = f[k];
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string write_sweep(const std::string& dir, const std::string& periods) {
+  // 2 s of the stand-in scenario: 180 ticks, well under a second in process.
+  const std::string base = scenario_extending(source_path("configs/standin_7mg.yaml"), "sweep_base.yaml",
+                                              "time: {duration_s: 2.0}");
+  const std::string file = dir + "/tiny_sweep.yaml";
+  std::ofstream(file) << "name: tiny\nbase: " << base << "\nseeds: 1\ntimeout_s: 60\nvary:\n"
+                      << "  time.control_period_ms: " << periods << "\n";
+  return file;
+}
+
+TEST(Sweep, RunsEachPointRecordsAFailureAndResumes) {
+  const std::string work = fresh_dir("sweep_tiny");
+  const std::string out = work + "/out";
+  // 0 is a number, so the sweep takes it; the run's own validation refuses it (>= 0.001).
+  const std::string file = write_sweep(work, "[11.1, 22.2, 0]");
+  const Finished first = run_nmg({"sweep", file, "--out", out, "--jobs", "2"}, std::chrono::seconds(60));
+  ASSERT_EQ(first.exit_code, 0) << first.stderr_text;
+  EXPECT_NE(first.stderr_text.find("3 runs (3 points x 1 seeds), 3 to run"), std::string::npos) << first.stderr_text;
+  EXPECT_NE(first.stderr_text.find("3/3 runs done, 1 failed"), std::string::npos) << first.stderr_text;
+
+  const auto table = sweep_table(out);
+  ASSERT_EQ(table.size(), 3u) << read_text(out + "/sweep.csv");
+  std::map<std::string, std::map<std::string, std::string>> by_period;
+  for (const auto& row : table) by_period[row.at("time.control_period_ms")] = row;
+  for (const char* p : {"11.1", "22.2"}) {
+    const auto& row = by_period.at(p);
+    EXPECT_EQ(row.at("status"), "ok") << p << ": " << row.at("reason");
+    EXPECT_EQ(row.at("seed"), "1");
+    EXPECT_GT(std::stod(row.at("wall_time_s")), 0.0);
+    // The run's own summary says what its row says: 2 s simulated at the run's step.
+    const nlohmann::json summary = read_json(out + "/runs/" + row.at("id") + "/summary.json");
+    EXPECT_EQ(std::stod(row.at("sim_time_s")), summary.at("sim_time_s").get<double>());
+    EXPECT_EQ(std::stoll(row.at("ticks_run")), summary.at("ticks_run").get<long long>());
+    EXPECT_EQ(summary.at("ticks_run").get<long long>(), static_cast<long long>(2000.0 / std::stod(p)));
+    EXPECT_TRUE(row.count("closings_worst.max_abs_angle_deg")) << "no closing figures";
+    EXPECT_TRUE(fs::exists(out + "/runs/" + row.at("id") + "/run.yaml"));
+  }
+  const auto& bad = by_period.at("0");
+  EXPECT_EQ(bad.at("status"), "failed");
+  EXPECT_NE(bad.at("reason").find("bad input"), std::string::npos) << bad.at("reason");
+  EXPECT_NE(bad.at("reason").find("control_period_ms"), std::string::npos) << bad.at("reason");
+  EXPECT_TRUE(fs::exists(out + "/plots/ticks_run__vs__time.control_period_ms.png"));
+
+  // The same command again: every run has a result, nothing runs, nothing changes.
+  const auto summary_time = fs::last_write_time(out + "/runs/" + by_period.at("11.1").at("id") + "/summary.json");
+  const std::string csv = read_text(out + "/sweep.csv");
+  const Finished again = run_nmg({"sweep", file, "--out", out, "--jobs", "2"}, std::chrono::seconds(60));
+  ASSERT_EQ(again.exit_code, 0) << again.stderr_text;
+  EXPECT_NE(again.stderr_text.find("3 runs (3 points x 1 seeds), 0 to run"), std::string::npos) << again.stderr_text;
+  EXPECT_EQ(fs::last_write_time(out + "/runs/" + by_period.at("11.1").at("id") + "/summary.json"), summary_time);
+  EXPECT_EQ(read_text(out + "/sweep.csv"), csv);
+
+  // A grown sweep: only its new point runs (the others keep their ids and scenarios).
+  write_sweep(work, "[11.1, 22.2, 0, 33.3]");
+  const Finished grown = run_nmg({"sweep", file, "--out", out}, std::chrono::seconds(60));
+  ASSERT_EQ(grown.exit_code, 0) << grown.stderr_text;
+  EXPECT_NE(grown.stderr_text.find("4 runs (4 points x 1 seeds), 1 to run"), std::string::npos) << grown.stderr_text;
+  EXPECT_EQ(sweep_table(out).size(), 4u);
+}
+
+TEST(Sweep, ABadSweepFileIsExitTwoNamingTheFileAndField) {
+  const std::string work = fresh_dir("sweep_bad");
+  const std::string file = write_sweep(work, "[11.1, quick]");
+  const Finished f = run_nmg({"sweep", file, "--out", work + "/out"});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find(file), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("vary.time.control_period_ms"), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("'quick' is not a number"), std::string::npos) << f.stderr_text;
+  EXPECT_FALSE(fs::exists(work + "/out/plan.json"));  // nothing planned from a bad file
+}
+
+}  // namespace
+}  // namespace nmg::test
