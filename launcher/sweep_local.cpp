@@ -55,7 +55,8 @@ class SweepProgress {
  public:
   SweepProgress(std::size_t total, std::size_t already_done, int jobs)
       : total_(total), done_(already_done), jobs_(jobs), tty_(isatty(STDERR_FILENO) != 0) {}
-  void finished(bool ok, double wall_s) {
+  void finished(bool ok, double wall_s, std::size_t running) {
+    running_ = running;
     ++done_;
     ++done_here_;
     failed_ += ok ? 0 : 1;
@@ -99,12 +100,15 @@ bool run_local(const std::string& dir, const sweep::SweepPlan& plan, const std::
   std::deque<std::size_t> queue(todo.begin(), todo.end());
   std::vector<Active> active;
   SweepProgress progress(plan.runs.size(), plan.runs.size() - todo.size(), jobs);
-  auto record = [&](const Active& a, int code) {
+  // Ends active[k]: its exit_status, the progress line, sweep.csv as it now stands.
+  auto record = [&](std::size_t k, int code) {
+    const Active& a = active[k];
     const double wall = std::chrono::duration<double>(SteadyClock::now() - a.start).count();
     const sweep::SweepRun& run = plan.runs[a.index];
     sweep::write_exit_status(sweep::run_dir(dir, run), {code, wall});
+    active.erase(active.begin() + static_cast<std::ptrdiff_t>(k));
     const sweep::RunResult r = sweep::read_result(dir, plan, run);
-    progress.finished(r.verdict && r.verdict->status == sweep::RunStatus::Ok, wall);
+    progress.finished(r.verdict && r.verdict->status == sweep::RunStatus::Ok, wall, active.size());
     sweep::write_sweep_csv(dir, plan, sweep::read_results(dir, plan));
   };
   while (!g_interrupted && (!queue.empty() || !active.empty())) {
@@ -119,18 +123,16 @@ bool run_local(const std::string& dir, const sweep::SweepPlan& plan, const std::
       active.push_back({i, std::move(sup), SteadyClock::now()});
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (auto it = active.begin(); it != active.end();) {
-      const auto exits = it->sup->reap();
+    for (std::size_t k = 0; k < active.size();) {
+      const auto exits = active[k].sup->reap();
       if (!exits.empty()) {
         const ChildExit& e = exits.front();
-        record(*it, e.signaled ? 128 + e.signal : e.exit_code);
-        it = active.erase(it);
-      } else if (std::chrono::duration<double>(SteadyClock::now() - it->start).count() > plan.timeout_s) {
-        it->sup->terminate_all(kill_grace(plan));
-        record(*it, sweep::kTimedOutCode);
-        it = active.erase(it);
+        record(k, e.signaled ? 128 + e.signal : e.exit_code);  // as a shell reports a signal
+      } else if (std::chrono::duration<double>(SteadyClock::now() - active[k].start).count() > plan.timeout_s) {
+        active[k].sup->terminate_all(kill_grace(plan));
+        record(k, sweep::kTimedOutCode);
       } else {
-        ++it;
+        ++k;
       }
     }
     progress.tick(active.size());

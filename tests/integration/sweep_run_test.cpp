@@ -4,9 +4,11 @@
 // run only its new point.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "nmg_process.h"
 
@@ -47,14 +49,28 @@ std::vector<std::map<std::string, std::string>> sweep_table(const std::string& d
   return out;
 }
 
-std::string write_sweep(const std::string& dir, const std::string& periods) {
+std::string write_sweep(const std::string& dir, const std::string& periods, double duration_s = 2.0,
+                        int timeout_s = 60) {
   // 2 s of the stand-in scenario: 180 ticks, well under a second in process.
   const std::string base = scenario_extending(source_path("configs/standin_7mg.yaml"), "sweep_base.yaml",
-                                              "time: {duration_s: 2.0}");
+                                              "time: {duration_s: " + std::to_string(duration_s) + "}");
   const std::string file = dir + "/tiny_sweep.yaml";
-  std::ofstream(file) << "name: tiny\nbase: " << base << "\nseeds: 1\ntimeout_s: 60\nvary:\n"
+  std::ofstream(file) << "name: tiny\nbase: " << base << "\nseeds: 1\ntimeout_s: " << timeout_s << "\nvary:\n"
                       << "  time.control_period_ms: " << periods << "\n";
   return file;
+}
+
+// The pids of processes whose command line holds `part`.
+std::vector<pid_t> pids_with_argument(const std::string& part) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_text(e.path().string() + "/cmdline");
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    if (cmdline.find(part) != std::string::npos) out.push_back(std::stoi(name));
+  }
+  return out;
 }
 
 TEST(Sweep, RunsEachPointRecordsAFailureAndResumes) {
@@ -116,6 +132,46 @@ TEST(Sweep, ABadSweepFileIsExitTwoNamingTheFileAndField) {
   EXPECT_NE(f.stderr_text.find("vary.time.control_period_ms"), std::string::npos) << f.stderr_text;
   EXPECT_NE(f.stderr_text.find("'quick' is not a number"), std::string::npos) << f.stderr_text;
   EXPECT_FALSE(fs::exists(work + "/out/plan.json"));  // nothing planned from a bad file
+}
+
+// An hour of simulated time: far longer than the tests wait.
+constexpr double kLongRunS = 3600;
+
+TEST(Sweep, ARunPastItsTimeoutIsKilledAndRecorded) {
+  const std::string work = fresh_dir("sweep_timeout");
+  const std::string file = write_sweep(work, "[11.1]", kLongRunS, 1);
+  const Finished f = run_nmg({"sweep", file, "--out", work + "/out"}, std::chrono::seconds(30));
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto table = sweep_table(work + "/out");
+  ASSERT_EQ(table.size(), 1u);
+  EXPECT_EQ(table[0].at("status"), "timeout");
+  EXPECT_NE(table[0].at("reason").find("timeout of 1 s"), std::string::npos) << table[0].at("reason");
+  EXPECT_LT(std::stod(table[0].at("wall_time_s")), 5.0);
+  EXPECT_TRUE(pids_with_argument(work + "/out/runs/").empty());
+}
+
+TEST(Sweep, AnInterruptEndsTheRunsAndLeavesThemToResume) {
+  const std::string work = fresh_dir("sweep_interrupt");
+  const std::string out = work + "/out";
+  const std::string file = write_sweep(work, "[11.1, 22.2]", kLongRunS, 600);
+  NmgProcess sweep({"sweep", file, "--out", out, "--jobs", "2"});
+  // Both runs started: two `nmg run` children with the sweep folder in their arguments.
+  std::vector<pid_t> children;
+  for (int i = 0; i < 300 && children.size() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    children = pids_with_argument(out + "/runs/");
+  }
+  ASSERT_EQ(children.size(), 2u);
+  kill(sweep.pid(), SIGINT);
+  const Finished f = sweep.wait(std::chrono::seconds(20));
+  EXPECT_EQ(f.exit_code, 1) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("interrupted"), std::string::npos) << f.stderr_text;
+  for (pid_t p : children) EXPECT_FALSE(alive(p)) << p;
+  EXPECT_TRUE(pids_with_argument(out + "/runs/").empty());
+  // No result for either: both are pending, and run again next time.
+  const auto table = sweep_table(out);
+  ASSERT_EQ(table.size(), 2u);
+  for (const auto& row : table) EXPECT_EQ(row.at("status"), "pending");
 }
 
 }  // namespace
