@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -172,6 +173,45 @@ TEST(Sweep, AnInterruptEndsTheRunsAndLeavesThemToResume) {
   const auto table = sweep_table(out);
   ASSERT_EQ(table.size(), 2u);
   for (const auto& row : table) EXPECT_EQ(row.at("status"), "pending");
+}
+
+// The Slurm backend without Slurm: a stand-in sbatch on PATH records how it was called, and each
+// array task is the written script run by bash with its SLURM_ARRAY_TASK_ID, as a node would.
+TEST(Sweep, TheSlurmArrayRunsEachTaskAndCollectGathersThem) {
+  const std::string work = fresh_dir("sweep_slurm");
+  const std::string out = work + "/out";
+  const std::string file = write_sweep(work, "[11.1, 22.2, 0]");
+  const std::string bin = work + "/fake_bin";
+  fs::create_directories(bin);
+  std::ofstream(bin + "/sbatch") << "#!/bin/sh\necho \"$@\" > " << work << "/sbatch_args\necho Submitted batch job 42\n";
+  fs::permissions(bin + "/sbatch", fs::perms::owner_all);
+  const std::string old_path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  setenv("PATH", (bin + ":" + old_path).c_str(), 1);
+  const Finished submitted = run_nmg({"sweep", file, "--out", out, "--backend", "slurm"});
+  setenv("PATH", old_path.c_str(), 1);
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.stderr_text;
+  EXPECT_NE(submitted.stderr_text.find("Submitted batch job 42"), std::string::npos) << submitted.stderr_text;
+  EXPECT_EQ(read_text(work + "/sbatch_args"), "--array=0-2 " + fs::absolute(out).string() + "/slurm/run_array.sh\n");
+  ASSERT_EQ(csv_rows(out + "/slurm/runs.txt").size(), 3u);
+
+  // Two of three tasks done: the third is pending.
+  for (const char* task : {"0", "2"}) {
+    const std::string command = "SLURM_ARRAY_TASK_ID=" + std::string(task) + " bash " + out + "/slurm/run_array.sh";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  const Finished collected = run_nmg({"sweep", "--collect", out});
+  ASSERT_EQ(collected.exit_code, 0) << collected.stderr_text;
+  const auto table = sweep_table(out);
+  ASSERT_EQ(table.size(), 3u);
+  EXPECT_EQ(table[0].at("status"), "ok") << table[0].at("reason");
+  EXPECT_EQ(table[1].at("status"), "pending");
+  EXPECT_EQ(table[2].at("status"), "failed");
+  EXPECT_NE(table[2].at("reason").find("control_period_ms"), std::string::npos) << table[2].at("reason");
+
+  // Resubmitting lists only the run without a result.
+  const Finished again = run_nmg({"sweep", file, "--out", out, "--backend", "slurm", "--no-submit"});
+  ASSERT_EQ(again.exit_code, 0) << again.stderr_text;
+  EXPECT_EQ(read_text(out + "/slurm/runs.txt"), table[1].at("id") + "\n");
 }
 
 }  // namespace
