@@ -42,10 +42,11 @@ TEST(SlurmFiles, TheScriptPicksItsRunByTheTaskIndexAndRunsItAsTheLocalBackend) {
   EXPECT_FALSE(has(s, "--partition=\n"));
 }
 
-TEST(SlurmFiles, DdsRunsKeepTheirOwnWallTimeout) {
+TEST(SlurmFiles, DdsRunsAreStoppedByTheTimeoutCommandAlone) {
   const std::string s = array_script({"/n", "/d", "/w", 1, {}}, plan_of(RunMode::Dds));
-  EXPECT_TRUE(has(s, "'--wall-timeout' '600'"));
+  EXPECT_TRUE(has(s, "timeout --kill-after=" + std::to_string(kKillGraceS) + " 600 '/n' 'run' "));
   EXPECT_FALSE(has(s, "--in-process"));
+  EXPECT_FALSE(has(s, "--wall-timeout"));
   EXPECT_FALSE(has(s, "#SBATCH --partition"));
 }
 

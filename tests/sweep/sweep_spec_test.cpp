@@ -111,6 +111,8 @@ TEST(SweepSpec, RefusesMalformedSweepFiles) {
   EXPECT_NE(refusal(dir, sweep_text("bogus: 1\n")).find("bogus"), std::string::npos);
   EXPECT_NE(refusal(dir, sweep_text("mode: cluster\n")).find("in-process or dds"), std::string::npos);
   EXPECT_NE(refusal(dir, sweep_text("seeds: 0\n")).find("seeds"), std::string::npos);
+  EXPECT_NE(refusal(dir, sweep_text("seeds: [3, 5, 3]\n")).find("seeds[2] (line 2)|seed 3 is listed twice"),
+            std::string::npos);
   EXPECT_NE(refusal(dir, sweep_text("vary:\n  time.duration_s: []\n")).find("at least one"), std::string::npos);
   EXPECT_NE(refusal(dir, sweep_text("vary:\n  time.duration_s: {from: 1, to: 0, step: 1}\n")).find("to"),
             std::string::npos);
@@ -166,8 +168,7 @@ TEST(SweepRuns, TheRunCommandIsInProcessUnlessTheModeIsDds) {
                                                   "/d/runs/p000-s1", "--quiet", "--in-process"}));
   plan.mode = RunMode::Dds;
   const auto dds = run_arguments("/bin/nmg", "/d/runs/p000-s1", plan);
-  EXPECT_EQ(std::count(dds.begin(), dds.end(), "--in-process"), 0);
-  EXPECT_EQ(dds.back(), "90");
+  EXPECT_EQ(dds, std::vector<std::string>(in_process.begin(), in_process.end() - 1));
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "nmg/sweep/sweep_runs.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 namespace nmg::sweep {
@@ -42,13 +41,7 @@ SweepPlan expand_runs(const SweepSpec& spec) {
 
 std::vector<std::string> run_arguments(const std::string& nmg, const std::string& run_dir, const SweepPlan& plan) {
   std::vector<std::string> argv{nmg, "run", run_dir + "/run.yaml", "--out", run_dir, "--quiet"};
-  if (plan.mode == RunMode::InProcess) {
-    argv.push_back("--in-process");
-  } else {
-    char t[32];
-    std::snprintf(t, sizeof t, "%g", plan.timeout_s);
-    argv.insert(argv.end(), {"--wall-timeout", t});
-  }
+  if (plan.mode == RunMode::InProcess) argv.push_back("--in-process");
   return argv;
 }
 

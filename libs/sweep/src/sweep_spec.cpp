@@ -1,5 +1,6 @@
 #include "nmg/sweep/sweep_spec.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -60,7 +61,13 @@ std::vector<std::int64_t> seeds_of(const YAML::Node& node, const YamlField& f) {
     for (std::int64_t s = 1; s <= n; ++s) seeds.push_back(s);
     return seeds;
   }
-  f.for_each([&](const YamlField& s) { seeds.push_back(s.as_int_in(0, INT64_MAX)); });
+  f.for_each([&](const YamlField& s) {
+    const std::int64_t seed = s.as_int_in(0, INT64_MAX);
+    // Two runs of one seed would share an id and a folder.
+    if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
+      s.fail("seed " + std::to_string(seed) + " is listed twice");
+    seeds.push_back(seed);
+  });
   if (seeds.empty()) f.fail("must list at least one seed");
   return seeds;
 }

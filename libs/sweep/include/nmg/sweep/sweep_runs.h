@@ -33,8 +33,9 @@ struct SweepPlan {
 // Points in the file's order with the last field changing fastest, seeds innermost.
 SweepPlan expand_runs(const SweepSpec& spec);
 
-// The command that runs one run in its folder (`nmg run`, quiet; in one process unless the mode is dds,
-// which also gets the timeout as its own --wall-timeout so that it stops cleanly and writes its summary).
+// The command that runs one run in its folder (`nmg run`, quiet; in one process unless the mode is dds).
+// No --wall-timeout: the backend's SIGTERM at the timeout stops a DDS run as cleanly (its processes
+// ended, /dev/shm cleaned, summary written), and the run is then recorded as timed out, not failed.
 std::vector<std::string> run_arguments(const std::string& nmg, const std::string& run_dir, const SweepPlan& plan);
 
 nlohmann::json plan_to_json(const SweepPlan& plan);

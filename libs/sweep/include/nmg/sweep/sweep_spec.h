@@ -23,8 +23,9 @@ struct SweepSpec {
   std::string base;  // the base scenario, absolute
   RunMode mode = RunMode::InProcess;
   std::vector<std::int64_t> seeds{1};
-  // Chosen: a run that takes longer is killed and recorded as a timeout. An hour is about
-  // 50 times the averaged paper case in one process (docs/sweeps.md, "Resources per run").
+  // Chosen: a run that takes longer is killed and recorded as a timeout. An hour is over a
+  // hundred times the averaged paper case's wall time here, in process
+  // (docs/sweeps.md, "Resources per run"): only a hung run reaches it.
   double timeout_s = 3600;
   std::vector<VariedField> fields;  // in the file's order; the points are their product
 };
