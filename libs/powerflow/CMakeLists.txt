@@ -4,6 +4,8 @@ add_library(nmg_powerflow
   src/klu_solver.cpp
   src/nodal_model.cpp
   src/powerflow.cpp
+  src/load_models.cpp
+  src/line_to_line.cpp
   src/voltage_csv.cpp
   src/thevenin_equivalents.cpp
   src/fault_currents.cpp

@@ -41,12 +41,29 @@ TEST(OpenDssErrors, UnsupportedElementClassIsAnError) {
 }
 
 TEST(OpenDssErrors, UnsupportedPropertyIsAnError) {
-  expect_error(kSource + "New Load.l1 bus1=src.1 phases=1\n~ kW=1 vminpu=0.9\n", 3, "load.l1", "vminpu",
+  expect_error(kSource + "New Load.l1 bus1=src.1 phases=1\n~ kW=1 kVA=3\n", 3, "load.l1", "kva",
                "not supported");
 }
 
-TEST(OpenDssErrors, UnsupportedLoadModelIsAnError) {
-  expect_error(kSource + "New Load.l1 bus1=src model=3\n", 2, "load.l1", "model", "model 3 not supported");
+TEST(OpenDssErrors, LoadModelOutsideOpenDssRangeIsAnError) {
+  expect_error(kSource + "New Load.l1 bus1=src model=9\n", 2, "load.l1", "model", "model 9 does not exist");
+}
+
+TEST(OpenDssErrors, ZipvNeedsSevenValues) {
+  expect_error(kSource + "New Load.l1 bus1=src model=8 zipv=[0.5 0.5 0 0.5 0.5 0]\n", 2, "load.l1", "zipv",
+               "ZIPV needs 7 values");
+}
+
+TEST(OpenDssErrors, ZipvModelWithoutZipvIsAnError) {
+  expect_error(kSource + "New Load.l1 bus1=src model=8\n", 2, "load.l1", "zipv", "needs ZIPV");
+}
+
+TEST(OpenDssErrors, NegativeVoltageBandIsAnError) {
+  expect_error(kSource + "New Load.l1 bus1=src vminpu=-0.9\n", 2, "load.l1", "vminpu", "must not be negative");
+}
+
+TEST(OpenDssErrors, ControlModeOtherThanOffIsAnError) {
+  expect_error(kSource + "Set controlmode=static\n", 2, "set", "controlmode", "only OFF");
 }
 
 TEST(OpenDssErrors, UnsupportedCommandIsAnError) {

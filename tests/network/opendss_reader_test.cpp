@@ -103,6 +103,37 @@ TEST(OpenDssReader, CommentsContinuationsMoreAndBlockCommentsAreHonoured) {
   EXPECT_NEAR(n.loads[0].kv_rated, 2.4, kRel);
 }
 
+TEST(OpenDssReader, LoadVoltageBandCvrFactorsAndZipvAreKeptWithTheirDefaults) {
+  const Network n = read(kSource +
+                         "New Load.e bus1=src model=4 kW=10 CVRwatts=0.8 CVRvars=3 vminpu=0.9 vmaxpu=1.1 vlowpu=0.4\n"
+                         "New Load.z bus1=src model=8 kW=10 ZIPV=[0.2 0.3 0.5 0.1 0.6 0.3 0.7]\n"
+                         "New Load.d bus1=src model=7 kW=10\n"
+                         "Load.d.vminpu=0.85\n");
+  ASSERT_EQ(n.loads.size(), 3u);
+  const Load& e = n.loads[0];
+  EXPECT_EQ(e.model, LoadModel::exponential);
+  EXPECT_EQ(e.cvr_watts, 0.8);
+  EXPECT_EQ(e.cvr_vars, 3.0);
+  EXPECT_EQ(e.vmin_pu, 0.9);
+  EXPECT_EQ(e.vmax_pu, 1.1);
+  EXPECT_EQ(e.vlow_pu, 0.4);
+  const Load& z = n.loads[1];
+  EXPECT_EQ(z.model, LoadModel::zipv);
+  const std::array<double, 7> zipv{0.2, 0.3, 0.5, 0.1, 0.6, 0.3, 0.7};
+  EXPECT_EQ(z.zipv, zipv);
+  const Load& d = n.loads[2];  // OpenDSS defaults, and the shorthand edit
+  EXPECT_EQ(d.model, LoadModel::constant_p_fixed_x);
+  EXPECT_EQ(d.vmin_pu, 0.85);
+  EXPECT_EQ(d.vmax_pu, 1.05);
+  EXPECT_EQ(d.vlow_pu, 0.5);
+  EXPECT_EQ(d.cvr_watts, 1.0);
+  EXPECT_EQ(d.cvr_vars, 2.0);
+}
+
+TEST(OpenDssReader, SolutionControlsOfTheIeeeFilesAreAccepted) {
+  EXPECT_NO_THROW(read(kSource + "set maxiterations=100\nSet Controlmode=OFF\n"));
+}
+
 TEST(OpenDssReader, WyeAndDeltaLoadsSplitIntoPerPhasePieces) {
   const Network n = read(kSource +
                          "New Load.y3 bus1=src phases=3 conn=wye model=5 kV=4.16 kW=300 kvar=150\n"

@@ -175,8 +175,19 @@ void apply_load(LoadSpec& e, const FeederSpec& f, const std::string& key, std::s
   if (apply_shunt(e, key, value, ctx, "loads")) return;
   if (key == "model") {
     e.model = parse_int(value, ctx);
-    if (e.model != 1 && e.model != 2 && e.model != 5)
-      ctx.fail("load model " + std::to_string(e.model) + " not supported (1 constant PQ, 2 constant Z, 5 constant I)");
+    if (e.model < 1 || e.model > 8) ctx.fail("load model " + std::to_string(e.model) + " does not exist (OpenDSS has 1-8)");
+  } else if (key == "vminpu" || key == "vmaxpu" || key == "vlowpu") {
+    const double v = parse_number(value, ctx);
+    if (v < 0.0) ctx.fail(key + " must not be negative");
+    (key == "vminpu" ? e.vminpu : key == "vmaxpu" ? e.vmaxpu : e.vlowpu) = v;
+  } else if (key == "cvrwatts") {
+    e.cvrwatts = parse_number(value, ctx);
+  } else if (key == "cvrvars") {
+    e.cvrvars = parse_number(value, ctx);
+  } else if (key == "zipv") {
+    e.zipv = parse_number_list(value, ctx);
+    if (e.zipv.size() != 7) ctx.fail("ZIPV needs 7 values (Z, I, P fractions of P and of Q, cut-off pu), got " +
+                                     std::to_string(e.zipv.size()));
   } else if (key == "kw") {
     e.kw = parse_number(value, ctx);
   } else if (key == "kvar") {
@@ -413,6 +424,13 @@ void Interpreter::set_options(const Statement& s) {
       if (feeder_.base_frequency_hz <= 0.0) ctx.fail("frequency must be positive");
     } else if (t.key == "voltagebases") {
       feeder_.voltage_bases_kv = parse_number_list(t.value, ctx);
+    } else if (t.key == "maxiterations") {
+      // OpenDSS's iteration limit: the solver has its own (powerflow::SolveOptions::max_iterations).
+      if (parse_int(t.value, ctx) < 1) ctx.fail("must be at least 1");
+    } else if (t.key == "controlmode") {
+      // The power flow never runs the regulator controls (taps are given), which is mode OFF.
+      if (to_lower(unquote(t.value)) != "off")
+        ctx.fail("only OFF is supported: the control loops do not run, taps are given (--taps)");
     } else {
       ctx.fail(t.key.empty() ? "Set needs option=value, got '" + t.value + "'" : "Set option not supported");
     }

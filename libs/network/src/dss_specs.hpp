@@ -65,6 +65,9 @@ struct LoadSpec : ShuntElementSpec {
   double kvar = 0.0;
   double pf = 0.88;
   bool kvar_from_pf = true;  // OpenDSS default: kvar follows pf until kvar is given
+  double vminpu = 0.95, vmaxpu = 1.05, vlowpu = 0.50;  // OpenDSS defaults
+  double cvrwatts = 1.0, cvrvars = 2.0;
+  std::vector<double> zipv;  // empty: not given
 };
 
 struct CapacitorSpec : ShuntElementSpec {

@@ -189,6 +189,15 @@ class Builder {
     l.phases = s.phases;
     l.connection = s.delta ? Connection::delta : Connection::wye;
     l.model = static_cast<LoadModel>(s.model);
+    l.vmin_pu = s.vminpu;
+    l.vmax_pu = s.vmaxpu;
+    l.vlow_pu = s.vlowpu;
+    l.cvr_watts = s.cvrwatts;
+    l.cvr_vars = s.cvrvars;
+    if (l.model == LoadModel::zipv) {
+      if (s.zipv.empty()) context(s, "load", "zipv").fail("model=8 needs ZIPV (7 values)");
+      std::copy(s.zipv.begin(), s.zipv.end(), l.zipv.begin());
+    }
     l.kv_rated = s.kv;
     l.p_w = s.kw * 1e3;
     const double kvar = s.kvar_from_pf ? s.kw * std::sqrt(1.0 / (s.pf * s.pf) - 1.0) * (s.pf < 0.0 ? -1.0 : 1.0) : s.kvar;

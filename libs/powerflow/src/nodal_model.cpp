@@ -191,10 +191,10 @@ class Assembler {
         term.to = unknown(l.bus, piece.to_node);
         term.s_va = Complex(piece.p_w, piece.q_var);
         term.v_rated_v = piece.v_rated_v;
-        term.model = constant_impedance ? network::LoadModel::constant_impedance : l.model;
+        term.load = &l;
         term.y_nominal = std::conj(term.s_va) / (piece.v_rated_v * piece.v_rated_v);
         stamp_two_terminal(term.from, term.to, term.y_nominal);
-        if (term.model != network::LoadModel::constant_impedance) model_.loads.push_back(term);
+        if (!constant_impedance && l.model != network::LoadModel::constant_impedance) model_.loads.push_back(term);
       }
     }
   }

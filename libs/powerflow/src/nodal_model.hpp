@@ -1,6 +1,6 @@
 // The network as nodal equations: one unknown per energized bus node-phase, the constant part
 // of Y (every element, loads at their rated-voltage admittance), the sources' Norton currents,
-// and the load pieces whose own model the iteration corrects for.
+// and the load pieces whose own model the iteration corrects for (the network outlives it).
 #pragma once
 
 #include "nmg/network/network.hpp"
@@ -28,7 +28,7 @@ struct LoadTerm {
   int to = -1;
   Complex s_va;          // at rated voltage
   double v_rated_v = 0.0;
-  network::LoadModel model = network::LoadModel::constant_power;
+  const network::Load* load = nullptr;  // its model and voltage band (load_models.hpp)
   Complex y_nominal;     // conj(S) / V^2, already in Y
 };
 

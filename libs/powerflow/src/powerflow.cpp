@@ -3,6 +3,7 @@
 #include "klu_solver.hpp"
 #include "nodal_model.hpp"
 #include "nmg/network/opendss_reader.hpp"
+#include "nmg/powerflow/load_models.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,18 +15,6 @@ namespace nmg::powerflow {
 namespace {
 
 using detail::Complex;
-
-// Current a load piece draws at voltage v across it, by its own model.
-Complex load_current(const detail::LoadTerm& t, Complex v) {
-  const double mag = std::abs(v);
-  if (mag < 1e-6 * t.v_rated_v) return t.y_nominal * v;  // no voltage: no division by zero
-  switch (t.model) {
-    case network::LoadModel::constant_power: return std::conj(t.s_va / v);
-    case network::LoadModel::constant_current: return std::conj(t.s_va) / t.v_rated_v * (v / mag);
-    case network::LoadModel::constant_impedance: break;
-  }
-  return t.y_nominal * v;
-}
 
 Complex at(const std::vector<Complex>& v, int i) { return i < 0 ? Complex{} : v[static_cast<std::size_t>(i)]; }
 
@@ -57,7 +46,7 @@ PowerFlowResult solve(const network::Network& network, const SolveOptions& optio
     rhs = model.source_current;
     for (const detail::LoadTerm& t : model.loads) {
       const Complex across = at(v, t.from) - at(v, t.to);
-      const Complex correction = load_current(t, across) - t.y_nominal * across;
+      const Complex correction = load_piece_current(*t.load, t.s_va, t.v_rated_v, across) - t.y_nominal * across;
       if (t.from >= 0) rhs[static_cast<std::size_t>(t.from)] -= correction;
       if (t.to >= 0) rhs[static_cast<std::size_t>(t.to)] += correction;
     }

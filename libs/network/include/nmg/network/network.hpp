@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,8 +56,18 @@ struct Line {
 
 enum class Connection { wye, delta };
 
-// OpenDSS load models supported: 1 constant P+jQ, 2 constant impedance, 5 constant current.
-enum class LoadModel { constant_power = 1, constant_impedance = 2, constant_current = 5 };
+// OpenDSS's load models (Load `model=`), numbered as OpenDSS numbers them. How each draws its
+// current: libs/powerflow load_models.hpp and docs/network.md.
+enum class LoadModel {
+  constant_power = 1,          // constant P + jQ
+  constant_impedance = 2,      // constant Z
+  constant_p_quadratic_q = 3,  // constant P, Q as a constant reactance ("motor")
+  exponential = 4,             // P ~ V^CVRwatts, Q ~ V^CVRvars
+  constant_current = 5,        // constant |I| at the voltage's angle
+  constant_p_fixed_q = 6,      // constant P, Q fixed at its nominal value
+  constant_p_fixed_x = 7,      // constant P, Q from a reactance fixed at the nominal value
+  zipv = 8,                    // ZIP mix given by ZIPV, with a low-voltage cut-off
+};
 
 // One two-terminal piece of a load or capacitor: between two nodes of its bus (to_node 0 = ground).
 struct LoadPhase {
@@ -73,6 +84,14 @@ struct Load {
   int phases = 1;
   Connection connection = Connection::wye;
   LoadModel model = LoadModel::constant_power;
+  // OpenDSS's voltage band: inside [vmin_pu, vmax_pu] the model holds; outside it the load turns
+  // into an impedance, and below vlow_pu into its nominal admittance (OpenDSS defaults).
+  double vmin_pu = 0.95;
+  double vmax_pu = 1.05;
+  double vlow_pu = 0.50;
+  double cvr_watts = 1.0;       // model 4 exponents (OpenDSS defaults)
+  double cvr_vars = 2.0;
+  std::array<double, 7> zipv{};  // model 8: Z, I, P fractions of P, then of Q, then the cut-off pu
   double kv_rated = 0.0;        // as in the data: element voltage for 1 phase, line-to-line otherwise
   double p_w = 0.0;             // total
   double q_var = 0.0;
