@@ -115,6 +115,26 @@ TEST(PowerFlowAnalytic, RegulatorTapScalesTheOutputVoltage) {
   expect_near(r.at("o", 1).v_volt, 1.05 * r.at("s", 1).v_volt, "regulated output");
 }
 
+// OpenDSS refers a transformer's per-unit leakage to each winding at its tapped voltage
+// (Y_term = A Y_1Volt A^T, A_k = 1 / (VBase_k tap_k)): seen from the tapped winding 2 it is
+// z_pu (V2 tap)^2 / S ohms, 21 % more than at rated turns for tap 1.1.
+TEST(PowerFlowAnalytic, RegulatorLeakageIsReferredToTheTappedWindingVoltage) {
+  network::Network n = network::read_opendss_text(
+      "New Circuit.t basekv=4.16 bus1=s pu=1 R1=0 X1=0.0001 R0=0 X0=0.0001\n"
+      "new transformer.r phases=1 windings=2 buses=[s.1 o.1] conns=[wye wye] kvs=[2.4 2.4] kvas=[100 100]"
+      " XHL=10 %LoadLoss=4 ppm=0.0\n"
+      "new regcontrol.c transformer=r winding=2\n"
+      "New Load.l bus1=o.1 phases=1 kV=2.4 kW=50 kvar=0 model=2\n",
+      "reg.dss");
+  network::set_regulator_taps(n, {{"c", 16}});  // tap 1.1
+  const PowerFlowResult r = solve(n);
+  const double tap = 1.1, v = 2400.0;
+  const C z_leak = C(0.04, 0.10) * (v * tap) * (v * tap) / 100e3;
+  const C z_load = v * v / 50e3;
+  const C v_open = tap * r.at("s", 1).v_volt;  // the ideal ratio's output
+  expect_near(r.at("o", 1).v_volt, v_open * z_load / (z_load + z_leak), "loaded regulator output");
+}
+
 TEST(PowerFlowAnalytic, DeltaWyeStepDownLagsByThirtyDegrees) {
   const network::Network n = network::read_opendss_text(
       "New Circuit.t basekv=12.47 bus1=h pu=1 R1=0 X1=0.0001 R0=0 X0=0.0001\n"

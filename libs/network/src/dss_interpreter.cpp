@@ -310,7 +310,6 @@ void apply_regcontrol(RegControlSpec& e, const FeederSpec& f, const std::string&
 void apply_vsource(VsourceSpec& e, const std::string& key, std::string_view value, const ValueContext& ctx) {
   if (key == "bus1") {
     e.bus = parse_bus(value, ctx);
-    e.has_bus = true;
   } else if (key == "basekv") {
     e.base_kv = parse_number(value, ctx);
   } else if (key == "pu") {

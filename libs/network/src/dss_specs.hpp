@@ -102,8 +102,7 @@ struct RegControlSpec : ElementSpec {
 };
 
 struct VsourceSpec : ElementSpec {
-  BusSpec bus;
-  bool has_bus = false;
+  BusSpec bus{"sourcebus", {}};  // OpenDSS's default bus1 (the IEEE 34 and 37 files rely on it)
   int phases = 3;
   double base_kv = 115.0;
   double pu = 1.0;

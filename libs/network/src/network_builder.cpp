@@ -61,7 +61,6 @@ class Builder {
 
   void add_source(const VsourceSpec& s) {
     const ValueContext ctx = context(s, "vsource", "bus1");
-    if (!s.has_bus) ctx.fail("bus1 not given");
     VoltageSource v;
     v.name = s.name;
     v.terminal = terminal(s.bus, s.phases, s.phases, ctx);

@@ -126,7 +126,9 @@ class Assembler {
   }
 
   // Per phase: ideal ratio 1:t and the leakage impedance on winding 2's side, in winding
-  // voltages; then mapped onto the conductors (wye: phase to neutral; delta: the legs OpenDSS's
+  // voltages, in ohms of winding 2's tapped voltage: OpenDSS's Y_term = A Y_1Volt A^T with
+  // A_k = 1 / (VBase_k tap_k) refers the per-unit leakage to every winding at its tap
+  // (Transformer.pas, CalcY_Terminal; docs/network.md); then mapped onto the conductors (wye: phase to neutral; delta: the legs OpenDSS's
   // ANSI connection gives, network::delta_legs). Conventions: transformer_conventions.hpp.
   void add_transformers() {
     for (const network::Transformer& t : net_.transformers) {
@@ -138,7 +140,8 @@ class Assembler {
       const Complex z_pu(network::leakage_r_pu(t), network::leakage_x_pu(t));
       if (z_pu == Complex{}) throw std::runtime_error("transformer " + t.name + " has zero leakage impedance");
       const double v1 = network::winding_leg_voltage_v(t, 0), v2 = network::winding_leg_voltage_v(t, 1);
-      const Complex y = 1.0 / (z_pu * (v2 * v2 / s_phase));
+      const double v2_tapped = v2 * w2.tap;
+      const Complex y = 1.0 / (z_pu * (v2_tapped * v2_tapped / s_phase));
       const double ratio = (v2 * w2.tap) / (v1 * w1.tap);
       Eigen::Matrix2cd yw;
       yw << y * ratio * ratio, -y * ratio, -y * ratio, y;
