@@ -48,7 +48,9 @@ TEST(Transformer, TappedSinglePhaseLoadedVoltageMatchesEquivalentCircuit) {
   c.add<ImpedanceLoad<1>>("load", wye_terminals<1>({lv}, kGround), std::array{PhaseImpedance{r_load}});
   Simulation sim(std::move(c), {kStep800});
 
-  const double z1 = v1 * v1 / s_va, z2 = v2 * v2 / s_va, a = v2 * tap2 / v1;
+  // Per-unit impedances are referred to each winding at its tap, as OpenDSS does (Y_term =
+  // A Y_1Volt A^T, A_k = 1 / (VBase_k tap_k)): winding 2's r is r_pu (V2 tap2)^2 / S ohms.
+  const double z1 = v1 * v1 / s_va, z2 = (v2 * tap2) * (v2 * tap2) / s_va, a = v2 * tap2 / v1;
   const C z_series = r_pu * z1 + r_pu * z2 / (a * a) + C(0, x_pu * z1);
   const C z_load = r_load / (a * a);
   const C v2_expected = a * e * z_load / (z_series + z_load);

@@ -9,5 +9,6 @@ nmg_add_test(nmg_feeder_tests
     islanded_nmg_test.cpp
     nmg_layout_test.cpp
     network_json_test.cpp
+    network_json_phasor_test.cpp
   LIBS nmg_feeder nmg_emt_plant nmg_powerflow nlohmann_json::nlohmann_json
   LABELS unit)

@@ -97,7 +97,8 @@ void Transformer<W>::configure() {
   const double s_leg_va = p_.rated_va / p_.phases;
   for (int k = 0; k < W; ++k) {
     const Winding& w = p_.windings[static_cast<std::size_t>(k)];
-    const double vk = winding_voltage_v(w, p_.phases);
+    // At the winding's tap, as OpenDSS refers per-unit impedances (the leakage L below too).
+    const double vk = winding_voltage_v(w, p_.phases) * w.tap;
     r_ohm_(k, k) = w.r_pu * vk * vk / s_leg_va;
   }
   const double v1 = winding_voltage_v(p_.windings[0], p_.phases);

@@ -64,10 +64,12 @@ class Describer {
       const auto n = static_cast<int>(s.terminal.nodes.size());
       if (s.z_ohm.rows() != n || s.z_ohm.cols() != n) fail(name, "impedance matrix is not phases x phases");
       // OpenDSS: base kV line-to-line, except a 1-phase source whose kV is line-to-neutral.
-      const double e_rms_v = s.pu * s.base_kv_ll * 1e3 / (n == 1 ? 1.0 : kSqrt3);
+      const double base_ln_v = s.base_kv_ll * 1e3 / (n == 1 ? 1.0 : kSqrt3);
+      const double e_rms_v = s.pu * base_ln_v;
       SourceSpec src{name, {}, std::vector<NodeIndex>(static_cast<std::size_t>(n), emt::kGround), Eigen::VectorXcd(n)};
       for (int k = 0; k < n; ++k) {
-        src.pos.push_back(out_.add_node({name, k + 1, e_rms_v}));
+        // The internal node's base is the source's nominal voltage: its pu is the EMF's `pu`.
+        src.pos.push_back(out_.add_node({name, k + 1, base_ln_v}));
         src.e_peak_v(k) = std::polar(kSqrt2 * e_rms_v, (s.angle_deg - 360.0 / n * k) * std::numbers::pi / 180.0);
       }
       const Eigen::MatrixXd l_h = s.z_ohm.imag() / omega_;
@@ -87,8 +89,8 @@ class Describer {
       }
       if (is_switch_line(l)) {
         const bool hold_open = held_open_.erase(network::to_lower(l.name)) > 0;
-        out_.switches.push_back({name, from, to, l.closed && !hold_open, options_.breaker.closed_r_ohm,
-                                 options_.breaker.open_r_ohm});
+        out_.switches.push_back({name, from, to, l.closed && !hold_open, switch_closed_r_ohm(l),
+                                 options_.switch_open_r_ohm});
         continue;
       }
       const Eigen::MatrixXd l_h = l.x_ohm / omega_;
@@ -210,6 +212,12 @@ bool is_switch_line(const network::Line& line) {
   return line.is_switch || (line.x_ohm.isZero(0.0) && line.c_farad.isZero(0.0));
 }
 
+double switch_closed_r_ohm(const network::Line& line) {
+  const double r = line.r_ohm.diagonal().mean();
+  if (!(r > 0.0)) throw std::invalid_argument(element_name("line", line.name) + ": a switch needs a resistance > 0");
+  return r;
+}
+
 std::string element_name(const std::string& opendss_class, const std::string& name) {
   return opendss_class + "." + network::to_lower(name);
 }
@@ -223,7 +231,7 @@ network::Network phasor_equivalent_network(network::Network network, const Assem
   for (const std::string& s : options.open_switches) held_open.insert(network::to_lower(s));
   for (network::Line& l : network.lines) {
     if (!is_switch_line(l)) continue;
-    l.r_ohm = options.breaker.closed_r_ohm * Eigen::MatrixXd::Identity(l.phases, l.phases);
+    l.r_ohm = switch_closed_r_ohm(l) * Eigen::MatrixXd::Identity(l.phases, l.phases);
     l.x_ohm.setZero(l.phases, l.phases);
     l.c_farad.setZero(l.phases, l.phases);
     if (held_open.count(network::to_lower(l.name)) > 0) l.closed = false;

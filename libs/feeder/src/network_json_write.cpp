@@ -113,8 +113,9 @@ class Writer {
       for (const emt::Winding& w : p.windings) {
         const auto [a, b] = leg_terminals(w, p.phases, leg);
         ends.push_back({c_.node_name(a), c_.node_name(b)});
-        // Per-leg winding voltage: line-to-neutral for a three-phase wye, else the rating.
-        const double v = p.phases == 3 && w.connection == emt::WindingConnection::wye ? w.rated_v / std::sqrt(3.0) : w.rated_v;
+        // Per-leg winding voltage at its tap (line-to-neutral for a three-phase wye, else the
+        // rating): OpenDSS refers the per-unit impedances to each winding's tapped voltage.
+        const double v = (p.phases == 3 && w.connection == emt::WindingConnection::wye ? w.rated_v / std::sqrt(3.0) : w.rated_v) * w.tap;
         r.push_back(w.r_pu * v * v / (p.rated_va / p.phases));
       }
       legs.push_back({{"windings", std::move(ends)}, {"r_ohm", std::move(r)}, {"gamma_per_h", matrix(gamma)}});

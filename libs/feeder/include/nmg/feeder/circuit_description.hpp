@@ -24,7 +24,7 @@ using emt::NodeIndex;
 struct NodeSpec {
   std::string bus;
   int phase = 0;
-  double base_ln_v = 0.0;  // nominal line-to-neutral rms voltage (0 for internal source nodes)
+  double base_ln_v = 0.0;  // nominal line-to-neutral rms voltage (internal source nodes: the source's)
   std::string name() const { return bus + "." + std::to_string(phase); }
 };
 

@@ -23,7 +23,9 @@
 namespace nmg::feeder {
 
 struct AssemblyOptions {
-  emt::BreakerParameters breaker{};
+  // An open switch stays a resistance (emt/breaker.hpp); closed, it is the feeder's own
+  // (switch_closed_r_ohm).
+  double switch_open_r_ohm = emt::BreakerParameters{}.open_r_ohm;
   // Switch lines held open whatever the data says (any case), e.g. {"sw1"}. A name that is
   // not a switch line of the network is an error.
   std::vector<std::string> open_switches;
@@ -37,6 +39,11 @@ struct AssemblyOptions {
 // has no inductance for a pi section to integrate.
 bool is_switch_line(const network::Line& line);
 
+// A closed switch line's resistance per pole: the feeder's own, the mean of the diagonal of
+// its R (IEEE 123: 1e-3 ohm x 0.001 = 1 micro-ohm), so that the exported circuit, the EMT and
+// `nmg powerflow` solve the same switch. Throws std::invalid_argument when it is not > 0.
+double switch_closed_r_ohm(const network::Line& line);
+
 // Element names in the description carry their OpenDSS class: "line.l13", "load.s1a", ...
 std::string element_name(const std::string& opendss_class, const std::string& name);
 
@@ -45,7 +52,7 @@ std::string element_name(const std::string& opendss_class, const std::string& na
 CircuitDescription describe_network(const network::Network& network, const AssemblyOptions& options = {});
 
 // The network that a phasor solver must solve to see the same circuit as the EMT: every
-// switch line at the breaker's closed resistance (r = closed_r_ohm on each pole, no X, no C),
+// switch line at its closed resistance (switch_closed_r_ohm on each pole, no X, no C),
 // and the switches AssemblyOptions holds open opened.
 network::Network phasor_equivalent_network(network::Network network, const AssemblyOptions& options = {});
 
