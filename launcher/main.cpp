@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
   pf_cmd->add_option("feeder", pf.feeder, "OpenDSS master file")->required()->check(CLI::ExistingFile);
   pf_cmd->add_option("--taps", pf.taps, "fixed regulator taps, e.g. creg1a=7,creg2a=-1 (default: the file's)");
   pf_cmd->add_flag("--constant-impedance", pf.constant_impedance, "every load as constant impedance");
+  pf_cmd->add_flag("--line-to-line", pf.line_to_line,
+                   "write line-to-line voltages instead (bus,phases,v_pu,angle_deg; phases 1-2, 2-3, 3-1; pu of the "
+                   "bus's line-to-line base)");
   pf_cmd->add_option("--out", pf.out, "CSV file to write")->required();
 
   nmg::launcher::FeederOptions fs;

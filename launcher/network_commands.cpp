@@ -66,7 +66,8 @@ int powerflow_command(const FeederOptions& opt) {
     powerflow::SolveOptions solve;
     solve.constant_impedance_loads = opt.constant_impedance;
     const powerflow::PowerFlowResult r = powerflow::solve(read_feeder(opt), solve);
-    powerflow::write_voltage_csv(r, opt.out);
+    if (opt.line_to_line) powerflow::write_line_to_line_csv(r, opt.out);
+    else powerflow::write_voltage_csv(r, opt.out);
     std::fprintf(stderr, "nmg powerflow: %zu node-phases, %d iterations, %.1f ms, written to %s\n",
                  r.voltages.size(), r.iterations, r.solve_seconds * 1e3, opt.out.c_str());
   });

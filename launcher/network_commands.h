@@ -9,6 +9,7 @@ struct FeederOptions {
   std::string taps;          // e.g. "creg1a=7,creg2a=-1"; empty: the file's own taps
   std::string out;           // output file
   bool constant_impedance = false;  // powerflow: every load as constant Z (what the EMT solves)
+  bool line_to_line = false;        // powerflow: V_12, V_23, V_31 per bus instead of each phase to ground
   bool nmg = false;                 // export: the islanded 7-MG layout with its inverter slots
   double r_fault_ohm = 0.0;         // faultstudy: from each faulted phase to the fault point
 };

@@ -137,6 +137,6 @@ cases:
   - {name: FeederWithUnsupportedElement, file: scenarios/feeder_unsupported_element.yaml,
      expect: ["plant.emt.feeder", "feeders/pv_system.dss:4", "element class 'pvsystem' not supported"]}
   - {name: FeederWithUnsupportedProperty, file: scenarios/feeder_unsupported_property.yaml,
-     expect: ["plant.emt.feeder", "feeders/load_vminpu.dss:4", "property 'vminpu'", "not supported"]}
+     expect: ["plant.emt.feeder", "feeders/load_kva.dss:4", "property 'kva'", "not supported"]}
   - {name: FeederWithUndefinedLineCode, file: scenarios/feeder_undefined_linecode.yaml,
      expect: ["plant.emt.feeder", "feeders/undefined_linecode.dss:3", "LineCode '1x' is not defined"]}

@@ -134,26 +134,48 @@ class JsonPhasorSolver {
   std::map<int, C> known_;
 };
 
-TEST(NetworkJson, PhasorSolveOfTheExportMatchesThePowerFlowOnEveryNodePhase) {
-  const network::Network net = ieee123_at_published_taps();
+json ieee123_document() {
   std::ostringstream text;
-  write_network_json(describe_network(net), text);
-  const json doc = json::parse(text.str());
-  const std::map<std::string, C> exported = JsonPhasorSolver(doc).solve();
-  const powerflow::PowerFlowResult pf = powerflow::solve(net, {.constant_impedance_loads = true});
-  double worst = 0.0;
+  write_network_json(describe_network(ieee123_at_published_taps()), text);
+  return json::parse(text.str());
+}
+
+struct Worst {
+  double pu = 0.0;
   std::string where;
   int compared = 0;
+};
+
+// The document's solution against powerflow::solve of the feeder with constant-Z loads.
+Worst against_the_power_flow(const json& doc) {
+  const std::map<std::string, C> exported = JsonPhasorSolver(doc).solve();
+  const powerflow::PowerFlowResult pf = powerflow::solve(ieee123_at_published_taps(), {.constant_impedance_loads = true});
+  Worst w;
   for (const powerflow::NodeVoltage& v : pf.voltages) {
     const std::string name = v.bus + "." + std::to_string(v.node);
     const double d = std::abs(exported.at(name) - v.v_volt) / v.base_ln_volt;
-    ++compared;
-    if (d > worst) worst = d, where = name;
+    ++w.compared;
+    if (d > w.pu) w.pu = d, w.where = name;
   }
+  return w;
+}
+
+TEST(NetworkJson, PhasorSolveOfTheExportMatchesThePowerFlowOnEveryNodePhase) {
+  const Worst w = against_the_power_flow(ieee123_document());
   // Both solve the same linear circuit with direct factorizations: only rounding remains.
-  report("exported circuit vs powerflow --constant-impedance, every node-phase (pu)", worst, 1e-8, where);
-  EXPECT_EQ(compared, static_cast<int>(pf.voltages.size()));
-  EXPECT_LT(worst, 1e-8) << where;
+  report("exported circuit vs powerflow --constant-impedance, every node-phase (pu)", w.pu, 1e-8, w.where);
+  EXPECT_EQ(w.compared, 278);
+  EXPECT_LT(w.pu, 1e-8) << w.where;
+}
+
+// Negative control: the same document with its switches at the breaker model's 1 mOhm (what
+// the export wrote before) is far outside that tolerance.
+TEST(NetworkJson, SwitchesAtTheBreakerResistanceWouldNotMatch) {
+  json doc = ieee123_document();
+  for (json& s : doc["switches"]) s["closed_r_ohm"] = 1e-3;
+  const Worst w = against_the_power_flow(doc);
+  report("switches at 1 mOhm: exported circuit vs powerflow (pu)", w.pu, 1e-4, w.where);
+  EXPECT_GT(w.pu, 1e-4);
 }
 
 // The document's own statements: closed switches at the feeder's resistance (IEEE 123:

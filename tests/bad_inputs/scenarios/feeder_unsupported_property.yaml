@@ -1,5 +1,5 @@
-# A feeder whose load has a property the reader does not honour (vminpu).
+# A feeder whose load has a property the reader does not honour (kVA).
 extends: emt_base.yaml
 plant:
   emt:
-    feeder: ../feeders/load_vminpu.dss
+    feeder: ../feeders/load_kva.dss
