@@ -10,6 +10,7 @@ add_library(nmg_launcher STATIC
   control_channel.cpp
   results.cpp
   report_command.cpp
+  interrupt_flag.cpp
   run_command.cpp
   bench_command.cpp
   network_commands.cpp

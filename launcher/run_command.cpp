@@ -15,6 +15,7 @@
 #include "domain_lock.h"
 #include "fault_actions.h"
 #include "fault_command.h"
+#include "interrupt_flag.h"
 #include "launch_plan.h"
 #include "nmg/core/input_error.h"
 #include "nmg/core/replacement_slots.h"
@@ -37,18 +38,6 @@ namespace fs = std::filesystem;
 using SteadyClock = std::chrono::steady_clock;
 
 namespace {
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
-
-void install_interrupt_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_interrupt;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
-}
 
 void prepare_out_dir(const std::string& dir) {
   std::error_code ec;
@@ -195,7 +184,7 @@ struct DdsRun {
       }
       faults.on_progress(current_tick());
       take_restart_requests(sup, respawn);
-      if (g_interrupted) stop_reason = "interrupted by a signal";
+      if (interrupted()) stop_reason = "interrupted by a signal";
       if (plant_watch.stalled(recording::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
       if (opt.wall_timeout_s > 0 && std::chrono::duration<double>(SteadyClock::now() - t0).count() > opt.wall_timeout_s) {
         stop_reason = "wall-clock timeout";

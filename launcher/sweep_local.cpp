@@ -8,6 +8,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "interrupt_flag.h"
 #include "nmg/sweep/run_status.h"
 #include "nmg/sweep/sweep_folder.h"
 #include "supervisor.h"
@@ -17,16 +18,6 @@ namespace nmg::launcher {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_sweep_interrupt(int) { g_interrupted = 1; }
-
-void install_interrupt_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_sweep_interrupt;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
-}
 
 struct Active {
   std::size_t index;  // into plan.runs
@@ -111,7 +102,7 @@ bool run_local(const std::string& dir, const sweep::SweepPlan& plan, const std::
     progress.finished(r.verdict && r.verdict->status == sweep::RunStatus::Ok, wall, active.size());
     sweep::write_sweep_csv(dir, plan, sweep::read_results(dir, plan));
   };
-  while (!g_interrupted && (!queue.empty() || !active.empty())) {
+  while (!interrupted() && (!queue.empty() || !active.empty())) {
     while (!queue.empty() && static_cast<int>(active.size()) < jobs) {
       const std::size_t i = queue.front();
       queue.pop_front();
@@ -140,7 +131,7 @@ bool run_local(const std::string& dir, const sweep::SweepPlan& plan, const std::
   // Interrupted: the running runs get no result, so that the next invocation runs them again.
   for (auto& a : active) a.sup->terminate_all(kill_grace(plan));
   progress.end();
-  return !g_interrupted;
+  return !interrupted();
 }
 
 }  // namespace nmg::launcher
