@@ -8,6 +8,7 @@ add_library(nmg_launcher STATIC
   supervisor.cpp
   domain_lock.cpp
   control_channel.cpp
+  security_material.cpp
   results.cpp
   report_command.cpp
   run_command.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,23 +31,43 @@ std::string with_duration(const BenchOptions& opt) {
   return path;
 }
 
+struct ExchangeTiming {
+  double median_us = 0, p99_us = 0;
+};
+
+// One DDS run of the scenario into out_dir and the plant's per-tick exchange timing.
+std::optional<ExchangeTiming> dds_run(const BenchOptions& opt, const std::string& scenario_path,
+                                      const std::string& out_dir, bool secure) {
+  RunOptions run;
+  run.scenario_path = scenario_path;
+  run.out_dir = out_dir;
+  run.bin_dir = opt.bin_dir;
+  run.quiet = true;
+  run.secure = secure;
+  if (run_scenario(run) != 0) {
+    std::fprintf(stderr, "nmg bench-lockstep: the %s DDS run did not complete (see %s)\n", secure ? "secure" : "plain",
+                 out_dir.c_str());
+    return std::nullopt;
+  }
+  std::ifstream timing_file(out_dir + "/plant_timing.json");
+  const auto timing = nlohmann::json::parse(timing_file);
+  return ExchangeTiming{timing["exchange_median_us"], timing["exchange_p99_us"]};
+}
+
 }  // namespace
 
 int bench_lockstep(const BenchOptions& opt) {
   const std::string scenario_path = with_duration(opt);
   const Scenario s = load_scenario(scenario_path);
-  RunOptions run;
-  run.scenario_path = scenario_path;
-  run.out_dir = opt.work_dir;
-  run.bin_dir = opt.bin_dir;
-  run.quiet = true;
-  if (run_scenario(run) != 0) {
-    std::fprintf(stderr, "nmg bench-lockstep: the DDS run did not complete (see %s)\n", opt.work_dir.c_str());
-    return 1;
+  const auto plain = dds_run(opt, scenario_path, opt.work_dir, false);
+  if (!plain) return 1;
+  const double dds_median = plain->median_us, dds_p99 = plain->p99_us;
+  // The same run with DDS-Security (docs/security.md), in its own folder.
+  std::optional<ExchangeTiming> secure;
+  if (opt.secure) {
+    secure = dds_run(opt, scenario_path, opt.work_dir + "/secure", true);
+    if (!secure) return 1;
   }
-  std::ifstream timing_file(opt.work_dir + "/plant_timing.json");
-  const auto timing = nlohmann::json::parse(timing_file);
-  const double dds_median = timing["exchange_median_us"], dds_p99 = timing["exchange_p99_us"];
 
   // The same cores and models without DDS (no files written).
   const models::InProcessStats in_process = models::run_in_process(s, "", 0);
@@ -59,6 +80,11 @@ int bench_lockstep(const BenchOptions& opt) {
   std::printf("  ratio DDS / in-process: median %.0fx, p99 %.0fx\n", dds_median / std::max(ip_median, 1e-3),
               dds_p99 / std::max(ip_p99, 1e-3));
   std::printf("  goal: DDS median <= 1000 us on 2 cores: %s\n", dds_median <= 1000.0 ? "met" : "NOT met");
+  if (secure) {
+    std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "DDS-Security", secure->median_us, secure->p99_us);
+    std::printf("  ratio secure / plain DDS: median %.2fx, p99 %.2fx\n", secure->median_us / std::max(dds_median, 1e-3),
+                secure->p99_us / std::max(dds_p99, 1e-3));
+  }
   return 0;
 }
 

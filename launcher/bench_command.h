@@ -13,6 +13,8 @@ struct BenchOptions {
   // default that the first few hundred ticks after start-up, measured about
   // 30 % slower per tick (cause not pinned down), weigh little in the median.
   double duration_s = 30.0;
+  // Also a DDS-Security run of the same scenario, and the ratio secure / plain.
+  bool secure = false;
 };
 
 int bench_lockstep(const BenchOptions& opt);

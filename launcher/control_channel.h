@@ -2,6 +2,7 @@
 // The launcher's DDS side: its heartbeat, the run-control commands it sends
 // (a process lost, stop), and the process states it hears. UDP only, so
 // that a killed launcher leaves no shared memory behind.
+#include <optional>
 #include <string>
 
 #include "nmg/dds/liveness.h"
@@ -11,7 +12,8 @@ namespace nmg::launcher {
 
 class ControlChannel {
  public:
-  ControlChannel(int domain_id, const Scenario& s);
+  // `security`: the launcher's own identity and permissions in a secure run.
+  ControlChannel(int domain_id, const Scenario& s, std::optional<dds::SecurityFiles> security);
 
   void process_lost(ProcessId who, const std::string& reason);
   void stop(const std::string& reason);

@@ -25,7 +25,8 @@ struct LaunchEntry {
 };
 using LaunchPlan = std::vector<LaunchEntry>;
 
-// The plant, one ibr_agent per IBR, one breaker_relay per breaker, in that order.
+// The plant, one ibr_agent per IBR, one breaker_relay per breaker, in that
+// order; in a secure run each also takes the run's security folder.
 LaunchPlan make_launch_plan(const Scenario& s);
 
 // The entry of `name` (to_string of its ProcessId), else nullptr.
@@ -41,6 +42,7 @@ struct RunValues {
   std::string run_epoch_ns = "<run-epoch-ns>";
   std::string parent_pid = "<parent-pid>";
   std::string run_token = "<run-token>";
+  std::string security_dir = "<security-dir>";  // secure runs only (docs/security.md)
 };
 
 // argv of the entry's process: bin_dir/executable, then the arguments with

@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--wall-timeout", run.wall_timeout_s, "stop the run after this many wall seconds (0: never)");
   run_cmd->add_option("--bin-dir", run.bin_dir, "folder of the plant, ibr_agent and breaker_relay executables");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line or closing line");
+  run_cmd->add_flag("--secure", run.secure,
+                    "DDS-Security for this run, as `security: {enabled: true}` in the scenario (docs/security.md)");
 
   std::string validate_path;
   auto* validate_cmd = app.add_subcommand("validate", "Check a scenario file without running it");
@@ -85,6 +87,8 @@ int main(int argc, char** argv) {
                         "simulated seconds of both runs, 0 for the scenario's own (default 30: the first few "
                         "hundred ticks after start-up are slower)")
       ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_flag("--secure", bench.secure,
+                      "also the same run with DDS-Security, and the per-tick ratio secure / plain (docs/security.md)");
 
   nmg::launcher::FeederOptions pf;
   auto* pf_cmd = app.add_subcommand("powerflow", "Solve the feeder in phasor steady state (grid-connected, regulators "

@@ -27,6 +27,7 @@
 #include "nmg/recording/output_files.h"
 #include "nmg/recording/progress_file.h"
 #include "results.h"
+#include "security_material.h"
 #include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/writer_owner.h"
 #include "supervisor.h"
@@ -54,11 +55,24 @@ void prepare_out_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw InputError(dir, "--out", "cannot create the output folder: " + ec.message());
-  // Outputs of an earlier run in the same folder would mix with this one's.
+  // Outputs of an earlier run in the same folder would mix with this one's
+  // (and a secure run's keys, should its launcher have been killed, go too).
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
     if (ext == ".csv" || ext == ".jsonl" || ext == ".json" || ext == ".log") fs::remove(e.path());
   }
+  fs::remove_all(security_dir_of(dir));
+}
+
+// A child's last line of output: a process that fails at start says why there
+// (a bad security file: its name, docs/security.md).
+std::string last_line_of(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
 }
 
 class ProgressLine {
@@ -128,14 +142,25 @@ struct DdsRun {
     DomainLock lock = DomainLock::acquire(opt.domain_id ? opt.domain_id : s.dds.domain_id);
     outcome.domain_id = lock.id();
     dds::ShmJanitor janitor(lock.id());
-    ControlChannel channel(lock.id(), s);
+    // Made for this run's domain; private keys removed when `security` goes.
+    std::optional<SecurityMaterial> security;
+    if (s.security.enabled) {
+      security.emplace(security_dir_of(opt.out_dir), s, lock.id());
+      char took[64];
+      std::snprintf(took, sizeof took, "%.2f s", security->seconds_taken());
+      events.log(0, "security_ready",
+                 "CA, " + std::to_string(plan.size() + 1) + " identities and permissions made in " + took);
+    }
+    ControlChannel channel(lock.id(), s,
+                           security ? std::optional(security->files_of({Role::Launcher, 0})) : std::nullopt);
     // In every child's GUID prefix: readers take a per-sender topic only from its owner.
     const dds::RunToken token = dds::random_run_token();
     Supervisor sup;
     ReplacementSlots replacement_slots(Wiring::kReplacementIds);  // each replacement's participant id
     const ProcessId plant{Role::Plant, 0};
     const RunValues values{opt.bin_dir,          scenario_abs,           opt.out_dir,          std::to_string(lock.id()),
-                           std::to_string(epoch), std::to_string(getpid()), dds::to_hex(token)};
+                           std::to_string(epoch), std::to_string(getpid()), dds::to_hex(token),
+                           security ? security->dir() : std::string()};
     auto log_path = [&](const LaunchEntry& e) { return opt.out_dir + "/" + to_string(e.who) + ".log"; };
     // A new process in place of a dead agent, or a restart_refused event when no participant id is free.
     auto respawn = [&](const LaunchEntry& e, const std::string& why) {
@@ -189,7 +214,8 @@ struct DdsRun {
           // Before tick 0 the others are still matching against it: they
           // would wait for it until the start-up timeout. Fail at once.
           if (!recording::read_progress(opt.out_dir)) {
-            stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log)";
+            const std::string log = opt.out_dir + "/" + to_string(e.who) + ".log";
+            stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log): " + last_line_of(log);
           }
         }
       }
@@ -275,8 +301,14 @@ struct DdsRun {
 
 }  // namespace
 
+std::string security_dir_of(const std::string& out_dir) { return out_dir + "/security"; }
+
 int run_scenario(const RunOptions& opt) {
-  const Scenario s = load_scenario(opt.scenario_path);
+  Scenario s = load_scenario(opt.scenario_path);
+  if (opt.secure) s.security.enabled = true;
+  if (s.security.enabled && opt.in_process) {
+    throw InputError(opt.scenario_path, "security.enabled", "a secure run needs DDS: not with --in-process");
+  }
   models::check_models(s);
   prepare_out_dir(opt.out_dir);
   std::ofstream(opt.out_dir + "/scenario.yaml") << resolved_yaml_text(opt.scenario_path);

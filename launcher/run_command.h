@@ -13,7 +13,11 @@ struct RunOptions {
   std::optional<int> domain_id;    // overrides the scenario's
   double wall_timeout_s = 0;       // 0: none
   bool quiet = false;
+  bool secure = false;             // DDS-Security, as the scenario's security.enabled (docs/security.md)
 };
+
+// A run's security folder (secure runs, docs/security.md).
+std::string security_dir_of(const std::string& out_dir);
 
 // Exit code: 0 completed, 1 failed or interrupted (results marked
 // incomplete), 2 bad input (InputError propagates to the caller).

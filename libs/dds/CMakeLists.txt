@@ -12,10 +12,13 @@ add_library(nmg_dds STATIC
   src/follower_node.cpp
   src/leader_node.cpp
   src/shm_cleanup.cpp
-  src/writer_owner.cpp)
+  src/writer_owner.cpp
+  src/topic_grants.cpp
+  src/security_documents.cpp
+  src/participant_security.cpp)
 target_include_directories(nmg_dds PUBLIC include)
 target_link_libraries(nmg_dds PUBLIC nmg_idl nmg_sim nmg_recording nmg_scenario nmg_core fastrtps fastcdr Threads::Threads
-  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json OpenSSL::Crypto)
 nmg_set_warnings(nmg_dds)
 
 # Linked into each node executable (an object library: nothing references it,

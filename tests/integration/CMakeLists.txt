@@ -4,6 +4,7 @@ nmg_add_test(integration_tests
   SOURCES nmg_process.cpp lockstep_run_test.cpp failure_test.cpp bad_input_test.cpp bad_input_corpus_test.cpp
           paper_run_test.cpp fault_run_test.cpp closing_record_run_test.cpp
           writer_owner_run_test.cpp short_fault_run_test.cpp validate_plan_test.cpp
+          intruder_process.cpp security_run_test.cpp security_files_test.cpp
   LIBS nmg_launcher nlohmann_json::nlohmann_json yaml-cpp
   LABELS integration
   TIMEOUT 240)
@@ -11,7 +12,7 @@ add_dependencies(integration_tests nmg)
 
 # A stray writer on a run's domain, for WhoMayWrite (writer_owner_run_test.cpp).
 add_executable(nmg_intruder intruder.cpp)
-target_link_libraries(nmg_intruder PRIVATE nmg_idl fastrtps fastcdr)
+target_link_libraries(nmg_intruder PRIVATE nmg_dds nmg_idl fastrtps fastcdr)
 nmg_set_warnings(nmg_intruder)
 add_dependencies(integration_tests nmg_intruder)
 target_compile_definitions(integration_tests PRIVATE NMG_INTRUDER="$<TARGET_FILE:nmg_intruder>")

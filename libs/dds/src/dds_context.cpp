@@ -47,7 +47,8 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
       cfg_(cfg),
       self_(spec.self),
       period_ns_(spec.control_period_ns),
-      run_token_(spec.run_token) {
+      run_token_(spec.run_token),
+      secure_(spec.security.has_value()) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // NMG_DDS_LOG=warning|info shows Fast DDS's own diagnostics in the process logs.
   if (const char* level = std::getenv("NMG_DDS_LOG")) {
@@ -64,12 +65,25 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
   } else {
     set_transports(q, cfg, spec.discovery_range);
   }
+  if (spec.security) {
+    check_security_files(*spec.security);
+    add_security_properties(q, *spec.security);
+    // Fast DDS cannot combine data-sharing with security: the per-tick topics
+    // go over the shared-memory transport (or UDP), where the crypto plugin
+    // sees every submessage.
+    cfg_.data_sharing = false;
+  }
   q.wire_protocol().participant_id = spec.participant_id;
   if (run_token_) q.wire_protocol().prefix = run_prefix(*run_token_, self_, spec.participant_id);
   q.name(to_string(self_));
   q.wire_protocol().builtin.discovery_config.initial_announcements.count = 5;
   participant_ = factory->create_participant(domain_id_, q, nullptr, fdds::StatusMask::none());
-  if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(domain_id_));
+  if (!participant_) {
+    throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(domain_id_) +
+                             (secure_ ? " (security: its certificate, key or permissions refused; NMG_DDS_LOG=warning "
+                                        "shows Fast DDS's reason)"
+                                      : ""));
+  }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");

@@ -61,8 +61,14 @@ void clean_up_after_a_dead_launcher(int domain_id) {
 ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
   const Wiring w = make_wiring(s);
   const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
-  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt};
+  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt, std::nullopt};
   if (!args.run_token.empty()) spec.run_token = parse_run_token(args.run_token);
+  if (!args.security_dir.empty()) {
+    spec.security = security_files(args.security_dir, self);
+  } else if (s.security.enabled) {
+    throw InputError(s.source_file, "security.enabled",
+                     "a secure run's process needs --security-dir (the launcher passes it; run it with `nmg run`)");
+  }
   return spec;
 }
 
@@ -89,6 +95,8 @@ int node_main(int argc, char** argv, Role role,
   app.add_option("--run-token", args.run_token,
                  "12 hex digits: the run's token, in every participant's GUID prefix (only owners' writers count)")
       ->check([](const std::string& t) { return parse_run_token(t) ? "" : "expected 12 lower-case hex digits"; });
+  app.add_option("--security-dir", args.security_dir,
+                 "a secure run's security folder (docs/security.md): CA, certificates, keys, signed documents");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

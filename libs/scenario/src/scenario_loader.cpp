@@ -143,7 +143,7 @@ void read_models(const YamlField& root, Scenario& s) {
 
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
-  root.allow_keys({"name", "seed", "time", "communication", "dds", "microgrids", "ibrs", "breakers", "plant",
+  root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "microgrids", "ibrs", "breakers", "plant",
                    "agents", "relays", "output", "faults", "policies"});
   Scenario s;
   s.source_file = path;
@@ -153,6 +153,7 @@ Scenario load_scenario(const std::string& path) {
   read_topology(root, s);
   read_communication(root["communication"], s, s.communication);
   read_dds(root["dds"], s.dds);
+  params::read_section(root["security"], security_parameters(), s.security);
   read_models(root, s);
   check_scenario(s);
   read_faults(root["faults"], s);  // refers to the checked topology and graph

@@ -78,6 +78,19 @@ const Table<DdsConfig>& dds_parameters() {
   return table;
 }
 
+const Table<SecurityConfig>& security_parameters() {
+  static const Table<SecurityConfig> table{
+      flag<SecurityConfig>("enabled", [](auto& c) -> auto& { return c.enabled; },
+                           "DDS-Security: authenticated, access-controlled, encrypted run (docs/security.md); "
+                           "`nmg run --secure` sets it too"),
+      integer<SecurityConfig>("validity_days", [](auto& c) -> auto& { return c.validity_days; }, 1, 3650,
+                              "how long the run's certificates and permissions stay valid (they are made afresh "
+                              "per run, so a week covers any run; from an hour before the start, for clock "
+                              "differences between hosts)"),
+  };
+  return table;
+}
+
 const Table<StandinConfig>& standin_parameters() {
   // Stand-in values are chosen only to exercise every topic (breakers close
   // after a few seconds); they are not physics.
@@ -124,6 +137,7 @@ std::vector<DocRow> scenario_doc_rows(const std::string& section) {
   if (section == "time") return doc_rows("time", time_parameters());
   if (section == "communication") return doc_rows("communication", communication_parameters());
   if (section == "dds") return doc_rows("dds", dds_parameters());
+  if (section == "security") return doc_rows("security", security_parameters());
   if (section == "plant.standin") return doc_rows("plant.standin", standin_parameters());
   if (section == "plant.command_limits") return doc_rows("plant.command_limits", command_limit_parameters());
   if (section == "output") return doc_rows("output", output_parameters());

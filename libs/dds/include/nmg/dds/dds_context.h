@@ -15,6 +15,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "nmg/dds/endpoints.h"
+#include "nmg/dds/participant_security.h"
 #include "nmg/dds/qos.h"
 
 namespace nmg::dds {
@@ -30,6 +31,8 @@ struct ParticipantSpec {
   // and readers can tell the owners' writers (writer_owner.h). Without it
   // Fast DDS picks the prefix and every writer counts.
   std::optional<RunToken> run_token;
+  // A secure run's files (docs/security.md); none: a plain participant.
+  std::optional<SecurityFiles> security;
 };
 
 class DdsContext {
@@ -57,9 +60,11 @@ class DdsContext {
 
   // What a reader of a topic written by `owner` takes: only the owner's
   // writer when the run has a token, else every writer. Foreign writers are
-  // told to `sink`.
+  // told to `sink`. In a secure run access control lets only the owner's
+  // identity write the topic at all, and PKI-DH replaces the GUID prefix by
+  // one derived from the certificate, so the prefix check is left out.
   OwnerCheck owner_check(ProcessId owner, const std::string& topic, ForeignWriterSink sink) const {
-    if (!run_token_) return OwnerCheck();
+    if (!run_token_ || secure_) return OwnerCheck();
     return OwnerCheck(run_prefix(*run_token_, owner, 0), topic, std::move(sink));
   }
 
@@ -85,6 +90,7 @@ class DdsContext {
   ProcessId self_;
   std::int64_t period_ns_;
   std::optional<RunToken> run_token_;
+  bool secure_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

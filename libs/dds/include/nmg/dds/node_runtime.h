@@ -23,6 +23,7 @@ struct NodeArgs {
   bool restarted = false;         // started mid-run in place of a killed one: join at the first clock seen
   int participant_id = -1;        // -1: Wiring::participant_index of the process
   std::string run_token;          // 12 hex digits from the launcher (writer_owner.h); "" none
+  std::string security_dir;       // a secure run's security folder (participant_security.h); "" plain
 };
 
 // The participant of a node process of this run.

@@ -72,6 +72,16 @@ struct DdsConfig {
   std::string profiles_xml;              // optional Fast DDS XML profiles file
 };
 
+// DDS-Security (docs/security.md): the launcher makes a fresh CA, one
+// identity and one permissions document per process, and a governance
+// document at the start of each secure run.
+struct SecurityConfig {
+  bool enabled = false;
+  // Certificates and permissions are made per run and are valid from an hour
+  // before its start (clock differences between hosts) for this many days.
+  int validity_days = 7;
+};
+
 struct MicrogridConfig {
   std::uint16_t id = 0;
   std::string name;
@@ -174,6 +184,7 @@ struct Scenario {
   TimeConfig time;
   CommunicationConfig communication;
   DdsConfig dds;
+  SecurityConfig security;
   std::vector<MicrogridConfig> microgrids;
   std::vector<IbrConfig> ibrs;
   std::vector<BreakerConfig> breakers;
