@@ -85,8 +85,8 @@ const Table<SecurityConfig>& security_parameters() {
                            "`nmg run --secure` sets it too"),
       integer<SecurityConfig>("validity_days", [](auto& c) -> auto& { return c.validity_days; }, 1, 3650,
                               "how long the run's certificates and permissions stay valid (they are made afresh "
-                              "per run, so a week covers any run; from an hour before the start, for clock "
-                              "differences between hosts)"),
+                              "per run, so a week covers any run; the permissions from an hour before the start, for "
+                              "clock differences between hosts)"),
   };
   return table;
 }

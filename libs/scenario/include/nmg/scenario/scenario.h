@@ -77,8 +77,8 @@ struct DdsConfig {
 // document at the start of each secure run.
 struct SecurityConfig {
   bool enabled = false;
-  // Certificates and permissions are made per run and are valid from an hour
-  // before its start (clock differences between hosts) for this many days.
+  // Certificates and permissions are made per run and valid for this many
+  // days (the permissions from an hour before the start: host clocks differ).
   int validity_days = 7;
 };
 
