@@ -47,8 +47,15 @@ struct OpensslStep {
   pid_t pid;
 };
 
+// Debian's (package openssl), not whatever a PATH puts first: a version
+// manager's shim there (pyenv's, seen here) costs 50 ms per call.
+std::string openssl_path() {
+  static const std::string path = fs::exists("/usr/bin/openssl") ? "/usr/bin/openssl" : "openssl";
+  return path;
+}
+
 OpensslStep start_openssl(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv{"openssl"};
+  std::vector<std::string> argv{openssl_path()};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargv;
   for (auto& a : argv) cargv.push_back(a.data());
@@ -58,7 +65,7 @@ OpensslStep start_openssl(const std::vector<std::string>& args, const std::strin
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "openssl", &actions, nullptr, cargv.data(), environ);
+  const int rc = posix_spawnp(&pid, argv.front().c_str(), &actions, nullptr, cargv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start openssl (package openssl, scripts/install_deps.sh)");
   return {args.front(), pid};
