@@ -54,6 +54,14 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
   if (const char* level = std::getenv("NMG_DDS_LOG")) {
     fdds::Log::SetVerbosity(std::string(level) == "info" ? fdds::Log::Kind::Info : fdds::Log::Kind::Warning);
   }
+  if (spec.security) {
+    // Fast DDS cannot combine data-sharing with security. Nor, here, the
+    // shared-memory transport: with it, 15 secure processes on a loaded 2-core
+    // machine never finished exchanging their crypto keys ("No key material
+    // yet", start-up timeout, 4 runs of 5); over UDP on loopback they did.
+    cfg_.data_sharing = false;
+    cfg_.transport = "udp";
+  }
   fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
   if (!cfg.profiles_xml.empty()) {
     if (factory->load_XML_profiles_file(cfg.profiles_xml) != ReturnCode_t::RETCODE_OK) {
@@ -63,15 +71,11 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
       throw std::runtime_error(cfg.profiles_xml + " has no participant profile named 'nmg_participant'");
     }
   } else {
-    set_transports(q, cfg, spec.discovery_range);
+    set_transports(q, cfg_, spec.discovery_range);
   }
   if (spec.security) {
     check_security_files(*spec.security);
     add_security_properties(q, *spec.security);
-    // Fast DDS cannot combine data-sharing with security: the per-tick topics
-    // go over the shared-memory transport (or UDP), where the crypto plugin
-    // sees every submessage.
-    cfg_.data_sharing = false;
   }
   q.wire_protocol().participant_id = spec.participant_id;
   if (run_token_) q.wire_protocol().prefix = run_prefix(*run_token_, self_, spec.participant_id);
