@@ -2,6 +2,7 @@
 // IEEE PES document publishes reproduces the document's node voltages.
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/powerflow/powerflow.hpp"
+#include "published_profile.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,17 +28,9 @@ struct Published {
 };
 
 std::vector<Published> published_voltages() {
-  std::ifstream in(kSource / "tests" / "data" / "ieee123_published_voltages.csv");
-  EXPECT_TRUE(in.good());
   std::vector<Published> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
+  const auto csv = kSource / "tests" / "data" / "ieee123_published_voltages.csv";
+  for (std::string line : testing::published_data_lines(csv)) {
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
     Published p;

@@ -9,18 +9,23 @@
 
 namespace nmg::powerflow::testing {
 
-std::vector<PublishedValue> read_published_profile(const std::filesystem::path& csv) {
+std::vector<std::string> published_data_lines(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   if (!in) throw std::runtime_error("cannot read " + csv.string());
-  std::vector<PublishedValue> out;
+  std::vector<std::string> out;
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
+    if (header) header = false;
+    else out.push_back(line);
+  }
+  return out;
+}
+
+std::vector<PublishedValue> read_published_profile(const std::filesystem::path& csv) {
+  std::vector<PublishedValue> out;
+  for (const std::string& line : published_data_lines(csv)) {
     std::vector<std::string> cells;
     std::stringstream fields(line);
     for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);

@@ -18,6 +18,9 @@ struct PublishedValue {
   double v_pu = 0.0, angle_deg = 0.0;
 };
 
+// The data rows of a table file: comment lines (#) and the header row left out.
+std::vector<std::string> published_data_lines(const std::filesystem::path& csv);
+
 // Every printed value; empty cells are absent.
 std::vector<PublishedValue> read_published_profile(const std::filesystem::path& csv);
 

@@ -15,18 +15,7 @@ std::vector<control::MgId> mg_of_ibr(const Scenario& s) {
   return mg;
 }
 
-// The breakers on this IBR's microgrid's boundary.
-IdMask breakers_of_mg(const Scenario& s, std::uint16_t ibr_id) {
-  IdMask out = 0;
-  for (const IbrConfig& i : s.ibrs) {
-    if (i.id != ibr_id) continue;
-    for (const BreakerConfig& b : s.breakers) {
-      if (b.mg_a == i.mg || b.mg_b == i.mg) out |= id_bit(b.id);
-    }
-  }
-  return out;
-}
-
+// The breakers on this IBR's microgrid's boundary, with where their sides are measured.
 std::vector<PaperAgent::MyTie> ties_of_mg(const Scenario& s, std::uint16_t ibr_id) {
   std::vector<PaperAgent::MyTie> out;
   for (const IbrConfig& i : s.ibrs) {
@@ -37,6 +26,12 @@ std::vector<PaperAgent::MyTie> ties_of_mg(const Scenario& s, std::uint16_t ibr_i
       else if (b.mg_b == i.mg) out.push_back({b.id, side_b, side_a});
     }
   }
+  return out;
+}
+
+IdMask breaker_mask(const std::vector<PaperAgent::MyTie>& ties) {
+  IdMask out = 0;
+  for (const PaperAgent::MyTie& t : ties) out |= id_bit(t.breaker_id);
   return out;
 }
 
@@ -52,8 +47,8 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
     : clock_(s.clock()),
       mg_of_ibr_(mg_of_ibr(s)),
       breaker_ids_(s.breaker_ids()),
-      my_breakers_(breakers_of_mg(s, ibr_id)),
       my_ties_(ties_of_mg(s, ibr_id)),
+      my_breakers_(breaker_mask(my_ties_)),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
   // Farther MGs: preloaded from the scenario, or learnt hop by hop (relayed_setpoints()).

@@ -47,8 +47,8 @@ class PaperAgent final : public sim::AgentModel {
   ControlClock clock_;
   std::vector<control::MgId> mg_of_ibr_;  // indexed by IBR id
   std::vector<std::uint16_t> breaker_ids_;  // breaker id of each ClusterMap link, in order
-  IdMask my_breakers_ = 0;  // the breakers of this IBR's MG
-  std::vector<MyTie> my_ties_;
+  std::vector<MyTie> my_ties_;  // the breakers of this IBR's MG
+  IdMask my_breakers_ = 0;      // the same as a mask; declared after my_ties_, made from it
   IdMask seen_reset_ = 0;   // the clock's breakers_reset at the previous tick
   control::ClusterMap clusters_;
   control::IbrController controller_;
