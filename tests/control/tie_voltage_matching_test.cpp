@@ -5,7 +5,9 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "nmg/control/relay_logic.h"
@@ -89,6 +91,57 @@ TEST(ControlTieMatching, DisabledGivesNoTrim) {
   p.enabled = false;
   const std::array<TieSides, 1> tie{{{0.97, 1.01}}};
   EXPECT_EQ(tie_trim_step(p, 0.01, tie, kH), 0.0);
+}
+
+// The unbalance matching: the same law on the complex V2/V1 of each side. Linear
+// model: a side's unbalance is its own offset plus its IBR's reference.
+struct TwoUnbalancedIslands {
+  std::complex<double> offset_a{}, offset_b{}, n_a{}, n_b{};
+  std::complex<double> u_a() const { return offset_a + n_a; }
+  std::complex<double> u_b() const { return offset_b + n_b; }
+  void step(const TieVoltageMatchingParams& p) {
+    const std::array<TieSides, 1> seen_by_a{{{1.0, 1.0, u_a(), u_b()}}}, seen_by_b{{{1.0, 1.0, u_b(), u_a()}}};
+    const std::complex<double> next_a = tie_unbalance_step(p, n_a, seen_by_a, kH);
+    n_b = tie_unbalance_step(p, n_b, seen_by_b, kH);
+    n_a = next_a;
+  }
+};
+
+TEST(ControlTieUnbalanceMatching, ComplexMismatchDecaysGeometricallyAtRateK) {
+  // The 72-76 tie of the main job: V2/V1 of the sides 4.8 % apart at 156 deg.
+  TieVoltageMatchingParams p;
+  TwoUnbalancedIslands t{.offset_a = {0.02, -0.01}, .offset_b = {-0.023, 0.0095}};
+  const std::complex<double> e0 = t.u_b() - t.u_a();
+  for (int n = 1; n <= 60; ++n) {
+    t.step(p);
+    const std::complex<double> expected = e0 * std::pow(1.0 - p.gain_per_s * kH, n);
+    EXPECT_NEAR(std::abs(t.u_b() - t.u_a() - expected), 0.0, 1e-15) << n;
+  }
+  EXPECT_NEAR(std::abs(t.n_a + t.n_b), 0.0, 1e-15);  // each side moves half, opposite ways
+}
+
+TEST(ControlTieUnbalanceMatching, ReferenceSaturatesAtTheLimitKeepingItsDirection) {
+  TieVoltageMatchingParams p;
+  TwoUnbalancedIslands t{.offset_a = {0.0, 0.05}, .offset_b = {0.0, -0.05}};  // 10 % apart
+  for (int n = 0; n < 1000; ++n) t.step(p);
+  EXPECT_NEAR(std::abs(t.n_a), p.max_unbalance_trim, 1e-15);
+  EXPECT_NEAR(std::arg(t.n_a), -std::numbers::pi / 2.0, 1e-12);  // toward the far side's -j
+  EXPECT_NEAR(std::abs(t.u_b() - t.u_a()), 0.10 - 2.0 * p.max_unbalance_trim, 1e-12);
+}
+
+TEST(ControlTieUnbalanceMatching, OffWithMatchingOrUnbalanceOffAndReleasedWithoutALiveTie) {
+  TieVoltageMatchingParams p;
+  const std::array<TieSides, 1> tie{{{1.0, 1.0, {0.01, 0.0}, {-0.01, 0.0}}}};
+  EXPECT_NE(tie_unbalance_step(p, {}, tie, kH), std::complex<double>{});
+  p.match_unbalance = false;
+  EXPECT_EQ(tie_unbalance_step(p, {0.01, 0.0}, tie, kH), std::complex<double>{});
+  p.match_unbalance = true;
+  p.enabled = false;
+  EXPECT_EQ(tie_unbalance_step(p, {0.01, 0.0}, tie, kH), std::complex<double>{});
+  p.enabled = true;
+  const std::array<TieSides, 1> dead{{{1.0, 0.2, {0.01, 0.0}, {}}}};
+  const std::complex<double> n0{0.01, -0.02};
+  EXPECT_NEAR(std::abs(tie_unbalance_step(p, n0, dead, kH) - n0 * std::exp(-kH / p.release_s)), 0.0, 1e-15);
 }
 
 // The voltage check across the breaker gates the Fig. 4 latch.

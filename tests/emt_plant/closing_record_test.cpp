@@ -45,7 +45,13 @@ Terminals terminals_13_18(const EmtPlantModel& plant) {
 struct Reference {
   std::array<double, 3> angle_deg{}, v_diff_pct{};
   double v1_a_pu = 0.0, v1_b_pu = 0.0;  // |V1| of each side over nominal
+  std::complex<double> u_a, u_b;        // V2/V1 of each side
 };
+
+std::complex<double> unbalance(const Phasors3& abc) {
+  const Phasors3 seq = sequence_components(abc);  // zero, positive, negative
+  return seq[2] / seq[1];
+}
 
 double positive_sequence_pu(const std::array<std::complex<double>, 3>& v, double v_nom_peak) {
   const std::complex<double> a = std::polar(1.0, 2.0 * std::numbers::pi / 3.0);
@@ -78,6 +84,8 @@ Reference reference_phasors(EmtPlantModel& plant, const Terminals& t) {
   }
   r.v1_a_pu = positive_sequence_pu(side_a, v_nom_peak);
   r.v1_b_pu = positive_sequence_pu(side_b, v_nom_peak);
+  r.u_a = unbalance(side_a);
+  r.u_b = unbalance(side_b);
   return r;
 }
 
@@ -152,6 +160,15 @@ TEST(ClosingRecords, AngleAcrossTheBreakerIsTheCommandedDeltaAndSetsTheInrush) {
   EXPECT_NEAR(side_v_pu[0], in_phase.v1_a_pu, 1e-3);
   EXPECT_NEAR(side_v_pu[1], in_phase.v1_b_pu, 1e-3);
   EXPECT_GT(in_phase.v1_a_pu, 0.9);  // energized: not a comparison of two zeros
+  // And each side's unbalance V2/V1, which the unbalance matching reads.
+  std::vector<double> side_u;
+  plant.breaker_side_unbalance(side_u);
+  ASSERT_GE(side_u.size(), 4u);
+  report("13-18 side a |V2/V1| (reference " + std::to_string(std::abs(in_phase.u_a)) + ")",
+         std::abs(std::complex<double>(side_u[0], side_u[1])), "1e-3 off the reference phasor");
+  EXPECT_LT(std::abs(std::complex<double>(side_u[0], side_u[1]) - in_phase.u_a), 1e-3);
+  EXPECT_LT(std::abs(std::complex<double>(side_u[2], side_u[3]) - in_phase.u_b), 1e-3);
+  EXPECT_GT(std::abs(in_phase.u_a), 5e-3);  // the feeder's own unbalance: a real value, not zero
   const sim::ClosingMeasurement r0 = close_and_record(plant);
   expect_record_matches(r0, in_phase, "in phase");
   // The record's V1 difference is the same quantity, from its own DFT at the closing instant.
@@ -206,6 +223,40 @@ TEST(ClosingRecords, RunEndingHandsOutTheUnfinishedWindow) {
   EXPECT_EQ(got[0].close_time_ns, closed_at);
   EXPECT_EQ(got[0].window_ns, 3 * kControlPeriod_ns);
   EXPECT_TRUE(plant.take_closing_measurements(true).empty());
+}
+
+// The unbalance matching's actuator through the plant: an unbalance command to IBR1
+// (V2/V1 at its PCC, converted to the capacitor through the slot transformer's +-30 deg)
+// moves the MG1 end of 13-18 in the commanded direction and leaves the MG2 end alone.
+// A wrong transformer rotation (the capacitor's V2/V1 taken as the PCC's) would turn it
+// by 60 deg.
+TEST(ClosingRecords, AnUnbalanceCommandMovesItsOwnSideOfTheTieInTheCommandedDirection) {
+  EmtPlantModel plant(test_config());
+  const Terminals t = terminals_13_18(plant);
+  apply_fixed_references(plant);
+  run_for(plant, kSettle_s);
+  const Reference before = reference_phasors(plant, t);
+  const std::complex<double> n = std::polar(0.02, 0.5);
+  plant.apply_command({.ibr_id = 1,
+                       .omega_rad_s = kNominalOmega_rad_s,
+                       .v_peak_v = plant.inverter(1).params().rating.v_peak_v(),
+                       .delta_rad = 0.0,
+                       .unbalance_re = n.real(),
+                       .unbalance_im = n.imag()});
+  run_for(plant, kSettle_s);
+  const Reference after = reference_phasors(plant, t);
+  const std::complex<double> moved_a = after.u_a - before.u_a, moved_b = after.u_b - before.u_b;
+  report("IBR1 unbalance 0.02 at 28.6 deg: 13-18 side a moved by |du|", std::abs(moved_a), "0.3-1 |n|");
+  report("  ... turned from n by, deg", std::arg(moved_a / n) * kDeg, "25");
+  report("  side b moved by |du|", std::abs(moved_b), "0.01 |n|");
+  // The inverter's voltage loop tracks a 120 Hz dq term with a gain below one
+  // (UnbalanceReference.*: 0.71 at 0.5 pu load), and the slot transformer's leakage and
+  // the lines to bus 13 take more, so the gain is between 0.3 and 1; the direction is the
+  // commanded one within 25 deg (a missing or doubled +60 deg would be 60 deg off).
+  EXPECT_GT(std::abs(moved_a), 0.3 * std::abs(n));
+  EXPECT_LT(std::abs(moved_a), 1.0 * std::abs(n));
+  EXPECT_LT(std::abs(std::arg(moved_a / n)) * kDeg, 25.0);
+  EXPECT_LT(std::abs(moved_b), 0.01 * std::abs(n));  // the islands are apart
 }
 
 }  // namespace

@@ -129,20 +129,55 @@ TEST(PaperRun, TheAveragedCaseClosesEveryBreakerAndSettlesAt60Hz) {
   for (const auto& [breaker, t] : closed) EXPECT_EQ(close_commanded[breaker], t) << breaker;
   EXPECT_EQ(sync_rose.size(), 7u);  // every IBR's second-stage flag rose at least once
 
-  // Every closing is recorded, in phase and without slip by IEEE 1547-2018 Table 5
-  // (above 1500 kVA: 10 deg, 0.1 Hz); ClosingRecordRun shows such a check can fail.
-  // The per-pole voltage differences of this unbalanced feeder are not asserted:
-  // docs/results.md, "Closing records".
+  // Every closing is recorded, in phase, without slip and with every pole's voltage within
+  // IEEE 1547-2018 Table 5 (above 1500 kVA: 10 deg, 0.1 Hz, 3 %); ClosingRecordRun shows
+  // such a check can fail, and the tests below that the voltages fail it without matching.
   ASSERT_EQ(s["closings_total"].get<int>(), 6);
   for (const auto& c : s["closings"]) {
     for (const char* pole : {"angle_a_deg", "angle_b_deg", "angle_c_deg"}) {
       EXPECT_LT(std::abs(c[pole].get<double>()), 10.0) << "breaker " << c["breaker_id"] << " " << pole;
     }
+    for (const char* pole : {"dv_a_pct", "dv_b_pct", "dv_c_pct"}) {
+      EXPECT_LT(std::abs(c[pole].get<double>()), 3.0) << "breaker " << c["breaker_id"] << " " << pole;
+    }
     EXPECT_LT(std::abs(c["slip_hz"].get<double>()), 0.1) << "breaker " << c["breaker_id"];
     // Tie voltage matching (docs/control.md) brings the tie ends' V1 together: within
-    // IEEE 1547's 3 % by far; the test below shows they are not without it.
+    // IEEE 1547's 3 % by far.
     EXPECT_LT(std::abs(c["dv_pos_seq_pct"].get<double>()), 1.0) << "breaker " << c["breaker_id"];
+    EXPECT_TRUE(c["ieee1547_ok"].get<bool>()) << "breaker " << c["breaker_id"];
   }
+  EXPECT_EQ(s["closings_failed_ieee1547"].get<int>(), 0);
+}
+
+// The largest per-pole and positive-sequence voltage differences over a run's closings, %.
+struct WorstVoltageDifference {
+  double pole_pct = 0.0, v1_pct = 0.0;
+};
+WorstVoltageDifference worst_voltage_difference(const nlohmann::json& summary) {
+  WorstVoltageDifference w;
+  for (const auto& c : summary["closings"]) {
+    w.v1_pct = std::max(w.v1_pct, std::abs(c["dv_pos_seq_pct"].get<double>()));
+    for (const char* pole : {"dv_a_pct", "dv_b_pct", "dv_c_pct"})
+      w.pole_pct = std::max(w.pole_pct, std::abs(c[pole].get<double>()));
+  }
+  return w;
+}
+
+// The negative control of the per-pole figures above: positive-sequence matching alone
+// matches every tie's V1 but leaves a pole of 72-76 (MG5-MG6) more than 3 % apart, the
+// difference of the two ends' unbalance (docs/results.md, "Closing records": 4.3 %).
+TEST(PaperRun, WithoutUnbalanceMatchingATiePoleClosesMoreThanThreePercentApart) {
+  const std::string v1_only =
+      scenario_extending(averaged_paper_scenario("v1_only_base", "7.0"), "v1_only.yaml",
+                         "agents: {paper: {tie_matching: {match_unbalance: false}}}");
+  const std::string out = fresh_dir("v1_only");
+  const Finished run = run_nmg({"run", v1_only, "--out", out, "--in-process", "--quiet"}, std::chrono::seconds(220));
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto s = read_json(out + "/summary.json");
+  ASSERT_EQ(s["closings_total"].get<int>(), 6);
+  const WorstVoltageDifference w = worst_voltage_difference(s);
+  EXPECT_LT(w.v1_pct, 1.0);
+  EXPECT_GT(w.pole_pct, 3.0);
 }
 
 // The negative control of the V1 figure above: the paper's scheme as published (no tie
@@ -158,9 +193,7 @@ TEST(PaperRun, WithoutTieMatchingATieClosesWithItsEndsMoreThanThreePercentApart)
   ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
   const auto s = read_json(out + "/summary.json");
   ASSERT_EQ(s["closings_total"].get<int>(), 6);
-  double worst_v1_pct = 0.0;
-  for (const auto& c : s["closings"]) worst_v1_pct = std::max(worst_v1_pct, std::abs(c["dv_pos_seq_pct"].get<double>()));
-  EXPECT_GT(worst_v1_pct, 3.0);
+  EXPECT_GT(worst_voltage_difference(s).v1_pct, 3.0);
 }
 
 // Issue 4: the islanded setpoints learnt over the consensus topic alone, relayed hop by

@@ -9,5 +9,6 @@ nmg_add_test(nmg_inverter_tests
     pcc_measurement_test.cpp
     steady_state_init_test.cpp
     switching_vs_averaged_test.cpp
+    unbalance_reference_test.cpp
   LIBS nmg_inverter
   LABELS unit)

@@ -87,6 +87,8 @@ TEST(Closings, SummaryFieldsHoldEveryRowTheCountsAndTheWorst) {
   EXPECT_TRUE(j["closings"][2]["peak_current_a"].is_null());
   EXPECT_EQ(j["closings_total"], 3);
   EXPECT_EQ(j["closings_flagged"], 1);
+  EXPECT_EQ(j["closings_failed_ieee1547"], 1);
+  EXPECT_EQ(j["closings_failed_table1"], 1);
   const nlohmann::json& worst = j["closings_worst"];
   EXPECT_EQ(worst["max_abs_angle_deg"], 12.5);
   EXPECT_EQ(worst["max_abs_slip_hz"], 0.35);
@@ -100,6 +102,8 @@ TEST(Closings, NoClosingsGiveZeroCountsAndNullWorst) {
   EXPECT_EQ(j["closings"], nlohmann::json::array());
   EXPECT_EQ(j["closings_total"], 0);
   EXPECT_EQ(j["closings_flagged"], 0);
+  EXPECT_EQ(j["closings_failed_ieee1547"], 0);
+  EXPECT_EQ(j["closings_failed_table1"], 0);
   EXPECT_TRUE(j["closings_worst"]["max_abs_angle_deg"].is_null());
   EXPECT_TRUE(j["closings_worst"]["max_inrush_ratio"].is_null());
 }

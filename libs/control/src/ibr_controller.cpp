@@ -90,6 +90,7 @@ void IbrController::resume_from(const IbrControllerInputs& in, const ClusterMap&
   state_.phase.delta_rad = m.theta_rad;
   state_.sync_dwell = DwellState{};
   state_.tie_trim_fraction = 0.0;
+  state_.tie_unbalance_ref = {};
 }
 
 IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
@@ -118,6 +119,7 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   out.omega_ref_rad_s = params_.droop.omega_star_rad_s + phase_rate_rad_s(params_.phase, phase_in);
   out.v_ref_v = out.droop.v_v;
   out.delta_ref_rad = state_.phase.delta_rad;
+  out.unbalance_ref = state_.tie_unbalance_ref;
 
   out.local_check = sync_check_local(
       params_.sync_local, state_.sync_dwell,
@@ -146,6 +148,9 @@ IbrControllerOutputs IbrController::step(const IbrControllerInputs& in,
   state_.sync_dwell = out.local_check.dwell;
   state_.tie_trim_fraction =
       ramp.ramping ? 0.0 : tie_trim_step(params_.tie_matching, state_.tie_trim_fraction, in.open_ties, h_s);
+  state_.tie_unbalance_ref =
+      ramp.ramping ? std::complex<double>{}
+                   : tie_unbalance_step(params_.tie_matching, state_.tie_unbalance_ref, in.open_ties, h_s);
   return out;
 }
 

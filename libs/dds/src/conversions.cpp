@@ -27,6 +27,8 @@ void fields(Is<CommandData> auto& d, Is<msg::Command> auto& m, auto copy) {
   copy(d.omega_rad_s, m.omega_rad_s());
   copy(d.v_peak_v, m.v_peak_v());
   copy(d.delta_rad, m.delta_rad());
+  copy(d.unbalance_re, m.unbalance_re());
+  copy(d.unbalance_im, m.unbalance_im());
 }
 
 void fields(Is<RelayedSetpointData> auto& d, Is<msg::RelayedSetpoint> auto& m, auto copy) {

@@ -43,6 +43,11 @@ std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>
   return (v[0] + a * v[1] + a * a * v[2]) / 3.0;
 }
 
+std::complex<double> negative_sequence(const std::array<std::complex<double>, 3>& v) {
+  const std::complex<double> a = std::polar(1.0, kTwoPi / 3.0);
+  return (v[0] + a * a * v[1] + a * v[2]) / 3.0;
+}
+
 int samples_per_cycle(std::int64_t step_ns, double frequency_hz) {
   const auto n = std::llround(1e9 / (frequency_hz * static_cast<double>(step_ns)));
   return static_cast<int>(std::max<long long>(n, 1));

@@ -1,11 +1,15 @@
 #include "nmg/emt_plant/emt_plant_model.hpp"
 
 #include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "nmg/emt/errors.hpp"
 
 namespace nmg::emt_plant {
 namespace {
+
+const std::complex<double> kPccToCapacitorUnbalance = std::polar(1.0, std::numbers::pi / 3.0);
 
 std::string at_time(SimTimeNs t_ns) { return "EMT plant at t = " + std::to_string(t_ns) + " ns: "; }
 
@@ -81,6 +85,14 @@ void EmtPlantModel::apply_command(const sim::CommandData& command) {
   if (!std::isfinite(command.omega_rad_s) || !std::isfinite(command.v_peak_v) || !std::isfinite(command.delta_rad))
     throw std::invalid_argument(at_time(time_ns()) + "non-finite command for IBR " + std::to_string(command.ibr_id));
   inv.set_references(command.omega_rad_s, command.v_peak_v, command.delta_rad);
+  // The command's unbalance is at the PCC (4.16 kV); the slot transformer's HV side leads
+  // its LV side by 30 deg in positive sequence and lags by 30 deg in negative sequence
+  // (feeder::SlotOptions), so V2/V1 at the capacitor is the PCC's turned by +60 deg.
+  const std::complex<double> unbalance_pcc(command.unbalance_re, command.unbalance_im);
+  if (!std::isfinite(unbalance_pcc.real()) || !std::isfinite(unbalance_pcc.imag()))
+    throw std::invalid_argument(at_time(time_ns()) + "non-finite unbalance command for IBR " +
+                                std::to_string(command.ibr_id));
+  inv.set_unbalance_reference(unbalance_pcc * kPccToCapacitorUnbalance);
 }
 
 void EmtPlantModel::advance(SimTimeNs t_from, SimTimeNs t_to) {

@@ -31,18 +31,42 @@ void TieVoltageMeter::after_step(const emt::Simulation& sim) {
   phasors_.end_step();
 }
 
+std::array<std::complex<double>, 3> TieVoltageMeter::pole_phasors(std::size_t breaker,
+                                                                   std::size_t first_channel) const {
+  const BreakerPoles& b = breakers_[breaker];
+  std::array<std::complex<double>, 3> v;
+  for (std::size_t p = 0; p < 3; ++p) v[static_cast<std::size_t>(b.phase[p] - 1)] = phasors_.sum(first_channel + p);
+  return v;
+}
+
 double TieVoltageMeter::side_pu(std::size_t breaker, std::size_t first_channel) const {
   const BreakerPoles& b = breakers_[breaker];
   const double to_peak = 2.0 / static_cast<double>(phasors_.cycle());
-  if (b.phase.size() == 3) {
-    std::array<std::complex<double>, 3> v;
-    for (std::size_t p = 0; p < 3; ++p) v[static_cast<std::size_t>(b.phase[p] - 1)] = phasors_.sum(first_channel + p);
-    return std::abs(positive_sequence(v)) * to_peak / b.nominal_peak_v.front();
-  }
+  if (b.phase.size() == 3)
+    return std::abs(positive_sequence(pole_phasors(breaker, first_channel))) * to_peak / b.nominal_peak_v.front();
   double sum = 0.0;
   for (std::size_t p = 0; p < b.phase.size(); ++p)
     sum += std::abs(phasors_.sum(first_channel + p)) * to_peak / b.nominal_peak_v[p];
   return b.phase.empty() ? 0.0 : sum / static_cast<double>(b.phase.size());
+}
+
+std::complex<double> TieVoltageMeter::side_unbalance(std::size_t breaker, std::size_t first_channel) const {
+  if (breakers_[breaker].phase.size() != 3) return {};
+  const std::array<std::complex<double>, 3> v = pole_phasors(breaker, first_channel);
+  const std::complex<double> v1 = positive_sequence(v);
+  return std::abs(v1) > 0.0 ? negative_sequence(v) / v1 : std::complex<double>{};
+}
+
+void TieVoltageMeter::side_unbalance(std::vector<double>& out) const {
+  out.assign(4 * breakers_.size(), 0.0);
+  for (std::size_t b = 0; b < breakers_.size(); ++b) {
+    const std::complex<double> a = side_unbalance(b, first_channel_[b]);
+    const std::complex<double> z = side_unbalance(b, first_channel_[b] + breakers_[b].phase.size());
+    out[4 * b] = a.real();
+    out[4 * b + 1] = a.imag();
+    out[4 * b + 2] = z.real();
+    out[4 * b + 3] = z.imag();
+  }
 }
 
 void TieVoltageMeter::side_v_pu(std::vector<double>& out) const {

@@ -99,7 +99,14 @@ void GridFormingInverter::control_sample(const emt::Simulation& sim) {
     e_dq = {open_loop_m_ * 0.5 * p_.v_dc_v, 0.0};
   } else {
     const FilterSignals sig{frame_vector(v_c, c, s), frame_vector(h_.bridge->current_a(), c, s), frame_vector(i_g, c, s)};
-    e_dq = loops_.step({v_ref_peak_v_, 0.0}, sig, ref_.omega_rad_s());
+    // The negative-sequence part of v* turns at -2 omega in this frame.
+    std::complex<double> neg{}, neg_rate{};
+    if (unbalance_ref_ != std::complex<double>{}) {
+      neg = v_ref_peak_v_ * std::conj(unbalance_ref_) * std::polar(1.0, -2.0 * theta);
+      neg_rate = neg * std::complex<double>(0.0, -2.0 * ref_.omega_rad_s());
+    }
+    e_dq = loops_.step({v_ref_peak_v_ + neg.real(), neg.imag()}, sig, ref_.omega_rad_s(),
+                       {neg_rate.real(), neg_rate.imag()});
   }
   set_modulation(e_dq, theta);
 }

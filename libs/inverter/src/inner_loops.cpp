@@ -40,9 +40,10 @@ Vec2 InnerLoops::current_feedforward(const FilterSignals& s, double omega_rad_s)
   return s.v_c + Vec2{-wl * s.i_f.y, wl * s.i_f.x};
 }
 
-Vec2 InnerLoops::step(Vec2 v_ref, const FilterSignals& s, double omega_rad_s) {
+Vec2 InnerLoops::step(Vec2 v_ref, const FilterSignals& s, double omega_rad_s, Vec2 v_ref_rate) {
   const Vec2 v_error = v_ref - s.v_c;
-  i_ref_ = voltage_pi_.step(v_error, voltage_feedforward(s, omega_rad_s) + negative_sequence_term(v_error), i_limit_a_);
+  const Vec2 feedforward = voltage_feedforward(s, omega_rad_s) + v_ref_rate * c_f_f_ + negative_sequence_term(v_error);
+  i_ref_ = voltage_pi_.step(v_error, feedforward, i_limit_a_);
   return current_pi_.step(i_ref_ - s.i_f, current_feedforward(s, omega_rad_s), e_limit_v_);
 }
 

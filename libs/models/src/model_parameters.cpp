@@ -18,8 +18,6 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 constexpr Conversion kHertzToRadPerS{[](double hz) { return kTwoPi * hz; },
                                      [](double rad_s) { return rad_s / kTwoPi; }};
-constexpr Conversion kPercentToFraction{[](double pct) { return 0.01 * pct; },
-                                        [](double fraction) { return 100.0 * fraction; }};
 constexpr Conversion kDegreesToRadians{[](double deg) { return control::degrees_to_radians(deg); },
                                        [](double rad) { return rad * 180.0 / std::numbers::pi; }};
 constexpr Conversion kMicroseconds{[](double us) { return 1.0e-6 * us; }, [](double s) { return 1.0e6 * s; }};
@@ -113,6 +111,16 @@ const Table<PaperAgentSection>& paper_agent_parameters() {
               kPercentToFraction),
       real<S>("tie_matching.release_s", [](auto& s) -> auto& { return s.controller.tie_matching.release_s; }, 0.0,
               1.0e3, "s", "once no open tie of the MG is live, the trim decays with this time constant (chosen)"),
+      flag<S>("tie_matching.match_unbalance",
+              [](auto& s) -> auto& { return s.controller.tie_matching.match_unbalance; },
+              "with tie matching on, also match each side's unbalance V2/V1 through a negative-sequence reference "
+              "of the inverter, so that every pole, not only the positive sequence, agrees across the breaker "
+              "(docs/control.md)"),
+      real<S>("tie_matching.max_unbalance_percent",
+              [](auto& s) -> auto& { return s.controller.tie_matching.max_unbalance_trim; }, 0.0, 10.0, "% V2/V1",
+              "largest negative-sequence reference per IBR: two sides cover 6 %, above the main job's worst tie "
+              "(4.8 %); 3 % is ANSI C84.1 Annex D's supply unbalance limit (chosen)",
+              kPercentToFraction),
       flag<S>("hand_over_setpoints", [](auto& s) -> auto& { return s.controller.hand_over_setpoints; },
               "participation factors at connection (Sec. IV); false keeps the islanded setpoints"),
       choice<S>("setpoints_from", [](auto& s) -> auto& { return s.setpoints_from; },

@@ -1,6 +1,7 @@
 #include "nmg/models/paper_agent.h"
 
 #include <algorithm>
+#include <complex>
 
 #include "nmg/models/paper_params.h"
 #include "nmg/models/sample_age.h"
@@ -115,9 +116,13 @@ void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
 void PaperAgent::read_open_ties(const sim::ClockData& clock) {
   open_ties_.clear();
   const std::vector<double>& v = clock.breaker_side_v_pu;
+  const std::vector<double>& u = clock.breaker_side_unbalance;  // two values per side slot
+  const auto unbalance = [&u](std::size_t slot) {
+    return 2 * slot + 1 < u.size() ? std::complex<double>(u[2 * slot], u[2 * slot + 1]) : std::complex<double>{};
+  };
   for (const MyTie& t : my_ties_) {
     if (mask_has(clock.breakers_closed, t.breaker_id) || std::max(t.own_slot, t.far_slot) >= v.size()) continue;
-    open_ties_.push_back({v[t.own_slot], v[t.far_slot]});
+    open_ties_.push_back({v[t.own_slot], v[t.far_slot], unbalance(t.own_slot), unbalance(t.far_slot)});
   }
 }
 
@@ -153,7 +158,8 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   last_ = controller_.step(controller_inputs(in), clusters_);
 
   sim::AgentTickOutput out;
-  out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad};
+  out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad, last_.unbalance_ref.real(),
+                 last_.unbalance_ref.imag()};
   out.consensus = last_.consensus;
   out.consensus.ibr_id = m.ibr_id;  // the controller knows its MG, the topic is per IBR
   out.consensus.relayed = relayed_setpoints();
@@ -166,7 +172,8 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
 std::vector<std::string> PaperAgent::record_columns() const {
   return {"omega_secondary_rad_s", "e_v", "delta_ref_rad", "omega_ref_rad_s", "v_ref_v",
           "p_star_w", "q_star_var", "sync_local", "sync", "soft_start_active",
-          "freq_error_hz", "voltage_error_fraction", "phase_sum_rad", "tie_trim_fraction"};
+          "freq_error_hz", "voltage_error_fraction", "phase_sum_rad", "tie_trim_fraction",
+          "tie_unbalance_re", "tie_unbalance_im"};
 }
 
 void PaperAgent::record_values(std::vector<double>& out) const {
@@ -177,7 +184,7 @@ void PaperAgent::record_values(std::vector<double>& out) const {
                          last_.v_ref_v, last_.share.p_star_w, last_.share.q_star_var, flag(last_.sync_local),
                          flag(last_.sync), flag(last_.soft_start_active), last_.local_check.frequency_error_hz,
                          last_.local_check.voltage_error_fraction, last_.local_check.phase_sum_rad,
-                         st.tie_trim_fraction});
+                         st.tie_trim_fraction, st.tie_unbalance_ref.real(), st.tie_unbalance_ref.imag()});
 }
 
 }  // namespace nmg::models

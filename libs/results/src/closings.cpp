@@ -192,11 +192,13 @@ std::vector<ClosingRecord> parse_closings(std::string_view text, const std::stri
 
 nlohmann::json closings_to_json(const std::vector<ClosingRecord>& closings) {
   nlohmann::json rows = nlohmann::json::array();
-  int flagged = 0;
+  int flagged = 0, failed_ieee1547 = 0, failed_table1 = 0;
   MeasuredMax angle, slip, dv, inrush, p_swing;
   for (const ClosingRecord& c : closings) {
     rows.push_back(closing_to_json(c));
     flagged += c.flagged() ? 1 : 0;
+    failed_ieee1547 += c.ieee1547_ok ? 0 : 1;
+    failed_table1 += c.table1_ok ? 0 : 1;
     angle.add(c.max_abs_angle_deg());
     slip.add(std::abs(c.slip_hz));
     dv.add(c.max_abs_dv_pct());
@@ -206,6 +208,8 @@ nlohmann::json closings_to_json(const std::vector<ClosingRecord>& closings) {
   return {{"closings", rows},
           {"closings_total", closings.size()},
           {"closings_flagged", flagged},
+          {"closings_failed_ieee1547", failed_ieee1547},
+          {"closings_failed_table1", failed_table1},
           {"closings_worst",
            {{"max_abs_angle_deg", angle.json()},
             {"max_abs_slip_hz", slip.json()},

@@ -32,7 +32,8 @@ constexpr const char* kResultsFields[] = {
     "freq_dev_hz_final",  "p_share_error",     "p_share_error_rated",  "q_share_error",
     "p_circulating_w",    "q_circulating_var", "v_dev_pu_max_after_connection",
     "v_dev_pu_max_final", "stable",            "stable_reasons",       "metric_parameters",
-    "closings",           "closings_total",    "closings_flagged",     "closings_worst",
+    "closings",           "closings_total",    "closings_flagged",     "closings_failed_ieee1547",
+    "closings_failed_table1", "closings_worst",
     "plot_error",         "results_error"};
 
 }  // namespace

@@ -121,6 +121,11 @@ const Table<CommandLimits>& command_limit_parameters() {
       real<CommandLimits>("max_voltage_pu", [](auto& c) -> auto& { return c.max_voltage_pu; }, 1.0, 10.0, "pu of V*",
                           "a command whose |v_ref| exceeds this times V*, or that is not finite, is refused; past "
                           "IEEE 1547's 1.2 pu and the soft start's ramp"),
+      real<CommandLimits>("max_unbalance_percent", [](auto& c) -> auto& { return c.max_unbalance_fraction; }, 0.1,
+                          100.0, "% V2/V1",
+                          "a command whose negative-sequence reference |V2/V1| exceeds this, or is not finite, is "
+                          "refused; over three times the tie unbalance matching's own 3 % limit",
+                          kPercentToFraction),
   };
   return table;
 }

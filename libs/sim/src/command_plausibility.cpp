@@ -27,6 +27,12 @@ std::optional<std::string> implausible(const CommandData& c, const CommandLimits
                   limits.max_voltage_pu * kNominalVPeak);
     return why;
   }
+  const double unbalance = std::hypot(c.unbalance_re, c.unbalance_im);
+  if (!std::isfinite(unbalance) || unbalance > limits.max_unbalance_fraction) {
+    std::snprintf(why, sizeof why, "unbalance reference |V2/V1| %g is over %g", unbalance,
+                  limits.max_unbalance_fraction);
+    return why;
+  }
   return std::nullopt;
 }
 

@@ -52,6 +52,7 @@ void PlantCore::open_tick() {
   for (auto id : ibr_ids_) measurements_.push_back(model_->measure(id));
   model_->breaker_current_rms_a(clock_.breaker_current_rms_a);
   model_->breaker_side_v_pu(clock_.breaker_side_v_pu);
+  model_->breaker_side_unbalance(clock_.breaker_side_unbalance);
   // The last tick is recorded but not answered: the run ends there.
   publish_resets();
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);

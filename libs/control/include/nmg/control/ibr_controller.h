@@ -10,6 +10,7 @@
 // reference delta is the state at this tick, omega_ref is omega* + d delta/dt
 // over the coming period, so a plant that ramps delta at omega_ref between
 // ticks meets the next delta exactly.
+#include <complex>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -83,6 +84,7 @@ struct IbrControllerState {
   PhaseConsensusState phase;
   DwellState sync_dwell;
   double tie_trim_fraction = 0.0;  // V* trim of the tie voltage matching, of nominal
+  std::complex<double> tie_unbalance_ref{};  // its negative-sequence reference, V2/V1 at the PCC
 };
 
 struct IbrControllerOutputs {
@@ -90,6 +92,7 @@ struct IbrControllerOutputs {
   double omega_ref_rad_s = 0.0;
   double v_ref_v = 0.0;
   double delta_ref_rad = 0.0;
+  std::complex<double> unbalance_ref{};  // V2/V1 at the PCC (tie_voltage_matching.h)
   // Consensus sample to publish when the T_com schedule fires: ibr_id is the
   // MG id and relayed is empty (both the agent's to fill).
   ConsensusData consensus;

@@ -18,6 +18,18 @@
 // eq. (7)'s error V_i - V* is computed from the droop terms) and the Fig. 2
 // voltage condition (the IBR must reach its matched V*); the relay's voltage
 // check (relay_logic.h) then judges the tie itself.
+//
+// Matching |V1| leaves each pole's difference to the sides' negative and zero
+// sequences: on the main job's 72-76 tie the sides' V2/V1 differ by 4.8 %, so
+// one pole stood 4.3 % apart with |V1| matched, past IEEE 1547's 3 %. The same
+// law therefore also matches the complex unbalance u = V2/V1 of each side:
+//   dn_i/dt = k/2 sum_b (u_far,b - u_own,b),   |n_i| <= n_max,
+// n_i the negative-sequence reference (as V2/V1) the IBR asks of its inverter
+// at its PCC. With V1 and V2 matched a pole differs by the zero-sequence
+// difference only, which a three-wire inverter behind a delta winding cannot
+// change (1.2 % on that tie). u is taken against each side's own V1, so it
+// does not rotate with the slip between the sides.
+#include <complex>
 #include <span>
 
 namespace nmg::control {
@@ -35,16 +47,28 @@ struct TieVoltageMatchingParams {
   double release_s = 1.0;  // chosen: a few dwell times shorter than the cascade's steps
   // A side below this has not been energized yet (black start): nothing to match.
   double live_side_pu = 0.5;
+  // Unbalance matching, with the same gain and release (an addition, on with enabled).
+  bool match_unbalance = true;
+  // 3 % V2/V1 per side: two sides cover 6 %, above the 4.8 % the main job's
+  // worst tie needs, and 3 % is ANSI C84.1 Annex D's limit of supply unbalance (chosen).
+  double max_unbalance_trim = 0.03;
 };
 
-// One open breaker of this IBR's MG, as the plant measured its two sides (per unit).
+// One open breaker of this IBR's MG, as the plant measured its two sides:
+// |V1| per unit of nominal, and the unbalance V2/V1 (0 from a plant that does not measure it).
 struct TieSides {
   double own_pu = 0.0;
   double far_pu = 0.0;
+  std::complex<double> own_unbalance{};
+  std::complex<double> far_unbalance{};
 };
 
 // The trim h_s later. With enabled false it is 0.
 double tie_trim_step(const TieVoltageMatchingParams& params, double trim_fraction,
                      std::span<const TieSides> open_ties, double h_s);
+
+// The negative-sequence reference (V2/V1) h_s later. With enabled or match_unbalance false it is 0.
+std::complex<double> tie_unbalance_step(const TieVoltageMatchingParams& params, std::complex<double> reference,
+                                        std::span<const TieSides> open_ties, double h_s);
 
 }  // namespace nmg::control

@@ -27,6 +27,8 @@ struct MeasurementData {
 struct CommandData {
   std::uint16_t ibr_id = 0;
   double omega_rad_s = 0, v_peak_v = 0, delta_rad = 0;
+  // Negative-sequence reference at the PCC as V2/V1 (tie unbalance matching); 0: none.
+  double unbalance_re = 0, unbalance_im = 0;
 };
 
 // Another MG's islanded setpoints, passed on hop by hop (setpoints_from: consensus).

@@ -13,7 +13,8 @@ namespace nmg::dds {
 template <class ClockFields>
 sim::ClockData clock_from_msg(const ClockFields& m) {
   sim::ClockData d{m.header().tick(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.breakers_reset(),
-                   m.last_tick(), m.state() == msg::RUN_ABORTED, {}, m.breaker_side_v_pu()};
+                   m.last_tick(), m.state() == msg::RUN_ABORTED, {}, m.breaker_side_v_pu(),
+                   m.breaker_side_unbalance()};
   if constexpr (requires { m.breaker_current_rms_a(); }) d.breaker_current_rms_a = m.breaker_current_rms_a();
   return d;
 }
@@ -27,6 +28,7 @@ void clock_to_msg(const sim::ClockData& d, bool aborted, ClockFields& m) {
   m.last_tick(d.last_tick);
   if constexpr (requires { m.breaker_current_rms_a(); }) m.breaker_current_rms_a(d.breaker_current_rms_a);
   m.breaker_side_v_pu(d.breaker_side_v_pu);
+  m.breaker_side_unbalance(d.breaker_side_unbalance);
 }
 
 MeasurementData from_msg(const msg::Measurement& m);

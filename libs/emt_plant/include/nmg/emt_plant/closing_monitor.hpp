@@ -40,6 +40,8 @@ double window_phasor_error_bound(int samples, double omega_step_rad);
 
 // V1 = (Va + a Vb + a^2 Vc) / 3, a = exp(j 2 pi / 3): the positive-sequence phasor.
 std::complex<double> positive_sequence(const std::array<std::complex<double>, 3>& v);
+// V2 = (Va + a^2 Vb + a Vc) / 3: the negative-sequence phasor.
+std::complex<double> negative_sequence(const std::array<std::complex<double>, 3>& v);
 
 // One breaker as the monitor sees it: its poles and their nodes on the side of mg_a and mg_b.
 struct BreakerPoles {

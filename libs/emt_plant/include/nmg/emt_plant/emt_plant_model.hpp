@@ -61,6 +61,7 @@ class EmtPlantModel final : public sim::PlantModel {
   void breaker_current_rms_a(std::vector<double>& out) const override { currents_->rms_a(out); }
   // Each side's one-cycle voltage magnitude, per unit (tie_voltage_meter.hpp).
   void breaker_side_v_pu(std::vector<double>& out) const override { tie_voltages_->side_v_pu(out); }
+  void breaker_side_unbalance(std::vector<double>& out) const override { tie_voltages_->side_unbalance(out); }
   std::optional<sim::ShortMeasurement> short_measurement(std::size_t k) const override {
     return shorts_->measurement(k);
   }

@@ -14,6 +14,7 @@
 // its inverse Park uses the reference angle at the middle of the hold interval, so the
 // held staircase has no half-sample phase lag at the fundamental.
 
+#include <complex>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -61,6 +62,11 @@ class GridFormingInverter {
 
   /// Agent commands, held from the present time on (see reference_angle.hpp).
   void set_references(double omega_rad_s, double v_peak_v, double delta_rad);
+  /// Negative-sequence voltage the capacitor should add, as V2/V1 at the filter capacitor
+  /// (phasors x = Re(X exp(j omega t))); 0 (the default): a balanced reference. In the
+  /// reference frame it is v* = V (1 + conj(u) exp(-j 2 theta)), with the capacitor
+  /// current it needs fed forward (C_f dv*/dt).
+  void set_unbalance_reference(std::complex<double> v2_per_v1) { unbalance_ref_ = v2_per_v1; }
   /// Open loop: bridge voltage = m_peak V_dc / 2 at the reference angle (tests, studies).
   void set_open_loop_modulation(double m_peak);
   void set_closed_loop() { open_loop_ = false; }
@@ -104,6 +110,7 @@ class GridFormingInverter {
   bool open_loop_ = false;
   double open_loop_m_ = 0.0;
   double v_ref_peak_v_ = 0.0;
+  std::complex<double> unbalance_ref_{};
   double t_now_s_ = 0.0;
   emt::Vec<3> m_abc_ = emt::Vec<3>::Zero();
   // Steady-state phasors kept for write_node_phasors.

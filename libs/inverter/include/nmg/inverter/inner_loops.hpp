@@ -28,8 +28,9 @@ class InnerLoops {
  public:
   InnerLoops(const InverterParams& p, double sample_s);
 
-  /// One control sample: bridge voltage reference (dq, peak volts).
-  Vec2 step(Vec2 v_ref, const FilterSignals& s, double omega_rad_s);
+  /// One control sample: bridge voltage reference (dq, peak volts). v_ref_rate, the rate of
+  /// change of v_ref in this frame (V/s), feeds its capacitor current C_f dv*/dt forward.
+  Vec2 step(Vec2 v_ref, const FilterSignals& s, double omega_rad_s, Vec2 v_ref_rate = {});
   /// Sets the integrators so that step() returns e_dq with zero errors in this state.
   void set_steady(const FilterSignals& s, Vec2 e_dq, double omega_rad_s);
 

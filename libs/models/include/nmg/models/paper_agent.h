@@ -23,7 +23,7 @@ class PaperAgent final : public sim::AgentModel {
 
   // omega_secondary_rad_s, e_v, delta_ref_rad, omega_ref_rad_s, v_ref_v, p_star_w, q_star_var,
   // sync_local, sync, soft_start_active, freq_error_hz, voltage_error_fraction, phase_sum_rad,
-  // tie_trim_fraction.
+  // tie_trim_fraction, tie_unbalance_re, tie_unbalance_im.
   std::vector<std::string> record_columns() const override;
   void record_values(std::vector<double>& out) const override;
 

@@ -23,6 +23,8 @@ struct Conversion {
   double (*to_written)(double);
 };
 inline constexpr Conversion kAsWritten{[](double v) { return v; }, [](double v) { return v; }};
+inline constexpr Conversion kPercentToFraction{[](double pct) { return 0.01 * pct; },
+                                               [](double fraction) { return 100.0 * fraction; }};
 
 template <class Section>
 struct Parameter {

@@ -175,6 +175,7 @@ struct StandinConfig {
 struct CommandLimits {
   double max_frequency_deviation_pct = 5.0;  // |omega_ref / omega_nominal - 1|
   double max_voltage_pu = 1.5;               // |v_ref| / V* (eq. 5 may go a few volts below 0 at t = 0)
+  double max_unbalance_fraction = 0.10;      // |V2/V1| of the unbalance reference (matching uses <= 0.03)
 };
 
 struct Scenario {

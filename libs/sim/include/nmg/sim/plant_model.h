@@ -39,6 +39,8 @@ class PlantModel : public Recordable {
   // Each breaker's side voltages (ClockData::breaker_side_v_pu); a model without
   // them leaves out empty.
   virtual void breaker_side_v_pu(std::vector<double>& out) const { out.clear(); }
+  // And their unbalance (ClockData::breaker_side_unbalance); empty from a model without it.
+  virtual void breaker_side_unbalance(std::vector<double>& out) const { out.clear(); }
   // What the model measured during the scenario's short k (faults.shorts order) so far;
   // none from a model without a circuit.
   virtual std::optional<ShortMeasurement> short_measurement(std::size_t k) const {

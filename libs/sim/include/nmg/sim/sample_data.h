@@ -27,6 +27,9 @@ struct ClockData {
   // magnitude a synchronizer matches, per unit of nominal (|V1| for three
   // poles); empty from a model without a circuit. Agents and relays get it.
   std::vector<double> breaker_side_v_pu;
+  // 4 per breaker (id - 1): side a's V2/V1 (real, imaginary), then side b's;
+  // empty from a model that does not measure it (a side with fewer than three poles reads 0).
+  std::vector<double> breaker_side_unbalance;
   bool finished() const { return tick >= last_tick; }
 };
 
