@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/core/input_file.h"
 #include "nmg/core/percentile.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/models/in_process_run.h"
@@ -23,6 +24,7 @@ double percentile_us(const std::vector<std::int64_t>& v, double q) { return stat
 // The scenario with its duration replaced, as a variant file that extends it
 // (every process of the run loads the same file).
 std::string with_duration(const BenchOptions& opt) {
+  check_input_file(opt.scenario_path, "scenario");  // before a variant that names it
   if (opt.duration_s <= 0.0) return opt.scenario_path;
   std::filesystem::create_directories(opt.work_dir);
   const std::string path = opt.work_dir + "/bench_scenario.yaml";

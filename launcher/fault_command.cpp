@@ -9,6 +9,7 @@
 
 #include "launch_plan.h"
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 
 namespace nmg::launcher {
 
@@ -31,12 +32,13 @@ bool restartable(const nlohmann::json& table, const std::string& name) {
 }  // namespace
 
 int fault_command(const FaultCommandOptions& opt) {
+  check_input_folder(opt.dir, "DIR");
   const std::string table_path = opt.dir + "/processes.json";
-  std::ifstream in(table_path);
-  if (!in) throw InputError(table_path, "(file)", "no run was started in " + opt.dir);
+  if (!fs::exists(table_path)) throw InputError(table_path, "(file)", "no run was started in " + opt.dir);
+  const std::string table_text = read_input_file(table_path);
   nlohmann::json table;
   try {
-    table = nlohmann::json::parse(in);
+    table = nlohmann::json::parse(table_text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(table_path, "(file)", std::string("not a process table: ") + e.what());
   }

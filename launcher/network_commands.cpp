@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <stdexcept>
@@ -47,7 +48,17 @@ int guarded(const char* command, const std::function<void()>& body) {
   return 2;
 }
 
+// Before any work: a folder or a missing parent folder is bad input, found at once.
+void check_output(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw OutputFileError(path + " is a folder, not a file");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) throw OutputFileError(parent.string() + " is not a folder");
+}
+
 network::Network read_feeder(const FeederOptions& opt) {
+  check_output(opt.out);
   network::Network net = network::read_opendss(opt.feeder);
   if (!opt.taps.empty()) network::set_regulator_taps(net, network::parse_tap_steps(opt.taps));
   return net;

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 #include "nmg/models/parameter_docs.h"
 
 namespace nmg::launcher {
@@ -19,18 +19,15 @@ void print_section(const std::string& section) {
 
 int params_command(const ParamsOptions& opt) {
   if (!opt.update_docs.empty()) {
-    std::ifstream in(opt.update_docs);
-    if (!in) throw InputError(opt.update_docs, "(file)", "cannot be opened");
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = read_input_file(opt.update_docs, "--update-docs");
     std::string updated;
     try {
-      updated = models::with_parameter_tables(text.str());
+      updated = models::with_parameter_tables(text);
     } catch (const std::invalid_argument& e) {
       throw InputError(opt.update_docs, "<!-- parameters: ... -->", e.what());
     }
-    if (updated != text.str()) std::ofstream(opt.update_docs) << updated;
-    std::printf("%s: parameter tables %s\n", opt.update_docs.c_str(), updated == text.str() ? "up to date" : "rewritten");
+    if (updated != text) std::ofstream(opt.update_docs) << updated;
+    std::printf("%s: parameter tables %s\n", opt.update_docs.c_str(), updated == text ? "up to date" : "rewritten");
     return 0;
   }
   if (!opt.section.empty()) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 #include "nmg/sweep/sweep_folder.h"
 #include "nmg/sweep/sweep_plots_draw.h"
 #include "nmg/sweep/sweep_spec.h"
@@ -39,6 +40,7 @@ int sweep_command(const SweepOptions& opt) {
   if (!opt.collect_dir.empty()) {
     if (!opt.sweep_file.empty() || !opt.out_dir.empty())
       throw InputError("(command line)", "--collect", "takes the sweep folder alone, without a sweep file or --out");
+    check_input_folder(opt.collect_dir, "--collect");
     collect(opt.collect_dir, sweep::read_plan(opt.collect_dir));
     return 0;
   }

@@ -11,5 +11,5 @@ add_library(nmg_network
   src/regulators.cpp
   src/transformer_conventions.cpp)
 target_include_directories(nmg_network PUBLIC include PRIVATE src)
-target_link_libraries(nmg_network PUBLIC Eigen3::Eigen)
+target_link_libraries(nmg_network PUBLIC Eigen3::Eigen PRIVATE nmg_core)
 nmg_set_warnings(nmg_network)

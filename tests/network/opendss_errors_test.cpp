@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <unistd.h>
 
@@ -138,15 +139,16 @@ TEST(OpenDssErrors, RegControlOfUnknownTransformerIsAnError) {
 TEST(OpenDssErrors, MissingRedirectTargetNamesTheRedirectLine) {
   const DssError e = error_of(kSource + "Redirect does_not_exist.dss\n");
   EXPECT_EQ(e.where().line, 2);
-  EXPECT_NE(std::string(e.what()).find("cannot open file"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("does_not_exist.dss' does not exist"), std::string::npos) << e.what();
 }
 
 // A folder would read as nothing and a device might never end.
 TEST(OpenDssErrors, RedirectToSomethingThatIsNotAFileIsAnError) {
-  for (const char* target : {"/tmp", "/dev/zero"}) {
+  for (const auto& [target, problem] : {std::pair<std::string, std::string>{"/tmp", "is a folder, not a file"},
+                                        {"/dev/zero", "is not a regular file"}}) {
     const DssError e = error_of(kSource + "Redirect " + target + "\n");
     EXPECT_EQ(e.where().line, 2);
-    EXPECT_NE(std::string(e.what()).find("'" + std::string(target) + "' is not a file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'" + target + "' " + problem), std::string::npos) << e.what();
   }
 }
 

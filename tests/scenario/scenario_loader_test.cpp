@@ -55,7 +55,7 @@ TEST(ScenarioLoader, ReadsTheShippedStandinScenario) {
 }
 
 TEST(ScenarioLoader, MissingFileIsAnInputError) {
-  expect_error("/nonexistent/scenario.yaml", "(file)", "cannot be opened");
+  expect_error("/nonexistent/scenario.yaml", "(file)", "does not exist");
 }
 
 TEST(ScenarioLoader, YamlSyntaxErrorNamesTheLine) {

@@ -2,8 +2,10 @@
 
 #include "nmg/network/network.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <filesystem>
+
+#include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 
 namespace nmg::network::detail {
 namespace fs = std::filesystem;
@@ -338,13 +340,11 @@ void apply_vsource(VsourceSpec& e, const std::string& key, std::string_view valu
 }
 
 std::string read_whole_file(const fs::path& path, const SourceLocation& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(where, "cannot open file '" + path.string() + "'");
-  // A folder reads as empty and a device may never end: neither is a feeder file.
-  if (!fs::is_regular_file(path)) fail(where, "'" + path.string() + "' is not a file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return read_input_file(path.string());
+  } catch (const InputError& e) {
+    fail(where, "file '" + path.string() + "' " + e.problem());
+  }
 }
 
 // OpenDSS runs on case-insensitive file systems: files name each other in any case.

@@ -1,22 +1,15 @@
 #include "nmg/results/run_folder.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 #include "nmg/results/csv_table.h"
 #include "nmg/recording/output_files.h"
 
 namespace nmg::results {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "file", "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text_file(const std::string& path) { return read_input_file(path, "file"); }
 
 Table read_csv_table(const std::string& path) {
   return parse_csv_table(read_text_file(path), path);

@@ -3,11 +3,11 @@
 #include "yaml_extends_node.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <utility>
 #include <vector>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 
 namespace nmg {
 namespace {
@@ -15,13 +15,9 @@ namespace {
 constexpr int kMaxDepth = 8;  // a longer chain is a mistake, not a design
 
 YAML::Node load_one(const std::string& file) {
-  // A folder opens as a stream on Linux and fails only on the first read.
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw InputError(file, "(file)", "is a folder, not a scenario file");
-  std::ifstream probe(file);
-  if (!probe) throw InputError(file, "(file)", "cannot be opened");
+  const std::string text = read_input_file(file);
   try {
-    YAML::Node root = YAML::LoadFile(file);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(file, "(top level)", "must be a mapping of fields");
     return root;
   } catch (const YAML::Exception& e) {

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 #include "nmg/models/model_checks.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg/scenario/yaml_field.h"
@@ -73,11 +74,9 @@ std::vector<std::int64_t> seeds_of(const YAML::Node& node, const YamlField& f) {
 }
 
 YAML::Node load_document(const std::string& file) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) throw InputError(file, "(file)", "is a folder, not a sweep file");
-  if (!fs::is_regular_file(file, ec)) throw InputError(file, "(file)", "cannot be opened");
+  const std::string text = read_input_file(file);
   try {
-    YAML::Node doc = YAML::LoadFile(file);
+    YAML::Node doc = YAML::Load(text);
     if (!doc.IsMap()) throw InputError(file, "(top level)", "must be a mapping of fields");
     return doc;
   } catch (const YAML::Exception& e) {
