@@ -54,7 +54,9 @@ void check_output(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw OutputFileError(path + " is a folder, not a file");
   const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec)) throw OutputFileError(parent.string() + " is not a folder");
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw OutputFileError("cannot write " + path + ": " + parent.string() + " is not a folder");
+  }
 }
 
 network::Network read_feeder(const FeederOptions& opt) {

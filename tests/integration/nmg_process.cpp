@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -28,12 +31,35 @@ std::string test_root() {
   return std::string(t ? t : "/tmp") + "/nmg-tests-" + std::to_string(getpid());
 }
 
+constexpr const char* kKeptMarker = "KEPT";
+
+// A folder of a test process that is gone: killed before its teardown (a ctest
+// timeout, a signal), so nobody else will remove it.
+bool orphaned_test_root(const fs::path& dir) {
+  const std::string name = dir.filename().string(), prefix = "nmg-tests-";
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() || name.size() > prefix.size() + 9) return false;
+  const std::string digits = name.substr(prefix.size());
+  if (!std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) return false;
+  const pid_t pid = static_cast<pid_t>(std::stol(digits));
+  if (pid == getpid() || kill(pid, 0) == 0 || errno != ESRCH) return false;
+  std::error_code ec;
+  return !fs::exists(dir / kKeptMarker, ec);
+}
+
 // Every run folder of this test process lives under test_root(); it goes when
 // the tests end, passed or failed. NMG_KEEP_TEST_DIRS=1 keeps it to look at.
+// At the start, the folders of test processes killed before their end go.
 class TestRootCleanup : public ::testing::Environment {
  public:
+  void SetUp() override {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::path(test_root()).parent_path(), ec)) {
+      if (orphaned_test_root(e.path())) fs::remove_all(e.path(), ec);
+    }
+  }
   void TearDown() override {
     if (std::getenv("NMG_KEEP_TEST_DIRS")) {
+      std::ofstream(test_root() + "/" + kKeptMarker) << "NMG_KEEP_TEST_DIRS\n";
       std::fprintf(stderr, "kept %s (NMG_KEEP_TEST_DIRS)\n", test_root().c_str());
       return;
     }
@@ -217,7 +243,7 @@ std::vector<EventRow> event_rows(const std::string& out) {
     std::stringstream line(row);
     for (std::string cell; std::getline(line, cell, ',');) f.push_back(cell);
     if (f.size() < 5 || f[0] == "sim_time_s") continue;
-    rows.push_back({std::stod(f[0]), f[3], f[4], f.size() > 5 ? f[5] : ""});
+    rows.push_back({std::stod(f[0]), f[3], f[4], f.size() > 5 ? f[5] : "", std::stod(f[2])});
   }
   return rows;
 }

@@ -68,6 +68,7 @@ std::vector<std::string> left_behind(const std::set<std::string>& files, int dom
 struct EventRow {
   double t_s;
   std::string source, kind, detail;
+  double wall_s = 0;  // from the launcher's start
 };
 std::vector<EventRow> event_rows(const std::string& out_dir);
 // The first event of `kind` from `source` whose detail starts with `detail`, at or after
