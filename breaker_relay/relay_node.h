@@ -20,6 +20,7 @@ class RelayNode : public dds::FollowerNode {
   std::string unmatched_endpoints() const override;
   void drain_inputs() override;
   bool try_handle(const sim::ClockData& clock) override;
+  IdMask missing_senders(const sim::ClockData& clock) const override { return core_.missing_senders(clock); }
   void finish() override;
 
   Wiring wiring_;

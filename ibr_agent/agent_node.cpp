@@ -81,7 +81,7 @@ bool AgentNode::try_handle(const sim::ClockData& clock) {
   // consensus samples are already written, which the next tick relies on.
   dds::to_msg(pub.sync, sync_msg_);
   sync_writer_.publish(sync_msg_, clock.tick);
-  if (pub.consensus) {
+  if (pub.consensus && !test_hooks_.has(TestHooks::Kind::LoseConsensus, self_, clock.tick)) {
     dds::to_msg(*pub.consensus, consensus_msg_);
     consensus_writer_.publish(consensus_msg_, clock.tick);
   }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "nmg/recording/output_files.h"
 #include "nmg/results/event_order.h"
 #include "nmg/results/metrics_json.h"
 #include "nmg/results/run_results.h"
@@ -58,6 +60,44 @@ void merge_events(const std::string& out_dir) {
 
 namespace {
 
+// The first tick at which the plant dropped a process (lease, stall, the
+// launcher's word): scheduled faults never drop, they act through the schedule.
+std::optional<Tick> first_drop_tick(const std::string& out_dir) {
+  std::ifstream in(recording::events_path(out_dir, {Role::Plant, 0}));
+  std::optional<Tick> first;
+  for (std::string line; std::getline(in, line);) {
+    try {
+      const nlohmann::json e = nlohmann::json::parse(line);
+      if (e.value("kind", "") != "process_dropped") continue;
+      const Tick k = e.value("tick", Tick{0});
+      if (!first || k < *first) first = k;
+    } catch (const std::exception&) {
+      // a partial last line
+    }
+  }
+  return first;
+}
+
+// Lockstep outcomes are a function of the scenario and seed until an unscheduled drop,
+// whose tick depends on wall-clock timeouts (docs/outputs.md, "Reproducible").
+void add_reproducibility(const std::string& out_dir, const Scenario& s, const RunOutcome& r, nlohmann::json& j) {
+  std::optional<Tick> from;
+  std::string why;
+  if (!r.in_process && s.time.mode == ClockMode::Realtime) {
+    from = 0;
+    why = "real-time mode";
+  } else if (!r.in_process) {
+    from = first_drop_tick(out_dir);
+    why = "unscheduled drop";
+  }
+  j["reproducible"] = !from.has_value();
+  if (from) {
+    j["unreproducible_from_tick"] = *from;
+    j["unreproducible_from_s"] = s.clock().seconds_of(*from);
+    j["unreproducible_cause"] = why;
+  }
+}
+
 nlohmann::json run_facts(const Scenario& s, const RunOutcome& r) {
   const double sim_time_s = s.clock().seconds_of(r.ticks_run);
   nlohmann::json j;
@@ -96,6 +136,7 @@ void add_results(const std::string& out_dir, const Scenario& s, bool completed, 
 
 void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
   nlohmann::json j = run_facts(s, r);
+  add_reproducibility(out_dir, s, r, j);
   add_results(out_dir, s, r.completed, j);
   write_json_file(out_dir + "/summary.json", j);
 }

@@ -7,6 +7,8 @@ add_library(nmg_core STATIC
   src/fault_schedule.cpp
   src/replacement_slots.cpp
   src/input_error.cpp
-  src/input_file.cpp)
+  src/input_file.cpp
+  src/stall_blame.cpp
+  src/test_hooks.cpp)
 target_include_directories(nmg_core PUBLIC include)
 nmg_set_warnings(nmg_core)

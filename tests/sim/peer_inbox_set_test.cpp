@@ -43,6 +43,19 @@ TEST(PeerInboxSetRejoin, ASenderBackFromAPauseIsNotWaitedForWhatItNeverSent) {
   EXPECT_EQ(in.views[0].latest->value, 20);
 }
 
+// A stall is blamed on the sender whose sample is missing (stall_blame.h): the set names it.
+TEST(PeerInboxSetMissing, NamesTheLiveSenderWhoseDueSampleIsNotInAndNoOneElse) {
+  Inbox in;
+  in.run(0, 10, kBoth);  // the sample of tick 9 is in: complete for 10
+  EXPECT_EQ(in.set.missing_senders(10, kBoth), 0u);
+  in.set.release(10, kBoth, in.views);
+  // Tick 10's sample never comes (lost below the link model): owed at 11.
+  EXPECT_EQ(in.set.missing_senders(11, kBoth), id_bit(1));
+  EXPECT_FALSE(in.set.complete_for(11, kBoth));
+  // Out of the run, it is owed nothing.
+  EXPECT_EQ(in.set.missing_senders(11, kOnlyMe), 0u);
+}
+
 TEST(PeerInboxSetRejoin, AReceiverBackFromAPauseForgetsTheBacklogButKeepsWhatWasSentAfter) {
   Inbox in;
   in.run(0, 10, kBoth);

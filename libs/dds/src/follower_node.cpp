@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -111,7 +112,10 @@ void FollowerNode::keep_house() {
     return leave(1, "plant_lost", "plant liveliness lost and no clock for a lease");
   }
   // Before tick 0 the plant may still be waiting for slower processes to start.
-  const auto limit = next_tick_ == 0 ? scenario_.dds.startup_timeout_ns : scenario_.dds.stall_timeout_ns;
+  // Later, the plant's stall timeout acts first (it drops whom the stall is
+  // blamed on, maybe not this process); a lease after it, the plant is stuck.
+  const auto limit =
+      next_tick_ == 0 ? scenario_.dds.startup_timeout_ns : scenario_.dds.stall_timeout_ns + scenario_.dds.lease_ns;
   if (now - last_progress_ > std::chrono::nanoseconds(limit)) {
     leave(1, "stalled", "no progress within the stall timeout");
   }
@@ -130,8 +134,23 @@ void FollowerNode::clock_arrived(const sim::ClockData& c) {
   if (c.tick >= next_tick_) clocks_[c.tick] = c;
 }
 
+namespace {
+// While a step runs, heartbeats hold off once it lasts a heartbeat period without finishing a tick (liveness.h).
+class BusyHandler {
+ public:
+  explicit BusyHandler(HeartbeatPublisher& hb) : hb_(hb) { hb_.handler_busy(); }
+  ~BusyHandler() { hb_.handler_idle(); }
+  BusyHandler(const BusyHandler&) = delete;
+  BusyHandler& operator=(const BusyHandler&) = delete;
+
+ private:
+  HeartbeatPublisher& hb_;
+};
+}  // namespace
+
 void FollowerNode::step() {
   if (!active_ || exit_code_) return;
+  const BusyHandler busy(heartbeat_);
   aborted_ = false;
   if (clock_reader_) {
     clock_reader_->take_all([&](const msg::Clock& c, const fdds::SampleInfo&) { clock_arrived(clock_from_msg(c)); });
@@ -152,13 +171,23 @@ void FollowerNode::step() {
       out_of_run(clock);  // the live set only grows at a new tick: this clock is final for us
     } else {
       announced_drop_ = false;
-      if (!try_handle(clock)) break;
+      if (test_hooks_.has(TestHooks::Kind::Hang, self_, clock.tick)) hang(clock.tick);
+      if (!try_handle(clock)) {
+        heartbeat_.set_progress(next_tick_, missing_senders(clock));
+        break;
+      }
     }
     clocks_.erase(it);
     ++next_tick_;
     heartbeat_.set_tick(next_tick_);
+    heartbeat_.handler_busy();  // a tick done: progress
     last_progress_ = std::chrono::steady_clock::now();
   }
+}
+
+void FollowerNode::hang(Tick k) {
+  events_.log(k, "test_hang", "test hook: blocks forever inside its handler of this tick");
+  while (true) std::this_thread::sleep_for(std::chrono::hours(1));
 }
 
 }  // namespace nmg::dds

@@ -191,7 +191,7 @@ void LeaderNode::resend_to_joiners() {
 }
 
 bool LeaderNode::wait_for_answers() {
-  const auto t_start = SteadyClock::now();
+  auto t_start = SteadyClock::now();
   const bool realtime = scenario_.time.mode == ClockMode::Realtime;
   const auto deadline = run_start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
                                          static_cast<double>(scenario_.clock().time_of(core_.tick() + 1)) /
@@ -214,15 +214,20 @@ bool LeaderNode::wait_for_answers() {
     }
     if (core_.tick_complete()) return true;
     if (SteadyClock::now() - t_start > std::chrono::nanoseconds(scenario_.dds.stall_timeout_ns)) {
-      for (const auto& p : watched_processes(scenario_)) {
-        const IdMask waiting = p.role == Role::Agent ? core_.barrier().waiting_agents() : core_.barrier().waiting_relays();
-        if (mask_has(waiting, p.id)) drop(p, "no answer within the stall timeout");
-      }
+      drop_whom_the_stall_is_blamed_on();
+      t_start = SteadyClock::now();  // those left waiting get a stall timeout of their own to finish
       continue;
     }
     answers_.wait_until(arrived + static_cast<std::uint64_t>(answers_missing()),
                         SteadyClock::now() + dds::kHousekeepingPeriod);
   }
+}
+
+void LeaderNode::drop_whom_the_stall_is_blamed_on() {
+  // The reports are the heartbeats housekeeping took last (every 10 ms).
+  const auto blamed = blame_stall(core_.tick(), core_.barrier().waiting_agents(), core_.barrier().waiting_relays(),
+                                  core_.clock().live_agents, [&](ProcessId p) { return watch_.report_of(p); });
+  for (const auto& b : blamed) drop(b.who, b.reason);
 }
 
 void LeaderNode::publish_breaker_changes(const std::vector<sim::BreakerChange>& changes) {

@@ -28,13 +28,40 @@ HeartbeatPublisher::~HeartbeatPublisher() {
   thread_.join();
 }
 
+namespace {
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void HeartbeatPublisher::set_progress(Tick next_tick, IdMask missing_samples_of) {
+  std::lock_guard<std::mutex> lock(progress_mutex_);
+  tick_ = next_tick;
+  missing_ = missing_samples_of;
+}
+
+void HeartbeatPublisher::handler_busy() { busy_since_ns_.store(steady_ns()); }
+
+bool HeartbeatPublisher::making_progress(std::int64_t now_ns) const {
+  const std::int64_t since = busy_since_ns_.load();
+  return since == kIdle || now_ns - since < period_ns_;
+}
+
 void HeartbeatPublisher::run() {
   msg::Heartbeat hb;
   hb.role(static_cast<msg::Role>(self_.role));
   hb.id(self_.id);
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stop_) {
-    writer_.publish(hb, tick_.load());
+    if (making_progress(steady_ns())) {
+      Tick k = 0;
+      {
+        std::lock_guard<std::mutex> progress(progress_mutex_);
+        k = tick_;
+        hb.missing_samples_of(missing_);
+      }
+      writer_.publish(hb, k);
+    }
     wake_.wait_for(lock, std::chrono::nanoseconds(period_ns_), [this] { return stop_; });
   }
 }
@@ -59,11 +86,18 @@ void LivenessWatch::on_liveliness_changed(fdds::DataReader*, const fdds::Livelin
 
 LivenessWatch::~LivenessWatch() { reader_.raw()->set_listener(nullptr); }
 
+std::optional<FollowerReport> LivenessWatch::report_of(ProcessId who) const {
+  const auto it = reports_.find(who);
+  if (it == reports_.end()) return std::nullopt;
+  return it->second;
+}
+
 void LivenessWatch::forget(ProcessId who) {
   for (auto it = writer_of_.begin(); it != writer_of_.end();) {
     it = it->second == who ? writer_of_.erase(it) : std::next(it);
   }
   newest_writer_.erase(who);
+  reports_.erase(who);
 }
 
 std::vector<ProcessId> LivenessWatch::poll_lost() {
@@ -71,6 +105,7 @@ std::vector<ProcessId> LivenessWatch::poll_lost() {
     const ProcessId who{static_cast<Role>(hb.role()), hb.id()};
     writer_of_[info.publication_handle] = who;
     newest_writer_[who] = info.publication_handle;
+    reports_[who] = FollowerReport{hb.header().tick(), hb.missing_samples_of()};
   });
   std::vector<fdds::InstanceHandle_t> handles;
   {

@@ -68,7 +68,8 @@ const Table<DdsConfig>& dds_parameters() {
                           "machine never unmatch healthy endpoints; deaths are detected by the heartbeats and the "
                           "launcher"),
       duration<DdsConfig>("stall_timeout_ms", [](auto& d) -> auto& { return d.stall_timeout_ns; }, kMs, 10.0, "ms",
-                          "a tick nobody finishes in this time drops the silent processes"),
+                          "a tick nobody finishes in this time drops whom the stall is blamed on: a silent process, or "
+                          "the sender of a sample lost on the way, not its waiting receivers (docs/protocol.md)"),
       duration<DdsConfig>("startup_timeout_ms", [](auto& d) -> auto& { return d.startup_timeout_ns; }, kMs, 10.0, "ms",
                           "discovery and matching of all processes"),
       text<DdsConfig>("profiles_xml", [](auto& d) -> auto& { return d.profiles_xml; }, "a path",

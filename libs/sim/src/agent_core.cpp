@@ -38,6 +38,11 @@ bool AgentCore::ready(const ClockData& clock) const {
   return consensus_in_.complete_for(clock.tick, clock.live_agents) && sync_in_.complete_for(clock.tick, clock.live_agents);
 }
 
+IdMask AgentCore::missing_senders(const ClockData& clock) const {
+  return consensus_in_.missing_senders(clock.tick, clock.live_agents) |
+         sync_in_.missing_senders(clock.tick, clock.live_agents);
+}
+
 AgentPublish AgentCore::handle(const ClockData& clock, const MeasurementData& m) {
   input_.clock = clock;
   input_.measurement = m;

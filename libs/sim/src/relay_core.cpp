@@ -17,6 +17,10 @@ void RelayCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.
 
 bool RelayCore::ready(const ClockData& clock) const { return sync_in_.complete_for(clock.tick, clock.live_agents); }
 
+IdMask RelayCore::missing_senders(const ClockData& clock) const {
+  return sync_in_.missing_senders(clock.tick, clock.live_agents);
+}
+
 BreakerDecision RelayCore::handle(const ClockData& clock) {
   input_.clock = clock;
   sync_in_.release(clock.tick, clock.live_agents, input_.sides);

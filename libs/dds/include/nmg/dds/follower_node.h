@@ -24,6 +24,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
 #include "nmg/core/coalescing_runner.h"
+#include "nmg/core/test_hooks.h"
 #include "nmg/dds/liveness.h"
 #include "nmg/dds/node_runtime.h"
 #include "nmg/recording/event_log.h"
@@ -57,6 +58,9 @@ class FollowerNode {
   Tick next_tick() const { return next_tick_; }
   // Handles tick `clock.tick` if all its inputs are in; false to wait.
   virtual bool try_handle(const sim::ClockData& clock) = 0;
+  // After try_handle said wait: the agents whose samples due by clock.tick are
+  // not all in (reported in the heartbeats: a stall is blamed on them).
+  virtual IdMask missing_senders(const sim::ClockData& clock) const = 0;
   virtual void finish() {}
 
   // A reader of a per-tick input (clock, measurement, neighbour samples),
@@ -78,6 +82,7 @@ class FollowerNode {
 
   const Scenario& scenario_;
   ProcessId self_;
+  const TestHooks test_hooks_ = TestHooks::from_environment();  // docs/faults.md, "Test hooks"
 
  private:
   class PokeOnData : public fdds::DataReaderListener {
@@ -105,6 +110,8 @@ class FollowerNode {
   void out_of_run(const sim::ClockData& c);
   // Under the runner's lock. Takes every input and handles every tick it can.
   void step();
+  // The test hook `hang`: never returns (the launcher's SIGTERM and the 2 s alarm end the process).
+  [[noreturn]] void hang(Tick k);
   // Under the runner's lock, in the main thread: stop, plant lost, stall.
   void keep_house();
   // Under the runner's lock: logs why, then end_run(code).

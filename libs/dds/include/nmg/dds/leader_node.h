@@ -48,6 +48,9 @@ class LeaderNode {
   bool handle_control_and_liveness();
   void resend_to_joiners();
   void drop(ProcessId who, const std::string& reason);
+  // The stall timeout ran out: drops the silent processes, or the senders of
+  // samples lost on the way (their receivers' heartbeats say whose), stall_blame.h.
+  void drop_whom_the_stall_is_blamed_on();
   void publish_breaker_changes(const std::vector<sim::BreakerChange>& changes);
   void write_timing() const;
   void wait_until_the_final_clock_is_delivered();

@@ -4,13 +4,19 @@
 // MANUAL_BY_TOPIC liveliness; a watcher learns which writer is which process
 // from the heartbeats and reports the ones whose lease ran out. On Fast DDS
 // 2.9 AUTOMATIC liveliness misses a killed participant (brief section 6).
+// Liveliness is tied to progress: a beat is left out while the owner's tick
+// handler has been busy for a whole heartbeat period without finishing a
+// tick, so a process wedged inside its handler loses its lease like a
+// stopped one, while one that waits for its inputs keeps it.
 #include <atomic>
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
+#include "nmg/core/stall_blame.h"
 #include "nmg/dds/dds_context.h"
 #include "nmgPubSubTypes.h"
 
@@ -22,12 +28,25 @@ class HeartbeatPublisher {
   ~HeartbeatPublisher();
   HeartbeatPublisher(const HeartbeatPublisher&) = delete;
   HeartbeatPublisher& operator=(const HeartbeatPublisher&) = delete;
-  // The owner's progress, stamped into each heartbeat's header (any thread).
-  void set_tick(Tick k) { tick_.store(k); }
+  // The owner's progress, stamped into each heartbeat's header (any thread):
+  // the next tick it will handle and the agents whose samples due by that
+  // tick it still misses (whom a stall is blamed on, stall_blame.h).
+  void set_progress(Tick next_tick, IdMask missing_samples_of = 0);
+  void set_tick(Tick k) { set_progress(k); }
+  // The owner's tick handler started, or finished a tick and goes on (any thread).
+  void handler_busy();
+  // The tick handler returned.
+  void handler_idle() { busy_since_ns_.store(kIdle); }
 
  private:
+  static constexpr std::int64_t kIdle = -1;
   void run();
-  std::atomic<Tick> tick_{0};
+  // Not when the handler has been busy since before the previous beat.
+  bool making_progress(std::int64_t now_ns) const;
+  std::mutex progress_mutex_;  // tick_ and missing_ change together
+  Tick tick_ = 0;
+  IdMask missing_ = 0;
+  std::atomic<std::int64_t> busy_since_ns_{kIdle};
   Writer<msg::Heartbeat> writer_;
   ProcessId self_;
   std::int64_t period_ns_;
@@ -49,6 +68,8 @@ class LivenessWatch : public fdds::DataReaderListener {
   // Learns writers from heartbeats and returns the watched processes that
   // lost liveliness since the last call. Main-loop thread only.
   std::vector<ProcessId> poll_lost();
+  // What `who`'s newest heartbeat (taken by poll_lost) said, if any came.
+  std::optional<FollowerReport> report_of(ProcessId who) const;
   // `who` was killed on schedule: the lease of its current writer running out
   // is expected and must not count against the process that replaces it.
   void forget(ProcessId who);
@@ -59,6 +80,7 @@ class LivenessWatch : public fdds::DataReaderListener {
   std::vector<ProcessId> watched_;
   std::map<fdds::InstanceHandle_t, ProcessId> writer_of_;
   std::map<ProcessId, fdds::InstanceHandle_t> newest_writer_;  // the last to send a heartbeat
+  std::map<ProcessId, FollowerReport> reports_;
   std::mutex mutex_;
   std::vector<fdds::InstanceHandle_t> lost_handles_;  // filled by the DDS thread
   // Last: its listener (this object) may be called as soon as it exists.

@@ -35,6 +35,8 @@ class AgentCore {
 
   // Every sample the link model makes due by clock.tick from every live source is in.
   bool ready(const ClockData& clock) const;
+  // The live sources whose samples due by clock.tick are not all in.
+  IdMask missing_senders(const ClockData& clock) const;
   AgentPublish handle(const ClockData& clock, const MeasurementData& m);
 
   const AgentModel& logic() const { return *logic_; }

@@ -28,12 +28,16 @@ class PeerInboxSet {
   }
 
   // Every live sender's samples due by the tick are in.
-  bool complete_for(Tick k, IdMask live) const {
+  bool complete_for(Tick k, IdMask live) const { return missing_senders(k, live) == 0; }
+
+  // The live senders whose samples due by the tick are not all in (whom a stall is blamed on).
+  IdMask missing_senders(Tick k, IdMask live) const {
+    IdMask missing = 0;
     for (std::size_t i = 0; i < boxes_.size(); ++i) {
       if (!mask_has(live, boxes_[i].sender().id) || live_through_[i] != k - 1) continue;  // out, or starting afresh
-      if (!boxes_[i].complete_for(k)) return false;
+      if (!boxes_[i].complete_for(k)) missing |= id_bit(boxes_[i].sender().id);
     }
-    return true;
+    return missing;
   }
 
   // Releases what is due by tick k into `views` (reused: no allocation once

@@ -21,6 +21,8 @@ class RelayCore {
 
   void on_sync(Tick send_tick, const SyncData& s);
   bool ready(const ClockData& clock) const;
+  // The live IBRs whose sync samples due by clock.tick are not all in.
+  IdMask missing_senders(const ClockData& clock) const;
   // The close decision for this tick, and whether its open is a trip.
   BreakerDecision handle(const ClockData& clock);
 
