@@ -4,7 +4,8 @@ include(GoogleTest)
 # nmg_add_test(name SOURCES ... LIBS ...): one GoogleTest executable, its
 # cases registered with CTest one by one.
 function(nmg_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # SERIAL: the tests run alone (ctest -j gives them the machine to themselves).
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -18,8 +19,12 @@ function(nmg_add_test name)
   target_compile_definitions(${name} PRIVATE
     NMG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NMG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     NMG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial})
 endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -11,6 +11,16 @@ nmg_add_test(integration_tests
   TIMEOUT 240)
 add_dependencies(integration_tests nmg)
 
+# Two runs beside a busy loop per core (starvation_test.cpp): alone, since the
+# loops would slow the tests beside it; `ctest -LE starvation` leaves it out.
+nmg_add_test(starvation_tests
+  SOURCES nmg_process.cpp starvation_test.cpp
+  LIBS nmg_launcher nlohmann_json::nlohmann_json
+  LABELS starvation
+  TIMEOUT 240
+  SERIAL)
+add_dependencies(starvation_tests nmg)
+
 # A stray writer on a run's domain, for WhoMayWrite (writer_owner_run_test.cpp).
 add_executable(nmg_intruder intruder.cpp)
 target_link_libraries(nmg_intruder PRIVATE nmg_dds nmg_idl fastrtps fastcdr)
