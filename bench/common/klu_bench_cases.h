@@ -38,8 +38,14 @@ class BareKlu {
         x_(b_.size()) {
     solver_.factor();
   }
-  // Restores the right-hand side and solves in place; returns the solution.
+  // Restores the right-hand side and solves in place with klu_solve; returns the solution.
   const std::vector<double>& solve() {
+    std::copy(b_.begin(), b_.end(), x_.begin());
+    solver_.klu_solve_in_place(x_);
+    return x_;
+  }
+  // The same with the solve specialised to the factors' pattern (the one the EMT step uses).
+  const std::vector<double>& solve_fixed_pattern() {
     std::copy(b_.begin(), b_.end(), x_.begin());
     solver_.solve_in_place(x_);
     return x_;
@@ -57,6 +63,13 @@ inline void run_bare_klu_solve(benchmark::State& state, emt::Simulation& sim, do
   warm_up(sim);
   BareKlu klu(sim, min_rcond);
   for (auto _ : state) benchmark::DoNotOptimize(klu.solve().data());
+}
+
+// The same solve specialised to the fixed pattern (nmg/sparse/fixed_pattern_lu.hpp).
+inline void run_fixed_pattern_solve(benchmark::State& state, emt::Simulation& sim, double min_rcond) {
+  warm_up(sim);
+  BareKlu klu(sim, min_rcond);
+  for (auto _ : state) benchmark::DoNotOptimize(klu.solve_fixed_pattern().data());
 }
 
 // One bare klu_refactor per iteration, of the simulation's matrix as built (no warm-up).

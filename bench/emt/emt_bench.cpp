@@ -29,6 +29,11 @@ void BM_BareKluSolve(benchmark::State& state) {
   nmg::bench::run_bare_klu_solve(state, *f.sim, kMinRcond);
 }
 
+void BM_FixedPatternSolve(benchmark::State& state) {
+  SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
+  nmg::bench::run_fixed_pattern_solve(state, *f.sim, kMinRcond);
+}
+
 void BM_BareKluRefactor(benchmark::State& state) {
   SyntheticFeeder f = make_synthetic_feeder(kBuses, kStep_s);
   nmg::bench::run_bare_klu_refactor(state, *f.sim, kMinRcond);
@@ -47,6 +52,7 @@ void BM_BreakerEventAndStep(benchmark::State& state, SwitchingDamping damping) {
 
 BENCHMARK(BM_EmtStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareKluSolve)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FixedPatternSolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareKluRefactor)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BreakerEventAndStep, cda, SwitchingDamping::critical_damping_adjustment)
     ->Unit(benchmark::kMicrosecond);
@@ -64,7 +70,9 @@ int main(int argc, char** argv) {
   const double refactor = times.time("BM_BareKluRefactor");
   const double event = times.time("BM_BreakerEventAndStep/cda");
   const double event_trapezoidal = times.time("BM_BreakerEventAndStep/trapezoidal");
+  const double fixed = times.time("BM_FixedPatternSolve");
   if (step > 0 && solve > 0) std::printf("EMT step / bare klu_solve = %.2f (goal <= 2)\n", step / solve);
+  if (fixed > 0 && solve > 0) std::printf("fixed-pattern solve / bare klu_solve = %.2f\n", fixed / solve);
   if (event > 0 && step > 0) {
     std::printf("switching step with CDA / normal step = %.2f; breaker event cost (event+step - step) = %.2f us, "
                 "bare klu_refactor = %.2f us\n",

@@ -1,15 +1,23 @@
 // EMT plant alone, fixed references (omega nominal, V nominal, delta 0), black start:
-//  1. wall time of `seconds` simulated (default 10) with the averaged bridge at 20 us (goal
-//     <= 5 s) and the switching bridge at 5 us, as real-time factors;
-//  2. the EMT step with 7 inverters as a ratio to one bare klu_solve of the same matrix;
-//  3. the step that applies or clears a short against an ordinary step.
+//  1. the EMT step with 7 inverters (averaged 20 us, switching 5 us) as a ratio to one bare
+//     klu_solve of the same matrix, and the solve specialised to the fixed pattern (the one the
+//     step uses, nmg/sparse/fixed_pattern_lu.hpp) as a ratio to klu_solve;
+//  2. the step that applies or clears a short against an ordinary step;
+//  3. wall time of `seconds` simulated (default 10) with the averaged bridge at 20 us and the
+//     switching bridge at 5 us, and the real-time factor = simulated / wall seconds (> 1:
+//     faster than real time; the same meaning as summary.json's real_time_factor).
 // Usage: nmg_emt_plant_bench [seconds]
+//        nmg_emt_plant_bench --profile averaged|switching [periods]: only 0.2 s of black start,
+//        then `periods` control periods (default 100) in profiled_periods(), for
+//        valgrind --tool=callgrind --toggle-collect='*profiled_*' (docs/emt.md); then as many
+//        bare klu_solve and fixed-pattern solves of the same matrix (profiled_*_solves).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "nmg/emt_plant/emt_plant_model.hpp"
@@ -54,29 +62,89 @@ void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t
   fixed_references(plant);
   const double wall_s = run_periods(plant, seconds);
   const double simulated_s = static_cast<double>(plant.time_ns()) * 1e-9;
-  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall (build %.3f s): real-time factor %.3f, %.2f us/step\n",
-              name, static_cast<long long>(step_ns / 1000), simulated_s, wall_s, build_s, wall_s / simulated_s,
+  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall (build %.3f s): "
+              "real-time factor (simulated / wall) %.3f, %.2f us/step\n",
+              name, static_cast<long long>(step_ns / 1000), simulated_s, wall_s, build_s, simulated_s / wall_s,
               wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
 }
 
-void step_ratio_case() {
-  EmtPlantModel plant(config(inverter::BridgeModel::averaged, 20'000));
+// Mean wall time per call of f, in microseconds.
+template <class F>
+double microseconds_per_call(F&& f, int calls) {
+  const Clock::time_point t0 = Clock::now();
+  for (int k = 0; k < calls; ++k) f();
+  return seconds_since(t0) / calls * 1e6;
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// Medians over 7 rounds; the rounds alternate between the three cases, so a burst of load on
+// the shared machine hits all of them alike.
+void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_t step_ns) {
+  EmtPlantModel plant(config(bridge, step_ns));
   fixed_references(plant);
   run_periods(plant, 0.2);  // past the black start
-  constexpr int kPeriods = 100;  // 55'500 steps
-  const double step_us = run_periods(plant, kPeriods * kControlPeriod_ns * 1e-9) / (kPeriods * 555.0) * 1e6;
-
+  const std::int64_t steps_per_period = kControlPeriod_ns / step_ns;
   // The same matrix alone, with its own factors; the rhs copy is in the time, as in bench/feeder.
   nmg::bench::BareKlu klu(plant.simulation(), 1e-14);
-  constexpr int kSolves = 50'000;
+  const int solves = static_cast<int>(20 * steps_per_period);
   double sink = 0.0;
-  const Clock::time_point t0 = Clock::now();
-  for (int k = 0; k < kSolves; ++k) sink += klu.solve()[0];
-  const double solve_us = seconds_since(t0) / kSolves * 1e6;
-  std::printf("7 inverters, averaged 20 us: EMT step %.2f us, bare klu_solve %.2f us (%d unknowns, %zu nonzeros): "
-              "ratio %.2f%s\n",
-              step_us, solve_us, plant.simulation().stats().unknowns, plant.simulation().stats().nonzeros,
-              step_us / solve_us, sink == 12345.678 ? " " : "");
+  std::vector<double> step_us, klu_us, fixed_us;
+  for (int round = 0; round < 7; ++round) {
+    step_us.push_back(microseconds_per_call(
+                          [&] { plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns); }, 20) /
+                      static_cast<double>(steps_per_period));
+    klu_us.push_back(microseconds_per_call([&] { sink += klu.solve()[0]; }, solves));
+    fixed_us.push_back(microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, solves));
+  }
+  const double step = median_of(step_us), bare = median_of(klu_us), fixed = median_of(fixed_us);
+  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros; median of 7 rounds): EMT step %.2f us, bare "
+              "klu_solve %.2f us, fixed-pattern solve %.2f us: EMT step / klu_solve %.2f, fixed-pattern solve / "
+              "klu_solve %.2f%s\n",
+              name, static_cast<long long>(step_ns / 1000), plant.simulation().stats().unknowns,
+              plant.simulation().stats().nonzeros, step, bare, fixed, step / bare, fixed / bare,
+              sink == 12345.678 ? " " : "");
+}
+
+// What callgrind measures (--toggle-collect='*profiled_periods*'): whole control periods.
+[[gnu::noinline]] void profiled_periods(EmtPlantModel& plant, int periods) {
+  for (int k = 0; k < periods; ++k) plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns);
+}
+
+// The same matrix's bare solves, for callgrind (--toggle-collect='*profiled_*_solves*').
+[[gnu::noinline]] double profiled_klu_solves(nmg::bench::BareKlu& klu, int solves) {
+  double sink = 0.0;
+  for (int k = 0; k < solves; ++k) sink += klu.solve()[0];
+  return sink;
+}
+
+[[gnu::noinline]] double profiled_fixed_pattern_solves(nmg::bench::BareKlu& klu, int solves) {
+  double sink = 0.0;
+  for (int k = 0; k < solves; ++k) sink += klu.solve_fixed_pattern()[0];
+  return sink;
+}
+
+int profile_case(const char* which, int periods) {
+  const bool switching = std::string_view(which) == "switching";
+  if (!switching && std::string_view(which) != "averaged") {
+    std::fprintf(stderr, "nmg_emt_plant_bench: --profile takes averaged or switching, not '%s'\n", which);
+    return 2;
+  }
+  const std::int64_t step_ns = switching ? 5'000 : 20'000;
+  EmtPlantModel plant(config(switching ? inverter::BridgeModel::switching : inverter::BridgeModel::averaged, step_ns));
+  fixed_references(plant);
+  run_periods(plant, 0.2);
+  const std::int64_t before = plant.simulation().step_index();
+  profiled_periods(plant, periods);
+  const std::int64_t steps = plant.simulation().step_index() - before;
+  nmg::bench::BareKlu klu(plant.simulation(), 1e-14);
+  const double sink = profiled_klu_solves(klu, static_cast<int>(steps)) + profiled_fixed_pattern_solves(klu, static_cast<int>(steps));
+  std::printf("profiled %lld steps (%s, %lld us), then as many bare klu_solve and fixed-pattern solves%s\n",
+              static_cast<long long>(steps), which, static_cast<long long>(step_ns / 1000), sink == 12345.678 ? " " : "");
+  return 0;
 }
 
 // Issue 13: the step that applies or clears a short (restamp, numeric refactorization and the
@@ -105,11 +173,7 @@ void fault_event_case() {
     plant.advance(t, t + 20'000);
     (event ? event_us : normal_us).push_back(seconds_since(t0) * 1e6);
   }
-  const auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  const double e = median(event_us), n = median(normal_us);
+  const double e = median_of(event_us), n = median_of(normal_us);
   std::printf("short applied or cleared (%zu events): step %.2f us, ordinary step %.2f us: ratio %.2f\n",
               event_us.size(), e, n, e / n);
 }
@@ -119,8 +183,10 @@ void fault_event_case() {
 
 int main(int argc, char** argv) {
   using namespace nmg::emt_plant::bench;
+  if (argc > 2 && std::string_view(argv[1]) == "--profile") return profile_case(argv[2], argc > 3 ? std::atoi(argv[3]) : 100);
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-  step_ratio_case();
+  step_ratio_case("averaged", nmg::inverter::BridgeModel::averaged, 20'000);
+  step_ratio_case("switching", nmg::inverter::BridgeModel::switching, 5'000);
   fault_event_case();
   real_time_case("averaged", nmg::inverter::BridgeModel::averaged, 20'000, seconds);
   real_time_case("switching", nmg::inverter::BridgeModel::switching, 5'000, seconds);

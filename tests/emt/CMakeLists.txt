@@ -5,6 +5,7 @@ nmg_add_test(nmg_emt_tests
     controlled_source_test.cpp
     critical_damping_test.cpp
     error_paths_test.cpp
+    fixed_pattern_solve_test.cpp
     line_section_test.cpp
     phasor_test.cpp
     power_balance_test.cpp

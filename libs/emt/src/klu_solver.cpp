@@ -3,12 +3,14 @@
 #include <string>
 
 #include "nmg/emt/errors.hpp"
+#include "nmg/sparse/fixed_pattern_lu.hpp"
 #include "nmg/sparse/klu_factors.hpp"
 
 namespace nmg::emt {
 
 struct KluSolver::Klu : sparse::KluFactors<double> {
   using sparse::KluFactors<double>::KluFactors;
+  sparse::FixedPatternLu fixed;  // the factors copied out after every (re)factorization
 };
 
 KluSolver::KluSolver(SparseSystem& system, double min_rcond)
@@ -40,6 +42,9 @@ void KluSolver::check(sparse::FactorOutcome outcome, const char* what) {
   singular_col_ = klu_->singular_column();
   switch (outcome) {
     case sparse::FactorOutcome::ok:
+      if (!klu_->fixed.load(klu_->symbolic(), klu_->numeric(), klu_->common()))
+        throw SolverError(std::string("klu_extract after ") + what + " failed with KLU status " +
+                          std::to_string(klu_->status()));
       return;
     case sparse::FactorOutcome::singular:
       throw SingularMatrixError(std::string(what) + ": zero pivot, the matrix is singular");
@@ -51,7 +56,9 @@ void KluSolver::check(sparse::FactorOutcome outcome, const char* what) {
   }
 }
 
-void KluSolver::solve_in_place(std::span<double> rhs) { klu_->solve_in_place(rhs.data()); }
+void KluSolver::solve_in_place(std::span<double> rhs) { klu_->fixed.solve_in_place(rhs.data()); }
+
+void KluSolver::klu_solve_in_place(std::span<double> rhs) { klu_->solve_in_place(rhs.data()); }
 
 double KluSolver::condition_estimate() {
   return klu_->condition_estimate(system_.col_ptr_data(), system_.values_data());

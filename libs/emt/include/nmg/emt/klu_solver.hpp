@@ -1,7 +1,8 @@
 #pragma once
 // The EMT's face of the shared KLU wrapper (nmg/sparse/klu_factors.hpp, which owns the
 // condition-check and refactor-fallback policy) over a SparseSystem: analyze once, factor
-// once, refactor numerically on a topology change, solve in place. A failed check throws
+// once, refactor numerically on a topology change, solve in place (with the factors copied out
+// into a solve specialised to their fixed pattern). A failed check throws
 // (errors.hpp): a zero pivot, naming the column, or a reciprocal condition estimate below
 // the threshold.
 
@@ -29,8 +30,12 @@ class KluSolver {
   /// klu_refactor (same pivot order, no allocation); if a pivot vanished or klu_rcond
   /// fell below fresh_below_rcond, factor() afresh instead. Returns true if it did.
   bool refactor(double fresh_below_rcond = 0.0);
-  /// Solves A x = b in place on rhs (size n). No allocation.
+  /// Solves A x = b in place on rhs (size n) with the factors copied out of KLU after the last
+  /// (re)factorization (nmg/sparse/fixed_pattern_lu.hpp): klu_solve's arithmetic, bit-identical
+  /// result, without its generic parts. No allocation.
   void solve_in_place(std::span<double> rhs);
+  /// The same with klu_solve itself: the reference for tests and benchmarks.
+  void klu_solve_in_place(std::span<double> rhs);
   /// klu_condest of the current factors: 1-norm condition estimate (costs a few solves).
   double condition_estimate();
   double rcond() const { return rcond_; }

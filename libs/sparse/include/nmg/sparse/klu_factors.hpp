@@ -65,6 +65,11 @@ class KluFactors {
   /// Column KLU found singular at the last factor(), or -1.
   int singular_column() const { return singular_col_; }
 
+  /// The KLU objects, for klu_extract (fixed_pattern_lu.hpp); null before analysis / factorization.
+  klu_symbolic* symbolic() { return symbolic_; }
+  klu_numeric* numeric() { return numeric_; }
+  klu_common* common() { return &common_; }
+
  private:
   // std::complex<double> is layout-compatible with double[2] ([complex.numbers]), which is what klu_z_* expect.
   static double* as_doubles(Scalar* p) { return reinterpret_cast<double*>(p); }
