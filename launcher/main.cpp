@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--wall-timeout", run.wall_timeout_s, "stop the run after this many wall seconds (0: never)");
   run_cmd->add_option("--bin-dir", run.bin_dir, "folder of the plant, ibr_agent and breaker_relay executables");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line or closing line");
+  run_cmd->add_flag_callback("--no-plots", [&run] { run.plots = false; },
+                    "results without fig6.png and comtrade/ (most of the results stage's time; sweeps pass it; "
+                    "`nmg report DIR` draws them later)");
   run_cmd->add_flag("--secure", run.secure,
                     "DDS-Security for this run, as `security: {enabled: true}` in the scenario (docs/security.md)");
 
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
                                                   "the metrics in summary.json, fig6.png and comtrade/ "
                                                   "(docs/outputs.md), and print a short summary");
   report_cmd->add_option("dir", report.dir, "the run's output folder (what --out named)")->required();
+  report_cmd->add_flag_callback("--no-plots", [&report] { report.plots = false; }, "metrics and timeseries.csv only");
 
   nmg::launcher::SweepOptions sweep;
   sweep.bin_dir = run.bin_dir;

@@ -54,7 +54,9 @@ int report_command(const ReportOptions& opt) {
   require_file(dir / "plant.csv");
   const Scenario s = load_scenario((dir / "scenario.yaml").string());
   nlohmann::json summary = earlier_summary(dir / "summary.json");
-  const results::RunResults res = results::write_run_results(opt.dir, s, summary.value("completed", false));
+  results::ResultsOptions options;
+  options.plots = opt.plots;
+  const results::RunResults res = results::write_run_results(opt.dir, s, summary.value("completed", false), options);
   results::replace_results_fields(summary, res.summary_fields);
   write_json_file((dir / "summary.json").string(), summary);
   std::vector<std::string> written = res.written;

@@ -6,6 +6,7 @@ namespace nmg::launcher {
 
 struct ReportOptions {
   std::string dir;
+  bool plots = true;  // fig6.gp/png and comtrade/ (off: --no-plots)
 };
 
 // Recomputes timeseries.csv, the metrics in summary.json (keeping the run

@@ -81,9 +81,11 @@ nlohmann::json run_facts(const Scenario& s, const RunOutcome& r) {
   return j;
 }
 
-void add_results(const std::string& out_dir, const Scenario& s, bool completed, nlohmann::json& summary) {
+void add_results(const std::string& out_dir, const Scenario& s, bool completed, bool plots, nlohmann::json& summary) {
   try {
-    const results::RunResults res = results::write_run_results(out_dir, s, completed);
+    results::ResultsOptions options;
+    options.plots = plots;
+    const results::RunResults res = results::write_run_results(out_dir, s, completed, options);
     results::replace_results_fields(summary, res.summary_fields);
     for (const auto& w : res.warnings) std::fprintf(stderr, "nmg: warning: %s\n", w.c_str());
   } catch (const std::exception& e) {
@@ -94,9 +96,9 @@ void add_results(const std::string& out_dir, const Scenario& s, bool completed, 
 
 }  // namespace
 
-void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
+void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r, bool plots) {
   nlohmann::json j = run_facts(s, r);
-  add_results(out_dir, s, r.completed, j);
+  add_results(out_dir, s, r.completed, plots, j);
   write_json_file(out_dir + "/summary.json", j);
 }
 

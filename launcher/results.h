@@ -34,7 +34,8 @@ void merge_events(const std::string& out_dir);
 // summary.json with the run facts, after the results stage (metrics,
 // timeseries.csv, fig6.gp/png, comtrade/). A failing results stage never
 // fails the run: it is a warning on stderr and plot_error / results_error.
-void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r);
+// plots = false: no fig6.gp/png and no comtrade/ (`nmg run --no-plots`, sweeps).
+void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r, bool plots = true);
 void write_json_file(const std::string& path, const nlohmann::json& j);
 
 }  // namespace nmg::launcher

@@ -322,7 +322,7 @@ int run_scenario(const RunOptions& opt) {
     events.log(outcome.ticks_run, outcome.completed ? "run_completed" : "run_incomplete", outcome.incomplete_reason);
   }
   merge_events(opt.out_dir);
-  write_summary(opt.out_dir, s, outcome);
+  write_summary(opt.out_dir, s, outcome, opt.plots);
   if (!opt.quiet) {
     std::fprintf(stderr, "nmg: %s: %s, %lld ticks, %.2f s wall, results in %s\n", s.name.c_str(),
                  outcome.completed ? "completed" : ("INCOMPLETE (" + outcome.incomplete_reason + ")").c_str(),

@@ -14,6 +14,7 @@ struct RunOptions {
   double wall_timeout_s = 0;       // 0: none
   bool quiet = false;
   bool secure = false;             // DDS-Security, as the scenario's security.enabled (docs/security.md)
+  bool plots = true;               // fig6.png and comtrade/ in the results stage (off: --no-plots)
 };
 
 // A run's security folder (secure runs, docs/security.md).

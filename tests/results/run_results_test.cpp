@@ -88,6 +88,21 @@ TEST(RunResults, MergedTimeseriesHasEveryPlantRow) {
   EXPECT_TRUE(lines[4].ends_with(",0,377,1,1,,,,")) << lines[4];
 }
 
+TEST(RunResults, WithoutPlotsWritesTheMetricsAndTimeseriesButNoFigureOrComtrade) {
+  const StandinFolder folder("no_plots");
+  const std::string& dir = folder.tmp.path();
+  write_text(dir + "/fig6.png", "an earlier run's figure");
+  ResultsOptions o = without_gnuplot();
+  o.plots = false;
+  const RunResults r = write_run_results(dir, standin_scenario(), true, o);
+  EXPECT_EQ(r.written, std::vector<std::string>{"timeseries.csv"});
+  EXPECT_TRUE(fs::exists(dir + "/timeseries.csv"));
+  for (const char* f : {"fig6.gp", "fig6.png", "comtrade/nmg.cfg", "comtrade/nmg.dat"}) EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_FALSE(r.summary_fields.contains("plot_error"));  // not drawn on purpose: not an error
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.summary_fields["breaker_close_time_s"]["1"], 0.0222);  // the metrics as with plots
+}
+
 TEST(RunResults, DrawsFig6WithGnuplot) {
   if (!fs::exists("/usr/bin/gnuplot")) GTEST_SKIP() << "no /usr/bin/gnuplot (scripts/install_deps.sh installs it)";
   const StandinFolder folder("gnuplot");

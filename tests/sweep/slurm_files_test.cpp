@@ -35,7 +35,7 @@ TEST(SlurmFiles, TheScriptPicksItsRunByTheTaskIndexAndRunsItAsTheLocalBackend) {
   EXPECT_TRUE(has(s, "sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$sweep/slurm/runs.txt\""));
   EXPECT_TRUE(has(s, "run=\"$sweep/runs/$id\""));
   EXPECT_TRUE(has(s, "timeout --kill-after=" + std::to_string(kKillGraceS) + " 600 '/opt/nmg/bin/nmg' 'run' "
-                     "''\"$run\"'/run.yaml' '--out' ''\"$run\"'' '--quiet' '--in-process' > \"$run/nmg_run.out\" 2>&1"))
+                     "''\"$run\"'/run.yaml' '--out' ''\"$run\"'' '--quiet' '--no-plots' '--in-process' > \"$run/nmg_run.out\" 2>&1"))
       << s;
   EXPECT_TRUE(has(s, "> \"$run/exit_status.tmp\"\nmv \"$run/exit_status.tmp\" \"$run/exit_status\"\n"));
   EXPECT_TRUE(has(s, "cd '/home/u'"));

@@ -160,12 +160,12 @@ TEST(SweepRuns, ExpandsEveryPointWithEverySeed) {
   EXPECT_EQ(back.fields, plan.fields);
 }
 
-TEST(SweepRuns, TheRunCommandIsInProcessUnlessTheModeIsDds) {
+TEST(SweepRuns, TheRunCommandIsInProcessUnlessTheModeIsDdsAndDrawsNoPlots) {
   SweepPlan plan;
   plan.timeout_s = 90;
   const auto in_process = run_arguments("/bin/nmg", "/d/runs/p000-s1", plan);
   EXPECT_EQ(in_process, (std::vector<std::string>{"/bin/nmg", "run", "/d/runs/p000-s1/run.yaml", "--out",
-                                                  "/d/runs/p000-s1", "--quiet", "--in-process"}));
+                                                  "/d/runs/p000-s1", "--quiet", "--no-plots", "--in-process"}));
   plan.mode = RunMode::Dds;
   const auto dds = run_arguments("/bin/nmg", "/d/runs/p000-s1", plan);
   EXPECT_EQ(dds, std::vector<std::string>(in_process.begin(), in_process.end() - 1));

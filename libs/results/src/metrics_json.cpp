@@ -33,7 +33,7 @@ constexpr const char* kResultsFields[] = {
     "p_circulating_w",    "q_circulating_var", "v_dev_pu_max_after_connection",
     "v_dev_pu_max_final", "stable",            "stable_reasons",       "metric_parameters",
     "closings",           "closings_total",    "closings_flagged",     "closings_worst",
-    "plot_error",         "results_error"};
+    "plot_error",         "results_error",     "results_wall_s"};
 
 }  // namespace
 

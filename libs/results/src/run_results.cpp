@@ -1,6 +1,7 @@
 #include "nmg/results/run_results.h"
 
 #include <cctype>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,6 +19,20 @@ namespace nmg::results {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Wall seconds of each part of the stage, for summary.json's results_wall_s (docs/outputs.md).
+class StageClock {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 void write_file(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   std::ofstream out(path, std::ios::binary);
@@ -85,6 +100,7 @@ void remove_earlier_outputs(const fs::path& dir) {
 
 RunResults write_run_results(const std::string& dir, const Scenario& s, bool completed,
                              const ResultsOptions& options) {
+  StageClock clock;
   remove_earlier_outputs(dir);
   const RunTables tables = load_run_tables(dir, s);
   RunResults r;
@@ -92,10 +108,19 @@ RunResults write_run_results(const std::string& dir, const Scenario& s, bool com
   r.summary_fields = metrics_to_json(r.metrics, options.metrics);
   r.summary_fields.update(closings_to_json(tables.closings));
   r.closings = tables.closings;
+  nlohmann::json wall;
+  wall["tables_and_metrics"] = clock.lap();
   write_file(fs::path(dir) / "timeseries.csv", [&](std::ostream& o) { write_merged_timeseries(o, tables, s); });
-  write_comtrade(dir, tables, s, r, options.metrics.f_star_hz);
-  r.written = {"timeseries.csv", "comtrade/nmg.cfg", "comtrade/nmg.dat"};
-  add_fig6(dir, tables, s, options, r);
+  r.written = {"timeseries.csv"};
+  wall["timeseries_csv"] = clock.lap();
+  if (options.plots) {
+    write_comtrade(dir, tables, s, r, options.metrics.f_star_hz);
+    r.written.insert(r.written.end(), {"comtrade/nmg.cfg", "comtrade/nmg.dat"});
+    wall["comtrade"] = clock.lap();
+    add_fig6(dir, tables, s, options, r);
+    wall["fig6"] = clock.lap();
+  }
+  r.summary_fields["results_wall_s"] = wall;
   return r;
 }
 

@@ -40,7 +40,7 @@ SweepPlan expand_runs(const SweepSpec& spec) {
 }
 
 std::vector<std::string> run_arguments(const std::string& nmg, const std::string& run_dir, const SweepPlan& plan) {
-  std::vector<std::string> argv{nmg, "run", run_dir + "/run.yaml", "--out", run_dir, "--quiet"};
+  std::vector<std::string> argv{nmg, "run", run_dir + "/run.yaml", "--out", run_dir, "--quiet", "--no-plots"};
   if (plan.mode == RunMode::InProcess) argv.push_back("--in-process");
   return argv;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The results stage of a run (and of `nmg report`): from the time series in
-// a run folder, compute the metrics and write timeseries.csv,
-// comtrade/nmg.cfg + nmg.dat, fig6.gp and fig6.png into the folder.
+// a run folder, compute the metrics and write timeseries.csv, and unless
+// ResultsOptions::plots is off, comtrade/nmg.cfg + nmg.dat, fig6.gp and fig6.png.
 #include <string>
 #include <vector>
 
@@ -15,6 +15,9 @@ namespace nmg::results {
 struct ResultsOptions {
   MetricParams metrics;
   std::string gnuplot = "/usr/bin/gnuplot";  // Debian's gnuplot-nox (scripts/install_deps.sh)
+  // fig6.gp + fig6.png (gnuplot) and comtrade/: most of the stage's time (docs/outputs.md,
+  // "Results stage cost"); off for `nmg run --no-plots` and in sweeps. `nmg report` draws them later.
+  bool plots = true;
 };
 
 struct RunResults {

@@ -33,7 +33,9 @@ struct SweepPlan {
 // Points in the file's order with the last field changing fastest, seeds innermost.
 SweepPlan expand_runs(const SweepSpec& spec);
 
-// The command that runs one run in its folder (`nmg run`, quiet; in one process unless the mode is dds).
+// The command that runs one run in its folder (`nmg run`, quiet, --no-plots: a run's fig6.png and
+// COMTRADE cost more than its metrics and a sweep draws its own plots; `nmg report RUN_DIR` draws
+// them for one run later; in one process unless the mode is dds).
 // No --wall-timeout: the backend's SIGTERM at the timeout stops a DDS run as cleanly (its processes
 // ended, /dev/shm cleaned, summary written), and the run is then recorded as timed out, not failed.
 std::vector<std::string> run_arguments(const std::string& nmg, const std::string& run_dir, const SweepPlan& plan);
