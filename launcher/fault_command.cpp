@@ -9,6 +9,8 @@
 
 #include "launch_plan.h"
 #include "nmg/core/input_error.h"
+#include "nmg/recording/short_requests.h"
+#include "nmg/scenario/scenario_loader.h"
 
 namespace nmg::launcher {
 
@@ -44,6 +46,15 @@ int fault_command(const FaultCommandOptions& opt) {
   if (launcher == table.end() || ::kill(launcher->get<pid_t>(), 0) != 0) {
     throw InputError(table_path, "launcher", "the run in " + opt.dir + " is not running");
   }
+  if (opt.action == "short") {
+    if (!opt.process.empty()) throw InputError("(command line)", "process", "a short takes no process: --bus and --phases");
+    const Scenario s = load_scenario(opt.dir + "/scenario.yaml");
+    const OnDemandShort r = make_on_demand_short(s, opt.short_fault, "(command line)");
+    recording::write_short_request(opt.dir, r);
+    std::printf("nmg: asked the plant for a short at bus %s phases %s (on demand; not reproducible)\n",
+                r.fault.bus.c_str(), phases_text(r.fault).c_str());
+    return 0;
+  }
   const bool follower = opt.process.rfind("agent", 0) == 0 || opt.process.rfind("relay", 0) == 0;
   const auto entry = table.find(opt.process);
   if (!follower || entry == table.end()) {
@@ -58,7 +69,7 @@ int fault_command(const FaultCommandOptions& opt) {
     return 0;
   }
   const int sig = opt.action == "kill" ? SIGKILL : opt.action == "pause" ? SIGSTOP : opt.action == "resume" ? SIGCONT : 0;
-  if (sig == 0) throw InputError("(command line)", "action", "must be kill, pause, resume or restart, not '" + opt.action + "'");
+  if (sig == 0) throw InputError("(command line)", "action", "must be kill, pause, resume, restart or short, not '" + opt.action + "'");
   if (::kill(pid, sig) != 0) throw InputError(table_path, opt.process, "process " + std::to_string(pid) + " is gone");
   std::printf("nmg: %s %s (pid %d)\n", opt.action.c_str(), opt.process.c_str(), pid);
   return 0;

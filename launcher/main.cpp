@@ -125,10 +125,19 @@ int main(int argc, char** argv) {
 
   nmg::launcher::FaultCommandOptions fault;
   auto* fault_cmd = app.add_subcommand("fault", "A fault on demand against a running NMG: kill, pause or resume an "
-                                                "agent or relay, or restart a dead agent (docs/faults.md)");
+                                                "agent or relay, restart a dead agent, or short a bus the scenario "
+                                                "declared in fault_points (docs/faults.md)");
   fault_cmd->add_option("dir", fault.dir, "the running run's --out folder")->required();
-  fault_cmd->add_option("action", fault.action, "kill | pause | resume | restart")->required();
-  fault_cmd->add_option("process", fault.process, "agent<i> or relay<b>")->required();
+  fault_cmd->add_option("action", fault.action, "kill | pause | resume | restart | short")->required();
+  fault_cmd->add_option("process", fault.process, "agent<i> or relay<b> (not with short)");
+  fault_cmd->add_option("--bus", fault.short_fault.bus, "short: the bus, one of the scenario's fault_points");
+  fault_cmd->add_option("--phases", fault.short_fault.phases, "short: faulted phases, g to ground (ag, bc, abg, abc)");
+  fault_cmd->add_option("--r-ohm", fault.short_fault.r_ohm, "short: each phase to the fault point, ohm (default 0)");
+  double short_r_ground_ohm = 0.0, short_duration_s = 0.0;
+  auto* r_ground_opt =
+      fault_cmd->add_option("--r-ground-ohm", short_r_ground_ohm, "short: fault point to ground, ohm (with g)");
+  auto* duration_opt = fault_cmd->add_option("--duration-s", short_duration_s,
+                                             "short: how long it stays on (default: to the end of the run)");
 
   nmg::launcher::ServedLoadOptions served;
   auto* served_cmd = app.add_subcommand("served-load", "Print each islanded microgrid's served load at V* and f* "
@@ -184,7 +193,11 @@ int main(int argc, char** argv) {
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*fs_cmd) return nmg::launcher::faultstudy_command(fs);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
-    if (*fault_cmd) return nmg::launcher::fault_command(fault);
+    if (*fault_cmd) {
+      if (r_ground_opt->count() > 0) fault.short_fault.r_ground_ohm = short_r_ground_ohm;
+      if (duration_opt->count() > 0) fault.short_fault.duration_s = short_duration_s;
+      return nmg::launcher::fault_command(fault);
+    }
     if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
     if (*params_cmd) return nmg::launcher::params_command(params);

@@ -27,6 +27,7 @@
 #include "nmg/models/model_checks.h"
 #include "nmg/recording/output_files.h"
 #include "nmg/recording/progress_file.h"
+#include "nmg/recording/short_requests.h"
 #include "results.h"
 #include "security_material.h"
 #include "nmg/dds/shm_cleanup.h"
@@ -51,6 +52,7 @@ void prepare_out_dir(const std::string& dir) {
     if (ext == ".csv" || ext == ".jsonl" || ext == ".json" || ext == ".log") fs::remove(e.path());
   }
   fs::remove_all(security_dir_of(dir));
+  fs::remove_all(recording::short_requests_dir(dir));  // an earlier run's would act at tick 0
 }
 
 // A child's last line of output: a process that fails at start says why there
@@ -309,6 +311,9 @@ int run_scenario(const RunOptions& opt) {
     recording::EventLog events(recording::events_path(opt.out_dir, {Role::Launcher, 0}), "launcher", epoch, s.clock());
     if (opt.in_process) {
       outcome.in_process = true;
+      // What `nmg fault DIR short` checks: the run's launcher (here, the whole run) is alive.
+      std::ofstream(opt.out_dir + "/processes.json") << nlohmann::json{{"launcher", getpid()}, {"in_process", true}}.dump(2)
+                                                     << "\n";
       const auto t0 = SteadyClock::now();
       const models::InProcessStats stats = models::run_in_process(s, opt.out_dir, epoch);
       outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();

@@ -7,7 +7,8 @@ add_library(nmg_recording STATIC
   src/waveform_recorder.cpp
   src/event_log.cpp
   src/output_files.cpp
-  src/progress_file.cpp)
+  src/progress_file.cpp
+  src/short_requests.cpp)
 target_include_directories(nmg_recording PUBLIC include)
 target_link_libraries(nmg_recording PUBLIC nmg_sim nmg_core PRIVATE nlohmann_json::nlohmann_json)
 nmg_set_warnings(nmg_recording)

@@ -7,6 +7,7 @@ add_library(nmg_scenario STATIC
   src/scenario_parameters.cpp
   src/yaml_extends.cpp
   src/fault_loader.cpp
+  src/on_demand_short.cpp
   src/scenario_loader.cpp
   src/scenario_checks.cpp
   src/wiring.cpp)

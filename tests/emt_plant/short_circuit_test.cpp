@@ -50,7 +50,7 @@ struct FaultRun {
 template <class Want>
 FaultRun run_short(const ShortCircuit& s, Want want) {
   feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
-  ShortCircuits shorts(c, {s}, kStepNs);
+  ShortCircuits shorts(c, {s}, {}, kStepNs);
   ShortCircuitMonitor monitor(shorts, {}, samples_per_cycle(kStepNs, 60.0));
   emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
   sim.initialize_zero_state();
@@ -136,7 +136,7 @@ TEST(ShortCircuit, DcOffsetOfAFaultAtAKnownPointOnTheWaveIsTheRlTransient) {
   // the worst case for the offset of an inductive circuit. 12.5 ms is 625 steps.
   const ShortCircuit s{.bus = "f", .phases = {true, false, false}, .grounded = true, .r_ohm = 0.0,
                        .r_ground_ohm = 0.0, .on_ns = 12'500'000, .off_ns = 200'000'000};
-  ShortCircuits shorts(c, {s}, kStepNs);
+  ShortCircuits shorts(c, {s}, {}, kStepNs);
   emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
   sim.initialize_zero_state();
   const double r_loop = kR + 2.0 * kBoltedFaultOhm, tau_s = kL / r_loop;
@@ -169,7 +169,7 @@ TEST(ShortCircuit, RefusesWhatDoesNotFitTheFeeder) {
   const auto error = [](ShortCircuit s) -> std::string {
     feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
     try {
-      ShortCircuits shorts(c, {s}, kStepNs);
+      ShortCircuits shorts(c, {s}, {}, kStepNs);
     } catch (const ShortCircuitError& e) {
       EXPECT_EQ(e.index, 0u);
       return e.what();
@@ -186,6 +186,80 @@ TEST(ShortCircuit, RefusesWhatDoesNotFitTheFeeder) {
   s = short_at_f({true, true, false}, false, 0.0, 0.0);
   s.off_ns = s.on_ns;
   EXPECT_NE(error(s).find("cleared after"), std::string::npos);
+}
+
+// An on-demand short at a declared fault point (nmg fault DIR short): its paths are in the
+// matrix from the start, so the request only sets the resistances and the window; the same
+// point takes a second, different short after the first clears, each measured afresh.
+TEST(ShortCircuit, AFaultPointTakesOnDemandShortsOneAfterAnotherWithTheirOwnResistances) {
+  feeder::AssembledCircuit c = feeder::build_emt_circuit(source_and_bus());
+  ShortCircuits shorts(c, {}, {"f"}, kStepNs);
+  ASSERT_EQ(shorts.size(), 1u);
+  ASSERT_EQ(shorts.scheduled_count(), 0u);
+  ShortCircuitMonitor monitor(shorts, {}, samples_per_cycle(kStepNs, 60.0));
+  emt::Simulation sim(std::move(c.circuit), {.step_s = kStepNs * 1e-9});
+  sim.initialize_zero_state();
+  const auto unknowns = sim.system().size();
+  const std::size_t nonzeros = sim.system().nonzeros();
+  // SLG on a with 0.5 + 1.5 ohm over [10, 30) ms, then LL b-c with 0.25 ohm over [40, 60) ms.
+  const ShortCircuit slg = short_at_f({true, false, false}, true, 0.5, 1.5);
+  ShortCircuit ll = short_at_f({false, true, true}, false, 0.25, 0.0);
+  ll.on_ns = 40'000'000;
+  ll.off_ns = 60'000'000;
+  ASSERT_EQ(shorts.start_on_demand(0, slg), "");
+  double worst_slg = 0.0, worst_ll = 0.0, worst_idle = 0.0;
+  sim::ShortMeasurement first;
+  for (int k = 0; k < 3500; ++k) {
+    if (k == 1750) {
+      first = monitor.measurement(0);
+      // Busy until cleared: a second request meanwhile is refused, and so is a phase the bus lacks.
+      EXPECT_EQ(shorts.start_on_demand(0, ll), "");
+    }
+    if (k == 600) EXPECT_NE(shorts.start_on_demand(0, ll).find("has not cleared"), std::string::npos);
+    shorts.apply_due(sim);
+    sim.step();
+    const double t = sim.time_s();
+    const std::array<double, 3> i = shorts.current_a(0);
+    const bool on = shorts.active(0);
+    if (on && t < 0.035) worst_slg = std::max(worst_slg, std::abs(i[0] - source_v(0, t) / (kSourceOhm + 0.5 + 1.5)));
+    if (on && t > 0.035) {
+      const double i_b = (source_v(1, t) - source_v(2, t)) / (2.0 * kSourceOhm + 2.0 * 0.25);
+      worst_ll = std::max({worst_ll, std::abs(i[1] - i_b), std::abs(i[2] + i_b)});
+    }
+    if (!on) worst_idle = std::max({worst_idle, std::abs(i[0]), std::abs(i[1]), std::abs(i[2])});
+    monitor.after_step();
+  }
+  EXPECT_LT(worst_slg, 1e-2);  // Ohm's law to the open paths' mA leak, as the scheduled shorts
+  EXPECT_LT(worst_ll, 1e-2);
+  EXPECT_LT(worst_idle, 1e-2);
+  const double slg_peak = kPeakV / 4.0, ll_peak = std::sqrt(3.0) * kPeakV / 4.5;
+  EXPECT_NEAR(first.peak_current_a[0], slg_peak, 1e-3 * slg_peak);
+  EXPECT_TRUE(std::isnan(first.peak_current_a[1]));
+  const sim::ShortMeasurement second = monitor.measurement(0);
+  EXPECT_TRUE(std::isnan(second.peak_current_a[0]));  // not faulted this time: measured afresh
+  EXPECT_NEAR(second.peak_current_a[1], ll_peak, 1e-3 * ll_peak);
+  EXPECT_EQ(sim.system().size(), unknowns);  // the pattern as built: no node, no entry added
+  EXPECT_EQ(sim.system().nonzeros(), nonzeros);
+  EXPECT_EQ(sim.stats().refactorizations, 4);  // two closings, two openings: one each
+}
+
+TEST(ShortCircuit, AFaultPointRefusesAPhaseItsBusLacksAndAnUnknownBus) {
+  feeder::CircuitDescription d = source_and_bus();
+  d.add_node({"g", 1, 2401.8});  // a one-phase bus (phase a), fed from bus f's phase a
+  d.resistors.push_back({"rg", d.node("f", 1), d.node("g", 1), 1.0});
+  feeder::AssembledCircuit c = feeder::build_emt_circuit(std::move(d));
+  ShortCircuits shorts(c, {}, {"g"}, kStepNs);
+  EXPECT_EQ(shorts.start_on_demand(0, {.bus = "g", .phases = {false, true, false}, .grounded = true, .on_ns = 0,
+                                       .off_ns = 1'000'000}),
+            "bus g has no phase b in the feeder");
+  feeder::AssembledCircuit c2 = feeder::build_emt_circuit(source_and_bus());
+  try {
+    ShortCircuits none(c2, {}, {"f", "nowhere"}, kStepNs);
+    ADD_FAILURE() << "an unknown fault point was accepted";
+  } catch (const FaultPointError& e) {
+    EXPECT_EQ(e.index, 1u);
+    EXPECT_STREQ(e.what(), "bus 'nowhere' is not in the feeder");
+  }
 }
 
 }  // namespace

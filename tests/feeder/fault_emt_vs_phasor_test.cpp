@@ -39,7 +39,7 @@ std::vector<std::complex<double>> emt_fault_phasors(const network::Network& no_l
   const auto step_ns = static_cast<std::int64_t>(std::llround(kStep_s * 1e9));
   s.on_ns = step_ns;
   s.off_ns = 1'000'000'000;
-  emt_plant::ShortCircuits shorts(c, {s}, step_ns);
+  emt_plant::ShortCircuits shorts(c, {s}, {}, step_ns);
   init.resize(static_cast<std::size_t>(c.circuit.node_count()), 0.0);  // the fault point: 0 V through 1 MOhm
   emt::Simulation sim(std::move(c.circuit), {.step_s = kStep_s});
   sim.initialize_from_phasors(init, 60.0);

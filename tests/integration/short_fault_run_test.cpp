@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "nmg_process.h"
+
+using namespace std::chrono_literals;
 
 namespace nmg::test {
 namespace {
@@ -90,6 +93,47 @@ TEST(ShortFaultRun, ProtectionIsolatesTheFaultedMicrogridAndTheSchemeReclosesAft
   EXPECT_TRUE(summary["completed"].get<bool>());
   EXPECT_TRUE(summary["stable"].get<bool>());
   EXPECT_LE(summary["freq_dev_hz_final"].get<double>(), 0.01);
+}
+
+// `nmg fault DIR short` against a running run (docs/faults.md, "On demand"), in-process (the
+// same plant core and request files as over DDS, at a seventh of the cost): no scheduled
+// short, bus 60 declared as a fault point, the same SLG sent once every breaker is closed.
+// Protection must isolate MG4 as in the scheduled case; a bus not declared is bad input.
+TEST(ShortFaultRun, AnOnDemandShortAtADeclaredFaultPointTripsTheFaultedMicrogridsTies) {
+  const std::string out = fresh_dir("short_on_demand");
+  const std::string scenario = scenario_extending(
+      source_path("configs/ieee123_nmg7_fault_averaged.yaml"), "short_on_demand.yaml",
+      "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") +
+          "}}\ntime: {duration_s: 10.0}\nfaults: []\nfault_points: [\"60\", \"13\"]");
+  NmgProcess nmg({"run", scenario, "--in-process", "--out", out, "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 496, 200s));  // 5.5 s: every breaker closed by 5.07 s
+  const Finished undeclared = run_nmg({"fault", out, "short", "--bus", "67", "--phases", "ag"});
+  EXPECT_EQ(undeclared.exit_code, 2);
+  EXPECT_NE(undeclared.stderr_text.find("'67' is not a fault point"), std::string::npos) << undeclared.stderr_text;
+  EXPECT_NE(undeclared.stderr_text.find("fault_points"), std::string::npos) << undeclared.stderr_text;
+  const Finished sent = run_nmg({"fault", out, "short", "--bus", "60", "--phases", "ag", "--r-ohm", "0.01",
+                                 "--r-ground-ohm", "0.1", "--duration-s", "0.1"});
+  ASSERT_EQ(sent.exit_code, 0) << sent.stderr_text;
+  const Finished f = nmg.wait(300s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const std::vector<EventRow> ev = event_rows(out);
+  const std::string label = "short 1 (on demand; not reproducible) at bus 60 phases ag";
+  const double applied = first_event(ev, "plant", "short_applied", label, 0.0);
+  ASSERT_GE(applied, 5.5);
+  ASSERT_LT(applied, 9.7) << "the request came too late to see the trips";
+  const double cleared = first_event(ev, "plant", "short_cleared", label, applied);
+  EXPECT_NEAR(cleared, applied + 0.1, 0.0112);  // at the tick whose period holds the clearing
+  for (const std::string b : {"breaker 2", "breaker 4"}) {
+    const double tripped = first_event(ev, "plant", "breaker_tripped", b + ": protection", applied);
+    EXPECT_GT(tripped, applied) << b;
+    EXPECT_LT(tripped, applied + 0.1) << b;
+  }
+  for (const std::string b : {"breaker 1", "breaker 3", "breaker 5", "breaker 6"})
+    EXPECT_TRUE(std::isinf(first_event(ev, "plant", "breaker_tripped", b, 0.0))) << b;
+  // Measured at the clearing, as a scheduled short: MG4's inverter alone feeds it by then.
+  for (const EventRow& e : ev)
+    if (e.kind == "short_cleared") EXPECT_LT(number_after(e.detail, "IBR peak "), 1.35) << e.detail;
+  EXPECT_TRUE(std::filesystem::is_empty(out + "/short_requests"));  // taken
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "nmg/dds/topics.h"
 #include "nmg/recording/output_files.h"
 #include "nmg/recording/progress_file.h"
+#include "nmg/recording/short_requests.h"
 
 namespace nmg::dds {
 
@@ -271,6 +272,8 @@ int LeaderNode::run() {
       break;
     }
     exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
+    if (!scenario_.faults.fault_points.empty())  // `nmg fault DIR short` (recording/short_requests.h)
+      for (const OnDemandShort& r : recording::take_short_requests(args_.out_dir)) core_.request_short(r);
     publish_breaker_changes(core_.advance());
     closings_.write(core_.take_closing_records());
     if (waveform_recorder_) waveform_recorder_->record();

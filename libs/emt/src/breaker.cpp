@@ -1,5 +1,6 @@
 #include "nmg/emt/breaker.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "parameter_checks.hpp"
@@ -21,6 +22,14 @@ Breaker<N>::Breaker(std::string name, Nodes<N> a, Nodes<N> b, bool closed, Break
   detail::require(p.open_r_ohm > p.closed_r_ohm, this->name(), "open_r_ohm must exceed closed_r_ohm");
   this->closed_ = closed;
   on_state_change();
+}
+
+template <int N>
+void Breaker<N>::set_closed_r_ohm(double r_ohm) {
+  detail::require_positive(r_ohm, this->name(), "closed_r_ohm");
+  detail::require(p_.open_r_ohm > r_ohm, this->name(), "open_r_ohm must exceed closed_r_ohm");
+  if (this->closed_) throw std::logic_error(this->name() + ": closed resistance changed while closed");
+  p_.closed_r_ohm = r_ohm;
 }
 
 template <int N>

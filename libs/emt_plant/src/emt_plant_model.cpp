@@ -74,6 +74,13 @@ void EmtPlantModel::set_breaker(std::uint16_t breaker_id, bool closed) {
   simulation_->set_switch(sw, closed);
 }
 
+std::string EmtPlantModel::start_short(std::size_t point, const ShortCircuitConfig& request) {
+  if (point >= plant_.shorts.size() - plant_.shorts.scheduled_count())
+    return "bus " + request.bus + " is not a declared fault point";
+  return plant_.shorts.start_on_demand(point, {request.bus, request.phases, request.grounded, request.r_ohm,
+                                               request.r_ground_ohm, request.window.start_ns, request.window.end_ns});
+}
+
 bool EmtPlantModel::breaker_closed(std::uint16_t breaker_id) const { return breaker(breaker_id).closed(); }
 
 void EmtPlantModel::apply_command(const sim::CommandData& command) {

@@ -39,7 +39,7 @@ PlantCircuit build_plant_circuit(const EmtPlantConfig& config) {
   }
   for (const std::string& name : config.breaker_ids)
     out.breakers.push_back(&out.circuit.switch_named(out.nmg.layout.breaker(name).switch_line));
-  out.shorts = ShortCircuits(out.circuit, config.shorts, config.emt_step_ns);
+  out.shorts = ShortCircuits(out.circuit, config.shorts, config.fault_points, config.emt_step_ns);
   return out;
 }
 

@@ -16,6 +16,15 @@ ShortCircuitMonitor::ShortCircuitMonitor(const ShortCircuits& shorts, std::vecto
   }
 }
 
+// A fault point takes one on-demand short after another: each is measured afresh.
+void ShortCircuitMonitor::start(Record& r) const {
+  r.m = sim::ShortMeasurement{};
+  std::fill(r.squares.begin(), r.squares.end(), 0.0);
+  std::fill(r.ibr_squares.begin(), r.ibr_squares.end(), 0.0);
+  r.next = 0;
+  r.samples = 0;
+}
+
 // At clearing: the RMS of the last cycle the short was on (or of all of it, if shorter).
 void ShortCircuitMonitor::finish(Record& r) const {
   const auto n = static_cast<double>(std::min<std::int64_t>(r.samples, static_cast<std::int64_t>(cycle_)));
@@ -40,6 +49,7 @@ void ShortCircuitMonitor::after_step() {
   for (std::size_t k = 0; k < records_.size(); ++k) {
     Record& r = records_[k];
     const bool active = shorts_.active(k);
+    if (active && !r.was_active) start(r);
     if (active) sample(k, r);
     if (r.was_active && !active) finish(r);
     r.was_active = active;

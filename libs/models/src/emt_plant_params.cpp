@@ -99,6 +99,7 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   name_breakers(s, c);
   for (const ShortCircuitConfig& sc : s.faults.shorts)
     c.shorts.push_back({sc.bus, sc.phases, sc.grounded, sc.r_ohm, sc.r_ground_ohm, sc.window.start_ns, sc.window.end_ns});
+  c.fault_points = s.faults.fault_points;
   try {
     c.validate();
   } catch (const std::exception& e) {

@@ -12,6 +12,8 @@
 #include "nmg/recording/waveform_recorder.h"
 #include "nmg/recording/event_log.h"
 #include "nmg/recording/output_files.h"
+#include "nmg/recording/progress_file.h"
+#include "nmg/recording/short_requests.h"
 #include "nmg/sim/plant_core.h"
 #include "nmg/sim/relay_core.h"
 
@@ -72,10 +74,22 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
 
   InProcessStats stats;
   stats.tick_ns.reserve(static_cast<std::size_t>(s.last_tick()));
+  // The progress file, as the plant process writes it: the tests and `nmg fault` wait on it.
+  const auto run_start = std::chrono::steady_clock::now();
+  auto last_progress = run_start - std::chrono::seconds(1);
+  const auto report_progress = [&](bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!write || (!force && now - last_progress < std::chrono::milliseconds(200))) return;
+    last_progress = now;
+    write_progress(out_dir, {plant.tick(), plant.clock().last_tick, s.clock().seconds_of(plant.tick()),
+                             std::chrono::duration<double>(now - run_start).count()});
+  };
+  const bool takes_short_requests = write && !s.faults.fault_points.empty();
   while (true) {
     const ClockData clock = plant.clock();
     if (plant_rec) plant_rec->record(clock.tick);
     if (clock.finished()) break;
+    report_progress(false);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t a = 0; a < agents.size(); ++a) {
       const ProcessId who{Role::Agent, agents[a].id()};
@@ -103,6 +117,8 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
       plant.on_breaker_command(clock.tick, relays[r].id(), d.close, d.trip);
     }
     if (!plant.tick_complete()) throw std::logic_error("in-process tick incomplete: protocol error");
+    if (takes_short_requests)
+      for (const OnDemandShort& r : take_short_requests(out_dir)) plant.request_short(r);
     plant.advance();
     const std::vector<ClosingRecord> records = plant.take_closing_records();
     if (closings) closings->write(records);
@@ -111,6 +127,7 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     if (waveform_rec) waveform_rec->record();
     ++stats.ticks;
   }
+  report_progress(true);
   return stats;
 }
 

@@ -76,6 +76,8 @@ void check_emt_plant(const Scenario& s) {
   } catch (const emt_plant::ShortCircuitError& e) {
     throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.at(e.index).fault_index) + "].short",
                      e.what());
+  } catch (const emt_plant::FaultPointError& e) {
+    throw InputError(s.source_file, "fault_points[" + std::to_string(e.index) + "]", e.what());
   } catch (const emt_plant::WaveformNodeError& e) {
     throw InputError(s.source_file, "plant.emt.waveforms.nodes[" + std::to_string(e.index) + "]", e.what());
   } catch (const std::exception& e) {
@@ -112,6 +114,8 @@ void check_sections(const ModelChoice& choice, const std::vector<Entry>& entries
 
 // The stand-in plant has no circuit to short.
 void check_standin_plant(const Scenario& s) {
+  if (!s.faults.fault_points.empty())
+    throw InputError(s.source_file, "fault_points", "needs plant.model: emt (the stand-in plant has no circuit to short)");
   if (s.faults.shorts.empty()) return;
   throw InputError(s.source_file, "faults[" + std::to_string(s.faults.shorts.front().fault_index) + "].short",
                    "needs plant.model: emt (the stand-in plant has no circuit to short)");

@@ -108,21 +108,13 @@ std::vector<LinkFaultConfig> read_links(const YamlField& l, const Scenario& s) {
   return out;
 }
 
-// "abg": the faulted phases, g for a fault to ground. At least one phase,
-// each letter once; a single phase must go to ground (nothing else flows).
 void read_short_phases(const YamlField& f, ShortCircuitConfig& c) {
-  const std::string text = f.as_string();
-  for (char ch : text) {
-    const std::size_t at = std::string("abc").find(ch);
-    const bool repeat = at == std::string::npos ? (ch == 'g' && c.grounded) : c.phases[at];
-    if ((at == std::string::npos && ch != 'g') || repeat)
-      f.fail("'" + text + "' must be phase letters a, b, c and g (to ground), each once, e.g. ag, bc, abg, abc");
-    if (at == std::string::npos) c.grounded = true;
-    else c.phases[at] = true;
-  }
-  const auto count = std::count(c.phases.begin(), c.phases.end(), true);
-  if (count == 0) f.fail("'" + text + "' names no phase");
-  if (count == 1 && !c.grounded) f.fail("'" + text + "': one phase alone carries no fault current; add g");
+  if (const std::string problem = parse_phases(f.as_string(), c); !problem.empty()) f.fail(problem);
+}
+
+std::string lower_case(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return text;
 }
 
 // {short: {bus: "60", phases: abg, r_ohm: 0.01, r_ground_ohm: 0.1}, at_s: 8.0, until_s: 8.1}.
@@ -132,8 +124,7 @@ void read_short(const YamlField& f, const Window& w, std::size_t index, Scenario
   sc.allow_keys({"bus", "phases", "r_ohm", "r_ground_ohm"});
   ShortCircuitConfig c;
   c.fault_index = index;
-  c.bus = sc.required("bus").as_string();
-  std::transform(c.bus.begin(), c.bus.end(), c.bus.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  c.bus = lower_case(sc.required("bus").as_string());
   read_short_phases(sc.required("phases"), c);
   c.r_ohm = sc["r_ohm"].present() ? sc["r_ohm"].as_double_in(0.0, 1.0e6) : 0.0;
   if (sc["r_ground_ohm"].present()) {
@@ -212,6 +203,34 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
 }
 
 }  // namespace
+
+// "abg": the faulted phases, g for a fault to ground. At least one phase, each letter once;
+// a single phase must go to ground (nothing else flows).
+std::string parse_phases(const std::string& text, ShortCircuitConfig& c) {
+  c.phases = {};
+  c.grounded = false;
+  for (char ch : text) {
+    const std::size_t at = std::string("abc").find(ch);
+    const bool repeat = at == std::string::npos ? (ch == 'g' && c.grounded) : c.phases[at];
+    if ((at == std::string::npos && ch != 'g') || repeat)
+      return "'" + text + "' must be phase letters a, b, c and g (to ground), each once, e.g. ag, bc, abg, abc";
+    if (at == std::string::npos) c.grounded = true;
+    else c.phases[at] = true;
+  }
+  const auto count = std::count(c.phases.begin(), c.phases.end(), true);
+  if (count == 0) return "'" + text + "' names no phase";
+  if (count == 1 && !c.grounded) return "'" + text + "': one phase alone carries no fault current; add g";
+  return "";
+}
+
+void read_fault_points(const YamlField& points, Scenario& s) {
+  points.for_each([&](const YamlField& p) {
+    const std::string bus = lower_case(p.as_string());
+    const auto& known = s.faults.fault_points;
+    if (std::find(known.begin(), known.end(), bus) != known.end()) p.fail("bus " + bus + " is declared twice");
+    s.faults.fault_points.push_back(bus);
+  });
+}
 
 std::string phases_text(const ShortCircuitConfig& c) {
   std::string out;

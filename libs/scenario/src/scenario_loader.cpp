@@ -144,7 +144,7 @@ void read_models(const YamlField& root, Scenario& s) {
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
   root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "microgrids", "ibrs", "breakers", "plant",
-                   "agents", "relays", "output", "faults", "policies"});
+                   "agents", "relays", "output", "faults", "fault_points", "policies"});
   Scenario s;
   s.source_file = path;
   s.name = root.required("name").as_string();
@@ -157,6 +157,7 @@ Scenario load_scenario(const std::string& path) {
   read_models(root, s);
   check_scenario(s);
   read_faults(root["faults"], s);  // refers to the checked topology and graph
+  read_fault_points(root["fault_points"], s);
   read_policies(root["policies"], s);
   return s;
 }

@@ -15,16 +15,19 @@ std::size_t index_of(const std::vector<std::uint16_t>& ids, std::uint16_t id) {
 
 const char* why_out(ProcessFaultKind k) { return k == ProcessFaultKind::Kill ? "scheduled kill" : "scheduled pause"; }
 
-// "short 1 at bus 60 phases abg r 0.01 ohm r_ground 0.1 ohm t 8.000000 s" (no commas: one CSV field).
-std::string short_description(std::size_t k, const ShortCircuitConfig& f, SimTimeNs t_ns) {
+// "short 1 at bus 60 phases abg r 0.01 ohm r_ground 0.1 ohm t 8.000000 s" (no commas: one CSV
+// field); label "short 1" or "short 1 (on demand; not reproducible)".
+std::string short_description(const std::string& label, const ShortCircuitConfig& f, SimTimeNs t_ns) {
   const std::string phases = phases_text(f);
   char ground[64] = "";
   if (f.grounded) std::snprintf(ground, sizeof ground, " r_ground %g ohm", f.r_ground_ohm);
   char buf[192];
-  std::snprintf(buf, sizeof buf, "short %zu at bus %s phases %s r %g ohm%s t %.6f s", k + 1, f.bus.c_str(),
-                phases.c_str(), f.r_ohm, ground, static_cast<double>(t_ns) * 1e-9);
-  return buf;
+  std::snprintf(buf, sizeof buf, " at bus %s phases %s r %g ohm%s t %.6f s", f.bus.c_str(), phases.c_str(), f.r_ohm,
+                ground, static_cast<double>(t_ns) * 1e-9);
+  return label + buf;
 }
+
+std::string on_demand_label(std::size_t k) { return "short " + std::to_string(k + 1) + " (on demand; not reproducible)"; }
 
 }  // namespace
 
@@ -290,15 +293,42 @@ void PlantCore::collect_closing_records() {
 // clearing, what the model measured.
 void PlantCore::log_shorts_between(SimTimeNs from_ns, SimTimeNs to_ns) {
   if (!events_) return;
-  for (std::size_t k = 0; k < scenario_.faults.shorts.size(); ++k) {
-    const ShortCircuitConfig& f = scenario_.faults.shorts[k];
-    const auto in_period = [&](SimTimeNs t) { return t >= from_ns && t < to_ns; };
-    if (in_period(f.window.start_ns)) events_(clock_.tick, "short_applied", short_description(k, f, f.window.start_ns));
-    if (!in_period(f.window.end_ns)) continue;
-    std::string detail = short_description(k, f, f.window.end_ns);
-    if (const std::optional<ShortMeasurement> m = model_->short_measurement(k)) detail += ": " + short_summary(*m);
-    events_(clock_.tick, "short_cleared", detail);
+  const std::vector<ShortCircuitConfig>& scheduled = scenario_.faults.shorts;
+  for (std::size_t k = 0; k < scheduled.size(); ++k)
+    log_short("short " + std::to_string(k + 1), scheduled[k], k, from_ns, to_ns);
+  for (std::size_t k = 0; k < on_demand_shorts_.size(); ++k) {
+    const OnDemandShortRun& r = on_demand_shorts_[k];
+    log_short(on_demand_label(k), r.fault, scheduled.size() + r.point, from_ns, to_ns);
   }
+}
+
+void PlantCore::log_short(const std::string& label, const ShortCircuitConfig& f, std::size_t measurement_index,
+                          SimTimeNs from_ns, SimTimeNs to_ns) {
+  const auto in_period = [&](SimTimeNs t) { return t >= from_ns && t < to_ns; };
+  if (in_period(f.window.start_ns)) events_(clock_.tick, "short_applied", short_description(label, f, f.window.start_ns));
+  if (!in_period(f.window.end_ns)) return;
+  std::string detail = short_description(label, f, f.window.end_ns);
+  if (const std::optional<ShortMeasurement> m = model_->short_measurement(measurement_index))
+    detail += ": " + short_summary(*m);
+  events_(clock_.tick, "short_cleared", detail);
+}
+
+void PlantCore::request_short(const OnDemandShort& r) {
+  const ControlClock cc = scenario_.clock();
+  ShortCircuitConfig f = r.fault;
+  f.window.start_ns = cc.time_of(clock_.tick);
+  const SimTimeNs run_end_ns = scenario_.time.duration_ns;
+  f.window.end_ns = r.duration_ns ? std::min(f.window.start_ns + *r.duration_ns, run_end_ns) : run_end_ns;
+  const std::optional<std::size_t> point = fault_point_index(scenario_, f.bus);
+  std::string problem;
+  if (!point) problem = "bus " + f.bus + " is not one of the scenario's fault_points";
+  else if (clock_.finished() || f.window.end_ns <= f.window.start_ns) problem = "the run ends first";
+  else problem = model_->start_short(*point, f);
+  if (!problem.empty()) {
+    if (events_) events_(clock_.tick, "short_refused", "on-demand short at bus " + f.bus + " phases " + phases_text(f) + ": " + problem);
+    return;
+  }
+  on_demand_shorts_.push_back({*point, f});
 }
 
 std::vector<BreakerChange> PlantCore::advance() {

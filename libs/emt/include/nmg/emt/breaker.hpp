@@ -48,6 +48,9 @@ class Breaker final : public ComponentImpl<Breaker<N>, Switch> {
   /// Pole currents a -> b after the last step.
   const Vec<N>& current_a() const { return i_a_; }
   double conductance_s() const { return g_s_; }
+  /// A new closed resistance (an on-demand fault path's r_ohm): takes effect when it next
+  /// closes, so set it while open; the pattern does not change.
+  void set_closed_r_ohm(double r_ohm);
 
  private:
   void on_state_change() override;

@@ -61,6 +61,7 @@ struct EmtPlantConfig {
   emt::SwitchingDamping switching_damping = emt::SwitchingDamping::critical_damping_adjustment;
   WaveformRequest waveforms{};  // raw node voltages on request; none by default
   std::vector<ShortCircuit> shorts;  // electrical faults, each in the matrix from the start
+  std::vector<std::string> fault_points;  // buses that can take an on-demand short, lower case
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;

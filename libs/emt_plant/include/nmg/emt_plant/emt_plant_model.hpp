@@ -64,6 +64,7 @@ class EmtPlantModel final : public sim::PlantModel {
   std::optional<sim::ShortMeasurement> short_measurement(std::size_t k) const override {
     return shorts_->measurement(k);
   }
+  std::string start_short(std::size_t point, const ShortCircuitConfig& request) override;
 
   // ibr<i>_p_w, ibr<i>_q_var, ibr<i>_v_peak_v, ibr<i>_f_hz, ibr<i>_theta_rad per IBR.
   std::vector<std::string> record_columns() const override;

@@ -35,6 +35,7 @@ class ShortCircuitMonitor {
     std::int64_t samples = 0;
     bool was_active = false;
   };
+  void start(Record& r) const;
   void sample(std::size_t k, Record& r);
   void finish(Record& r) const;
 

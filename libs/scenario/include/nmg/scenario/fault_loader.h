@@ -10,6 +10,8 @@ namespace nmg {
 // link that does not exist, a time outside the run, or an impossible order
 // (a restart without a kill, overlapping faults of one process).
 void read_faults(const YamlField& faults, Scenario& s);
+// `fault_points`: buses declared for on-demand shorts (checked against the feeder with the plant).
+void read_fault_points(const YamlField& points, Scenario& s);
 void read_policies(const YamlField& policies, Scenario& s);
 
 }  // namespace nmg

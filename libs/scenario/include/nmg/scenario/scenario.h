@@ -139,12 +139,18 @@ struct ShortCircuitConfig {
 
 // The phases as the scenario writes them: "ag", "bc", "abcg".
 std::string phases_text(const ShortCircuitConfig& c);
+// Reads such a text into c.phases and c.grounded: a, b, c and g (to ground), each once, at
+// least one phase, a single phase only with g. Returns the problem, or "" when it reads.
+std::string parse_phases(const std::string& text, ShortCircuitConfig& c);
 
 struct FaultsConfig {
   FaultSchedule processes;
   std::vector<LinkFaultConfig> links;
   std::vector<CommandDelayConfig> command_delays;
   std::vector<ShortCircuitConfig> shorts;
+  // Buses that can take an on-demand short (`fault_points`, lower case): their fault paths
+  // are in the plant's matrix from the start (docs/faults.md, "On demand").
+  std::vector<std::string> fault_points;
 };
 
 // What the plant does with the inverter of an agent that left the run:

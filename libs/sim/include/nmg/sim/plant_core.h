@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nmg/core/tick_barrier.h"
+#include "nmg/scenario/on_demand_short.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/sim/closing_record.h"
 #include "nmg/sim/event_sink.h"
@@ -49,6 +50,13 @@ class PlantCore : public Recordable {
   IdMask joined_agents() const { return joined_agents_; }
   IdMask joined_relays() const { return joined_relays_; }
 
+  // An on-demand short (`nmg fault DIR short`): applied from the start of the current
+  // tick's period (the next advance), cleared after its duration or at the end of the run.
+  // Logged as short_applied / short_cleared marked on demand, or as short_refused with the
+  // reason (not a fault point, a phase the bus lacks, the point still busy). Not
+  // reproducible: it acts at whatever tick the request arrives.
+  void request_short(const OnDemandShort& r);
+
   bool tick_complete() const { return barrier_.complete(); }
   const TickBarrier& barrier() const { return barrier_; }
   // Applies this tick's answers, advances the model one control period and
@@ -77,6 +85,8 @@ class PlantCore : public Recordable {
   void start_closing_record(std::uint16_t breaker_id);
   void collect_closing_records();
   void log_shorts_between(SimTimeNs from_ns, SimTimeNs to_ns);
+  void log_short(const std::string& label, const ShortCircuitConfig& f, std::size_t measurement_index,
+                 SimTimeNs from_ns, SimTimeNs to_ns);
   std::size_t breaker_index(std::uint16_t breaker_id) const;
 
   const Scenario& scenario_;
@@ -114,6 +124,11 @@ class PlantCore : public Recordable {
   };
   std::vector<PendingCommand> pending_commands_;
   std::vector<Tick> applied_send_tick_;  // per IBR, in ibr_ids_ order
+  struct OnDemandShortRun {
+    std::size_t point;  // in faults.fault_points
+    ShortCircuitConfig fault;  // with the window the plant gave it
+  };
+  std::vector<OnDemandShortRun> on_demand_shorts_;  // as requested, for their events
 };
 
 }  // namespace nmg::sim

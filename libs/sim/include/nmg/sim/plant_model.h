@@ -3,8 +3,10 @@
 // time with the commands held over the period.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "nmg/scenario/scenario.h"
 #include "nmg/sim/closing_measurement.h"
 #include "nmg/sim/recordable.h"
 #include "nmg/sim/sample_data.h"
@@ -44,6 +46,14 @@ class PlantModel : public Recordable {
   virtual std::optional<ShortMeasurement> short_measurement(std::size_t k) const {
     (void)k;
     return std::nullopt;
+  }
+  // An on-demand short at the scenario's fault point `point` (faults.fault_points order)
+  // over request.window; its measurement is short_measurement(faults.shorts.size() + point).
+  // Returns why it cannot be applied ("" when it will be).
+  virtual std::string start_short(std::size_t point, const ShortCircuitConfig& request) {
+    (void)point;
+    (void)request;
+    return "the plant model has no circuit to short";
   }
 };
 
