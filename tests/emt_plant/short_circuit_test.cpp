@@ -215,7 +215,9 @@ TEST(ShortCircuit, AFaultPointTakesOnDemandShortsOneAfterAnotherWithTheirOwnResi
       // Busy until cleared: a second request meanwhile is refused, and so is a phase the bus lacks.
       EXPECT_EQ(shorts.start_on_demand(0, ll), "");
     }
-    if (k == 600) EXPECT_NE(shorts.start_on_demand(0, ll).find("has not cleared"), std::string::npos);
+    if (k == 600) {
+      EXPECT_NE(shorts.start_on_demand(0, ll).find("has not cleared"), std::string::npos);
+    }
     shorts.apply_due(sim);
     sim.step();
     const double t = sim.time_s();

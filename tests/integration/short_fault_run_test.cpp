@@ -106,7 +106,7 @@ TEST(ShortFaultRun, AnOnDemandShortAtADeclaredFaultPointTripsTheFaultedMicrogrid
       "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") +
           "}}\ntime: {duration_s: 10.0}\nfaults: []\nfault_points: [\"60\", \"13\"]");
   NmgProcess nmg({"run", scenario, "--in-process", "--out", out, "--quiet"});
-  ASSERT_TRUE(wait_for_tick(out, 496, 200s));  // 5.5 s: every breaker closed by 5.07 s
+  ASSERT_TRUE(wait_for_tick(out, 631, 200s));  // 7.0 s: every breaker closed by 6.40 s (docs/results.md)
   const Finished undeclared = run_nmg({"fault", out, "short", "--bus", "67", "--phases", "ag"});
   EXPECT_EQ(undeclared.exit_code, 2);
   EXPECT_NE(undeclared.stderr_text.find("'67' is not a fault point"), std::string::npos) << undeclared.stderr_text;
@@ -119,7 +119,7 @@ TEST(ShortFaultRun, AnOnDemandShortAtADeclaredFaultPointTripsTheFaultedMicrogrid
   const std::vector<EventRow> ev = event_rows(out);
   const std::string label = "short 1 (on demand; not reproducible) at bus 60 phases ag";
   const double applied = first_event(ev, "plant", "short_applied", label, 0.0);
-  ASSERT_GE(applied, 5.5);
+  ASSERT_GE(applied, 7.0);
   ASSERT_LT(applied, 9.7) << "the request came too late to see the trips";
   const double cleared = first_event(ev, "plant", "short_cleared", label, applied);
   EXPECT_NEAR(cleared, applied + 0.1, 0.0112);  // at the tick whose period holds the clearing
@@ -131,8 +131,11 @@ TEST(ShortFaultRun, AnOnDemandShortAtADeclaredFaultPointTripsTheFaultedMicrogrid
   for (const std::string b : {"breaker 1", "breaker 3", "breaker 5", "breaker 6"})
     EXPECT_TRUE(std::isinf(first_event(ev, "plant", "breaker_tripped", b, 0.0))) << b;
   // Measured at the clearing, as a scheduled short: MG4's inverter alone feeds it by then.
-  for (const EventRow& e : ev)
-    if (e.kind == "short_cleared") EXPECT_LT(number_after(e.detail, "IBR peak "), 1.35) << e.detail;
+  for (const EventRow& e : ev) {
+    if (e.kind == "short_cleared") {
+      EXPECT_LT(number_after(e.detail, "IBR peak "), 1.35) << e.detail;
+    }
+  }
   EXPECT_TRUE(std::filesystem::is_empty(out + "/short_requests"));  // taken
 }
 
