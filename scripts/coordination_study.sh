@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Protection coordination over fault locations (docs/protection.md, "Coordination over fault
 # locations"): runs configs/sweep_fault_coordination.yaml (every breaker closed, one short at
-# 7.5 s held 0.5 s, 16 buses x SLG/LL/3ph, in-process, averaged inverters) and tabulates, per
+# 7.5 s held 0.5 s, 10 buses x SLG/LL/3ph, in-process, averaged inverters) and tabulates, per
 # fault, each tie's largest one-cycle current while the fault was on (relay<b>.csv
 # current_a, what its relay measured) and the time from inception to its trip
 # (events.csv breaker_tripped, with the element from the relay's protection_trip), and the
