@@ -128,6 +128,12 @@ cases:
      expect: ["faults[0].short", "bus 11 has no phase b in the feeder"]}
   - {name: ShortWithoutACircuit, file: scenarios/short_on_standin.yaml,
      expect: ["faults[0].short", "needs plant.model: emt"]}
+  - {name: FaultPointAtUnknownBus, file: scenarios/fault_point_unknown_bus.yaml,
+     expect: ["fault_points[1]", "bus '6000' is not in the feeder"]}
+  - {name: FaultPointWithoutACircuit, file: scenarios/fault_point_on_standin.yaml,
+     expect: ["fault_points", "needs plant.model: emt"]}
+  - {name: FaultPointDeclaredTwice, file: scenarios/fault_point_twice.yaml,
+     expect: ["fault_points[1] (line 3)", "bus 60 is declared twice"]}
 
   # Feeders (OpenDSS): the file and line of the problem
   - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,
