@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--wall-timeout", run.wall_timeout_s, "stop the run after this many wall seconds (0: never)");
   run_cmd->add_option("--bin-dir", run.bin_dir, "folder of the plant, ibr_agent and breaker_relay executables");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line or closing line");
+  run_cmd->add_flag_callback("--no-plots", [&run] { run.plots = false; },
+                    "results without fig6.png and comtrade/ (most of the results stage's time; sweeps pass it; "
+                    "`nmg report DIR` draws them later)");
   run_cmd->add_flag("--secure", run.secure,
                     "DDS-Security for this run, as `security: {enabled: true}` in the scenario (docs/security.md)");
 
@@ -125,10 +128,19 @@ int main(int argc, char** argv) {
 
   nmg::launcher::FaultCommandOptions fault;
   auto* fault_cmd = app.add_subcommand("fault", "A fault on demand against a running NMG: kill, pause or resume an "
-                                                "agent or relay, or restart a dead agent (docs/faults.md)");
+                                                "agent or relay, restart a dead agent, or short a bus the scenario "
+                                                "declared in fault_points (docs/faults.md)");
   fault_cmd->add_option("dir", fault.dir, "the running run's --out folder")->required();
-  fault_cmd->add_option("action", fault.action, "kill | pause | resume | restart")->required();
-  fault_cmd->add_option("process", fault.process, "agent<i> or relay<b>")->required();
+  fault_cmd->add_option("action", fault.action, "kill | pause | resume | restart | short")->required();
+  fault_cmd->add_option("process", fault.process, "agent<i> or relay<b> (not with short)");
+  fault_cmd->add_option("--bus", fault.short_fault.bus, "short: the bus, one of the scenario's fault_points");
+  fault_cmd->add_option("--phases", fault.short_fault.phases, "short: faulted phases, g to ground (ag, bc, abg, abc)");
+  fault_cmd->add_option("--r-ohm", fault.short_fault.r_ohm, "short: each phase to the fault point, ohm (default 0)");
+  double short_r_ground_ohm = 0.0, short_duration_s = 0.0;
+  auto* r_ground_opt =
+      fault_cmd->add_option("--r-ground-ohm", short_r_ground_ohm, "short: fault point to ground, ohm (with g)");
+  auto* duration_opt = fault_cmd->add_option("--duration-s", short_duration_s,
+                                             "short: how long it stays on (default: to the end of the run)");
 
   nmg::launcher::ServedLoadOptions served;
   auto* served_cmd = app.add_subcommand("served-load", "Print each islanded microgrid's served load at V* and f* "
@@ -148,6 +160,7 @@ int main(int argc, char** argv) {
                                                   "the metrics in summary.json, fig6.png and comtrade/ "
                                                   "(docs/outputs.md), and print a short summary");
   report_cmd->add_option("dir", report.dir, "the run's output folder (what --out named)")->required();
+  report_cmd->add_flag_callback("--no-plots", [&report] { report.plots = false; }, "metrics and timeseries.csv only");
 
   nmg::launcher::SweepOptions sweep;
   sweep.bin_dir = run.bin_dir;
@@ -184,7 +197,11 @@ int main(int argc, char** argv) {
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);
     if (*fs_cmd) return nmg::launcher::faultstudy_command(fs);
     if (*ex_cmd) return nmg::launcher::export_network_command(ex);
-    if (*fault_cmd) return nmg::launcher::fault_command(fault);
+    if (*fault_cmd) {
+      if (r_ground_opt->count() > 0) fault.short_fault.r_ground_ohm = short_r_ground_ohm;
+      if (duration_opt->count() > 0) fault.short_fault.duration_s = short_duration_s;
+      return nmg::launcher::fault_command(fault);
+    }
     if (*served_cmd) return nmg::launcher::served_load_command(served);
     if (*report_cmd) return nmg::launcher::report_command(report);
     if (*params_cmd) return nmg::launcher::params_command(params);

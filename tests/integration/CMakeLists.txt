@@ -3,12 +3,23 @@
 nmg_add_test(integration_tests
   SOURCES nmg_process.cpp lockstep_run_test.cpp failure_test.cpp bad_input_test.cpp bad_input_corpus_test.cpp
           paper_run_test.cpp fault_run_test.cpp closing_record_run_test.cpp
-          writer_owner_run_test.cpp short_fault_run_test.cpp validate_plan_test.cpp sweep_run_test.cpp
-          intruder_process.cpp security_run_test.cpp security_files_test.cpp
+          writer_owner_run_test.cpp short_fault_run_test.cpp coordination_run_test.cpp validate_plan_test.cpp sweep_run_test.cpp
+          intruder_process.cpp security_run_test.cpp security_files_test.cpp file_argument_test.cpp
+          stuck_process_test.cpp
   LIBS nmg_launcher nlohmann_json::nlohmann_json yaml-cpp
   LABELS integration
   TIMEOUT 240)
 add_dependencies(integration_tests nmg)
+
+# Two runs beside a busy loop per core (starvation_test.cpp): alone, since the
+# loops would slow the tests beside it; `ctest -LE starvation` leaves it out.
+nmg_add_test(starvation_tests
+  SOURCES nmg_process.cpp starvation_test.cpp
+  LIBS nmg_launcher nlohmann_json::nlohmann_json
+  LABELS starvation
+  TIMEOUT 240
+  SERIAL)
+add_dependencies(starvation_tests nmg)
 
 # A stray writer on a run's domain, for WhoMayWrite (writer_owner_run_test.cpp).
 add_executable(nmg_intruder intruder.cpp)

@@ -34,7 +34,7 @@ constexpr const char* kResultsFields[] = {
     "v_dev_pu_max_final", "stable",            "stable_reasons",       "metric_parameters",
     "closings",           "closings_total",    "closings_flagged",     "closings_failed_ieee1547",
     "closings_failed_table1", "closings_worst",
-    "plot_error",         "results_error"};
+    "plot_error",         "results_error",     "results_wall_s"};
 
 }  // namespace
 
