@@ -11,8 +11,8 @@ valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml]
 cases:
   # Files
   - {name: MissingScenarioFile, file: scenarios/no_such_scenario.yaml, absent: true,
-     expect: ["(file)", "cannot be opened"]}
-  - {name: ScenarioIsAFolder, file: feeders, expect: ["(file)", "is a folder, not a scenario file"]}
+     expect: ["(file)", "does not exist"]}
+  - {name: ScenarioIsAFolder, file: feeders, expect: ["(file)", "is a folder, not a file"]}
   - {name: MissingBaseScenario, file: scenarios/missing_base.yaml,
      expect: ["extends", "standin_7mg_old.yaml does not exist"]}
   - {name: YamlSyntaxError, file: scenarios/yaml_syntax.yaml, expect: ["line 4", "YAML syntax"]}
