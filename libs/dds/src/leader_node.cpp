@@ -254,6 +254,15 @@ void LeaderNode::write_timing() const {
   j["ticks"] = exchange_ns_.size();
   j["exchange_median_us"] = static_cast<double>(percentile(exchange_ns_, 0.5)) * 1e-3;
   j["exchange_p99_us"] = static_cast<double>(percentile(exchange_ns_, 0.99)) * 1e-3;
+  // Per simulated minute, so a long (soak) run shows whether the exchange drifts.
+  const auto ticks_per_minute = static_cast<std::size_t>(
+      std::max<std::int64_t>(1, 60 * kNsPerSecond / scenario_.clock().period_ns));
+  nlohmann::json per_minute = nlohmann::json::array();
+  for (std::size_t first = 0; first < exchange_ns_.size(); first += ticks_per_minute) {
+    const auto end = exchange_ns_.begin() + static_cast<std::ptrdiff_t>(std::min(first + ticks_per_minute, exchange_ns_.size()));
+    per_minute.push_back(static_cast<double>(percentile({exchange_ns_.begin() + static_cast<std::ptrdiff_t>(first), end}, 0.5)) * 1e-3);
+  }
+  j["exchange_median_us_per_minute"] = per_minute;
   std::ofstream(args_.out_dir + "/plant_timing.json") << j.dump(2) << "\n";
 }
 
