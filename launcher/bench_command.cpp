@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <stdexcept>
 #include <vector>
+
+#include <stdlib.h>
 
 #include <nlohmann/json.hpp>
 
@@ -56,9 +59,7 @@ std::optional<ExchangeTiming> dds_run(const BenchOptions& opt, const std::string
   return ExchangeTiming{timing["exchange_median_us"], timing["exchange_p99_us"]};
 }
 
-}  // namespace
-
-int bench_lockstep(const BenchOptions& opt) {
+int bench_in(const BenchOptions& opt) {
   const std::string scenario_path = with_duration(opt);
   const Scenario s = load_scenario(scenario_path);
   const auto plain = dds_run(opt, scenario_path, opt.work_dir, false);
@@ -88,6 +89,25 @@ int bench_lockstep(const BenchOptions& opt) {
                 secure->p99_us / std::max(dds_p99, 1e-3));
   }
   return 0;
+}
+
+// A fresh folder of this bench's own: nmg-bench-lockstep-XXXXXX under $TMPDIR.
+std::string fresh_work_dir() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "nmg-bench-lockstep-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a folder under " + pattern);
+  return pattern;
+}
+
+}  // namespace
+
+int bench_lockstep(const BenchOptions& opt) {
+  if (!opt.work_dir.empty()) return bench_in(opt);
+  BenchOptions in_scratch = opt;
+  in_scratch.work_dir = fresh_work_dir();
+  const int code = bench_in(in_scratch);
+  std::error_code ec;
+  std::filesystem::remove_all(in_scratch.work_dir, ec);
+  return code;
 }
 
 }  // namespace nmg::launcher

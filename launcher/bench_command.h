@@ -8,7 +8,9 @@ namespace nmg::launcher {
 struct BenchOptions {
   std::string scenario_path;
   std::string bin_dir;
-  std::string work_dir;  // where the DDS run writes its outputs
+  // Where the DDS runs write their outputs, kept; empty: a fresh folder under $TMPDIR,
+  // removed at the end, so two benches never share one and none is left behind.
+  std::string work_dir;
   // Simulated seconds of both runs; 0 keeps the scenario's. Long enough by
   // default that the first few hundred ticks after start-up, measured about
   // 30 % slower per tick (cause not pinned down), weigh little in the median.

@@ -81,12 +81,11 @@ int main(int argc, char** argv) {
   bench.bin_dir = run.bin_dir;
   bench.scenario_path = std::filesystem::path(run.bin_dir).parent_path().parent_path().parent_path() /
                         "configs/standin_7mg.yaml";
-  bench.work_dir = "/tmp/nmg-bench-lockstep";
   auto* bench_cmd = app.add_subcommand("bench-lockstep",
                                        "Print the per-tick cost (median, p99) of the lockstep exchange over DDS "
                                        "and its ratio to the same run in one process without DDS");
   bench_cmd->add_option("scenario", bench.scenario_path, "scenario (default: configs/standin_7mg.yaml)");
-  bench_cmd->add_option("--work-dir", bench.work_dir, "output folder of the DDS run");
+  bench_cmd->add_option("--work-dir", bench.work_dir, "output folder of the DDS runs, kept (default: a fresh one, removed)");
   bench_cmd->add_option("--duration-s", bench.duration_s,
                         "simulated seconds of both runs, 0 for the scenario's own (default 30: the first few "
                         "hundred ticks after start-up are slower)")

@@ -23,9 +23,15 @@ function(nmg_add_test name)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
+  # ::testing::TempDir() is TEST_TMPDIR: the scratch files of the tests go into the build
+  # tree, never into /tmp, where they would outlive the run (issue 17).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial})
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial}
+               ENVIRONMENT "TEST_TMPDIR=${NMG_TEST_SCRATCH_DIR}")
 endfunction()
+
+set(NMG_TEST_SCRATCH_DIR ${CMAKE_BINARY_DIR}/test_scratch)
+file(MAKE_DIRECTORY ${NMG_TEST_SCRATCH_DIR})
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
