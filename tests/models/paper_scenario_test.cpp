@@ -74,6 +74,26 @@ TEST(PaperScenario, PassesTheModelChecksWithTheBriefsBreakersInOrder) {
   EXPECT_EQ(emt_plant_config(s).breaker_ids, emt_plant::brief_breaker_order());
 }
 
+// A variant in another folder that extends the shipped scenario finds the feeder the base
+// names relative to itself; a feeder the variant names itself is taken from its own folder.
+TEST(PaperScenario, ARelativeFeederIsTakenFromTheFolderOfTheFileThatNamesIt) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "relative_feeder";
+  std::filesystem::create_directories(dir / "ieee123");
+  const std::filesystem::path shipped_feeder = std::filesystem::path(NMG_SOURCE_DIR) / "configs/ieee123/IEEE123Master.dss";
+  std::ofstream(dir / "inherits.yaml") << "extends: " << kScenario << "\nseed: 3\n";
+  EXPECT_TRUE(std::filesystem::equivalent(emt_plant_config(load_scenario((dir / "inherits.yaml").string())).feeder_master_file,
+                                          shipped_feeder));
+
+  std::ofstream(dir / "own.yaml") << "extends: " << kScenario << "\nplant: {emt: {feeder: ieee123/Missing.dss}}\n";
+  try {
+    emt_plant_config(load_scenario((dir / "own.yaml").string()));
+    ADD_FAILURE() << "a missing feeder was not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.problem().find((dir / "ieee123/Missing.dss").string()), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // A copy of the shipped scenario with one text replaced, next to it (relative paths hold).
 std::string variant(const std::string& from, const std::string& to) {
   std::ifstream in(kScenario);

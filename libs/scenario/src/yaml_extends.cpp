@@ -14,6 +14,27 @@ namespace {
 
 constexpr int kMaxDepth = 8;  // a longer chain is a mistake, not a design
 
+// Fields whose value is a file path taken from the folder of the scenario file that writes
+// it (docs/scenario.md). The top-level file's stay as written and are resolved where they
+// are read; a base file's are made absolute here, before its tree is merged into one whose
+// file may sit in another folder.
+const std::vector<std::vector<const char*>> kFilePathFields = {{"plant", "emt", "feeder"}};
+
+void anchor_file_paths(YAML::Node root, const std::filesystem::path& folder) {
+  for (const auto& keys : kFilePathFields) {
+    YAML::Node node = root;  // reset(), not =: a Node's operator= writes into the tree
+    bool found = true;
+    for (const char* key : keys) {
+      found = node.IsMap() && std::as_const(node)[key];
+      if (!found) break;
+      node.reset(node[key]);
+    }
+    if (!found || !node.IsScalar()) continue;
+    const std::filesystem::path given = node.as<std::string>();
+    if (!given.empty() && given.is_relative()) node = (folder / given).lexically_normal().string();
+  }
+}
+
 YAML::Node load_one(const std::string& file) {
   const std::string text = read_input_file(file);
   try {
@@ -59,6 +80,7 @@ ExtendedYaml load(const std::string& file, std::vector<std::string>& seen) {
   if (!std::filesystem::is_regular_file(base_path)) throw InputError(file, "extends", base_file + " is not a file");
   seen.push_back(canonical);
   const ExtendedYaml base = load(base_file, seen);
+  anchor_file_paths(base.root, base_path.parent_path());
   root.remove("extends");
   return {merged(base.root, root, file), file + " (extends " + base.chain + ")"};
 }
