@@ -84,6 +84,12 @@ TEST(PaperScenario, ARelativeFeederIsTakenFromTheFolderOfTheFileThatNamesIt) {
   EXPECT_TRUE(std::filesystem::equivalent(emt_plant_config(load_scenario((dir / "inherits.yaml").string())).feeder_master_file,
                                           shipped_feeder));
 
+  // A base named by a path relative to the working folder (as on the command line).
+  const std::string averaged_from_here = std::filesystem::relative(kAveraged).string();
+  ASSERT_TRUE(std::filesystem::path(averaged_from_here).is_relative());
+  EXPECT_TRUE(std::filesystem::equivalent(emt_plant_config(load_scenario(averaged_from_here)).feeder_master_file,
+                                          shipped_feeder));
+
   std::ofstream(dir / "own.yaml") << "extends: " << kScenario << "\nplant: {emt: {feeder: ieee123/Missing.dss}}\n";
   try {
     emt_plant_config(load_scenario((dir / "own.yaml").string()));

@@ -31,7 +31,7 @@ void anchor_file_paths(YAML::Node root, const std::filesystem::path& folder) {
     }
     if (!found || !node.IsScalar()) continue;
     const std::filesystem::path given = node.as<std::string>();
-    if (!given.empty() && given.is_relative()) node = (folder / given).lexically_normal().string();
+    if (!given.empty() && given.is_relative()) node = std::filesystem::absolute(folder / given).lexically_normal().string();
   }
 }
 
