@@ -39,19 +39,25 @@ std::string RelayNode::unmatched_endpoints() const {
 void RelayNode::drain_inputs() {
   for (auto& r : sync_readers_) {
     r.take_all([&](const msg::SyncStatus& m, const dds::fdds::SampleInfo&) {
-      core_.on_sync(m.header().tick(), dds::from_msg(m));
+      core_.on_sync(m.header().tick(), dds::from_msg(m), m.header().version());
     });
   }
 }
 
 bool RelayNode::try_handle(const sim::ClockData& clock) {
   if (scenario_.time.mode == ClockMode::Lockstep && !core_.ready(clock)) return false;
+  core_.save();  // the plant may reopen the tick: undo_tick()
   const sim::BreakerDecision d = core_.handle(clock);
   command_msg_.close(d.close);
   command_msg_.trip(d.trip);
-  recorder_.record(clock.tick);
-  command_writer_.publish(command_msg_, clock.tick);
+  command_writer_.publish(command_msg_, clock.tick, clock.version);
   return true;
+}
+
+// The logic's state stays that of tick k until the next tick is handled.
+void RelayNode::tick_settled(Tick k) {
+  recorder_.record(k);
+  core_.settle();
 }
 
 void RelayNode::finish() { recorder_.flush(); }

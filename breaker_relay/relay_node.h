@@ -20,6 +20,8 @@ class RelayNode : public dds::FollowerNode {
   std::string unmatched_endpoints() const override;
   void drain_inputs() override;
   bool try_handle(const sim::ClockData& clock) override;
+  void tick_settled(Tick k) override;
+  void undo_tick(Tick) override { core_.restore(); }
   IdMask missing_senders(const sim::ClockData& clock) const override { return core_.missing_senders(clock); }
   void finish() override;
 

@@ -59,12 +59,12 @@ void AgentNode::drain_inputs() {
   measurements_.erase(measurements_.begin(), measurements_.lower_bound(next_tick()));
   for (auto& r : consensus_readers_) {
     r.take_all([&](const msg::Consensus& c, const dds::fdds::SampleInfo&) {
-      core_.on_consensus(c.header().tick(), dds::from_msg(c));
+      core_.on_consensus(c.header().tick(), dds::from_msg(c), c.header().version());
     });
   }
   for (auto& r : sync_readers_) {
     r.take_all([&](const msg::SyncStatus& c, const dds::fdds::SampleInfo&) {
-      core_.on_sync(c.header().tick(), dds::from_msg(c));
+      core_.on_sync(c.header().tick(), dds::from_msg(c), c.header().version());
     });
   }
 }
@@ -74,20 +74,33 @@ bool AgentNode::try_handle(const sim::ClockData& clock) {
   // Real time: no waiting for neighbours; whatever the link let through is used.
   const bool realtime = scenario_.time.mode == ClockMode::Realtime;
   if (m == measurements_.end() || (!realtime && !core_.ready(clock))) return false;
+  core_.save();  // the plant may reopen the tick: undo_tick()
+  handled_measurement_ = m->second;
   const sim::AgentPublish pub = core_.handle(clock, m->second);
   measurements_.erase(measurements_.begin(), std::next(m));
-  recorder_.record(clock.tick);
   // The command goes last: once the plant has it, this tick's sync and
   // consensus samples are already written, which the next tick relies on.
+  // All carry the clock's version: a redo's supersede them.
   dds::to_msg(pub.sync, sync_msg_);
-  sync_writer_.publish(sync_msg_, clock.tick);
+  sync_writer_.publish(sync_msg_, clock.tick, clock.version);
   if (pub.consensus && !test_hooks_.has(TestHooks::Kind::LoseConsensus, self_, clock.tick)) {
     dds::to_msg(*pub.consensus, consensus_msg_);
-    consensus_writer_.publish(consensus_msg_, clock.tick);
+    consensus_writer_.publish(consensus_msg_, clock.tick, clock.version);
   }
   dds::to_msg(pub.command, command_msg_);
-  command_writer_.publish(command_msg_, clock.tick);
+  command_writer_.publish(command_msg_, clock.tick, clock.version);
   return true;
+}
+
+// The logic's state stays that of tick k until the next tick is handled.
+void AgentNode::tick_settled(Tick k) {
+  recorder_.record(k);
+  core_.settle();
+}
+
+void AgentNode::undo_tick(Tick k) {
+  core_.restore();
+  measurements_.emplace(k, handled_measurement_);
 }
 
 void AgentNode::finish() { recorder_.flush(); }

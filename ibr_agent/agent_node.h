@@ -22,6 +22,8 @@ class AgentNode : public dds::FollowerNode {
   std::string unmatched_endpoints() const override;
   void drain_inputs() override;
   bool try_handle(const sim::ClockData& clock) override;
+  void tick_settled(Tick k) override;
+  void undo_tick(Tick k) override;
   IdMask missing_senders(const sim::ClockData& clock) const override { return core_.missing_senders(clock); }
   void finish() override;
 
@@ -35,6 +37,7 @@ class AgentNode : public dds::FollowerNode {
   dds::Writer<msg::SyncStatus> sync_writer_;
   dds::Writer<msg::Consensus> consensus_writer_;
   std::map<Tick, sim::MeasurementData> measurements_;
+  sim::MeasurementData handled_measurement_;  // of the tick handled last: a redo needs it again
   recording::CsvRecorder recorder_;
   msg::Command command_msg_;
   msg::SyncStatus sync_msg_;

@@ -60,26 +60,52 @@ void merge_events(const std::string& out_dir) {
 
 namespace {
 
-// The first tick at which the plant dropped a process (lease, stall, the
-// launcher's word): scheduled faults never drop, they act through the schedule.
-std::optional<Tick> first_drop_tick(const std::string& out_dir) {
+// What the plant's events say about reproducibility. A drop (lease, stall,
+// the launcher's word) reopens its tick, so the run is the one with that
+// process taken out at that tick by the schedule (docs/protocol.md,
+// "Reopened ticks"); the drops are listed to say which. A rejoin after a drop
+// is granted at whatever tick the request reaches the plant, and an on-demand
+// short acts at whatever tick it is asked for: the run is the scenario's no
+// longer from there.
+struct PlantEventFacts {
+  nlohmann::json drops = nlohmann::json::array();  // {process, tick, reason}
+  std::optional<Tick> first_unreproducible;
+  std::string cause;
+};
+
+void note_unreproducible(PlantEventFacts& f, Tick k, const std::string& cause) {
+  if (f.first_unreproducible && *f.first_unreproducible <= k) return;
+  f.first_unreproducible = k;
+  f.cause = cause;
+}
+
+PlantEventFacts plant_event_facts(const std::string& out_dir) {
   std::ifstream in(recording::events_path(out_dir, {Role::Plant, 0}));
-  std::optional<Tick> first;
+  PlantEventFacts f;
   for (std::string line; std::getline(in, line);) {
     try {
       const nlohmann::json e = nlohmann::json::parse(line);
-      if (e.value("kind", "") != "process_dropped") continue;
+      const std::string kind = e.value("kind", ""), detail = e.value("detail", "");
       const Tick k = e.value("tick", Tick{0});
-      if (!first || k < *first) first = k;
+      if (kind == "process_dropped") {
+        const std::size_t colon = detail.find(": ");
+        f.drops.push_back({{"process", detail.substr(0, colon)},
+                           {"tick", k},
+                           {"reason", colon == std::string::npos ? "" : detail.substr(colon + 2)}});
+      }
+      if (kind == "process_joined" && detail.ends_with(": rejoined")) note_unreproducible(f, k, "rejoin after a drop");
+      if (kind == "short_applied" && detail.find("(on demand;") != std::string::npos) {
+        note_unreproducible(f, k, "on-demand short");
+      }
     } catch (const std::exception&) {
       // a partial last line
     }
   }
-  return first;
+  return f;
 }
 
-// Lockstep outcomes are a function of the scenario and seed until an unscheduled drop,
-// whose tick depends on wall-clock timeouts (docs/outputs.md, "Reproducible").
+// Lockstep outcomes are a function of the scenario, the seed and the ticks of
+// unscheduled drops until a rejoin or an on-demand short (docs/faults.md, "Reproducible").
 void add_reproducibility(const std::string& out_dir, const Scenario& s, const RunOutcome& r, nlohmann::json& j) {
   std::optional<Tick> from;
   std::string why;
@@ -87,8 +113,10 @@ void add_reproducibility(const std::string& out_dir, const Scenario& s, const Ru
     from = 0;
     why = "real-time mode";
   } else if (!r.in_process) {
-    from = first_drop_tick(out_dir);
-    why = "unscheduled drop";
+    PlantEventFacts f = plant_event_facts(out_dir);
+    from = f.first_unreproducible;
+    why = f.cause;
+    j["unscheduled_drops"] = std::move(f.drops);
   }
   j["reproducible"] = !from.has_value();
   if (from) {

@@ -34,6 +34,27 @@ TEST(PeerInbox, ASampleIsNotUsableBeforeItsDueTickEvenIfItArrivedEarly) {
   EXPECT_EQ(box.latest()->send_tick, 0);
 }
 
+// The sender redid tick 4 (the plant reopened it at version 1): its second
+// sample replaces the first, and tick 6 (latency 2 ticks) waits for it even
+// though a sample of tick 4 is in.
+TEST(PeerInbox, AReopenedTicksSampleCountsOnlyInItsFinalVersion) {
+  const LinkModel link(1, kClock, LinkParams{2 * kClock.period_ns, 0, 0.0, {}, {}});
+  PeerInbox<int> box(kSender, kMe, Stream::Sync, PeriodicSchedule(kClock, kClock.period_ns), link);
+  for (Tick s = 0; s < 4; ++s) box.receive(s, 0);
+  box.receive(4, 40, 0);
+  TickVersions versions;
+  versions.saw(4, 1);
+  EXPECT_TRUE(box.complete_for(6));  // without the versions: the old sample looks final
+  EXPECT_FALSE(box.complete_for(6, versions));
+  box.receive(4, 41, 1);
+  box.receive(4, 40, 0);  // a stale copy never rolls it back
+  EXPECT_TRUE(box.complete_for(6, versions));
+  box.release(6);
+  ASSERT_TRUE(box.latest());
+  EXPECT_EQ(box.latest()->send_tick, 4);
+  EXPECT_EQ(box.latest()->value, 41);
+}
+
 TEST(PeerInbox, LostSamplesAreNeverWaitedFor) {
   const LinkModel link(1, kClock, LinkParams{0, 0, 1.0, {}, {}});
   PeerInbox<int> box(kSender, kMe, Stream::Sync, PeriodicSchedule(kClock, kClock.period_ns), link);

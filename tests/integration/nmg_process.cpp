@@ -121,6 +121,9 @@ Finished NmgProcess::wait(std::chrono::seconds timeout) {
   return f;
 }
 
+ScopedHooks::ScopedHooks(const std::string& hooks) { setenv("NMG_TEST_HOOKS", hooks.c_str(), 1); }
+ScopedHooks::~ScopedHooks() { unsetenv("NMG_TEST_HOOKS"); }
+
 Finished run_nmg(const std::vector<std::string>& args, std::chrono::seconds timeout) {
   NmgProcess p(args);
   return p.wait(timeout);

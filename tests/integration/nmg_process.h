@@ -31,6 +31,16 @@ class NmgProcess {
   bool reaped_ = false;
 };
 
+// NMG_TEST_HOOKS (docs/faults.md, "Test hooks") for the processes a run
+// started while it is in scope inherit.
+class ScopedHooks {
+ public:
+  explicit ScopedHooks(const std::string& hooks);
+  ~ScopedHooks();
+  ScopedHooks(const ScopedHooks&) = delete;
+  ScopedHooks& operator=(const ScopedHooks&) = delete;
+};
+
 Finished run_nmg(const std::vector<std::string>& args, std::chrono::seconds timeout = std::chrono::seconds(120));
 
 // A fresh, empty output folder for a test.

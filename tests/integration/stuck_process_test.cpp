@@ -13,15 +13,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// NMG_TEST_HOOKS for the processes a run started while it is in scope inherit.
-class ScopedHooks {
- public:
-  explicit ScopedHooks(const std::string& hooks) { setenv("NMG_TEST_HOOKS", hooks.c_str(), 1); }
-  ~ScopedHooks() { unsetenv("NMG_TEST_HOOKS"); }
-  ScopedHooks(const ScopedHooks&) = delete;
-  ScopedHooks& operator=(const ScopedHooks&) = delete;
-};
-
 std::vector<EventRow> events_of(const std::vector<EventRow>& rows, const std::string& source, const std::string& kind) {
   std::vector<EventRow> out;
   for (const auto& e : rows) {
@@ -53,10 +44,11 @@ TEST(StuckProcess, AFollowerWedgedInsideItsTickHandlerIsDroppedWithinALeaseAndTh
   ASSERT_EQ(dropped.size(), 1u) << read_text(out + "/events.csv");
   EXPECT_EQ(dropped[0].detail, "agent3: DDS liveliness lost");
   EXPECT_DOUBLE_EQ(dropped[0].t_s, hang[0].t_s);  // at the tick it hung in
-  // A drop by wall-clock lease: from that tick on the run is not a function of the scenario alone.
-  EXPECT_FALSE(summary["reproducible"].get<bool>());
-  EXPECT_EQ(summary["unreproducible_from_tick"].get<long>(), 150);
-  EXPECT_EQ(summary["unreproducible_cause"], "unscheduled drop");
+  // A drop by wall-clock lease reopens its tick: the run is the one with agent 3 killed
+  // by the schedule at 150 (reopened_tick_test.cpp compares them).
+  EXPECT_TRUE(summary["reproducible"].get<bool>());
+  ASSERT_EQ(summary["unscheduled_drops"].size(), 1u);
+  EXPECT_EQ(summary["unscheduled_drops"][0]["tick"].get<long>(), 150);
   // Within a lease (4 s) and a heartbeat period (0.25 s) of the hang, and by the lease, not sooner.
   const double after = dropped[0].wall_s - hang[0].wall_s;
   EXPECT_GT(after, 3.7);
@@ -95,8 +87,14 @@ TEST(StuckProcess, AStallOnALostSampleIsBlamedOnItsSenderNotOnTheReceiversWaitin
   EXPECT_EQ(dropped[0].detail.rfind("agent2: a sample agent", 0), 0u) << dropped[0].detail;
   EXPECT_NE(dropped[0].detail.find("never came"), std::string::npos) << dropped[0].detail;
   EXPECT_NEAR(dropped[0].t_s, 92 * 0.0111, 1e-9);
-  EXPECT_EQ(summary["unreproducible_from_tick"].get<long>(), 92);
-  EXPECT_LT(first_event(rows, "plant", "process_joined", "agent2: rejoined", 0.0), 6.0);
+  // The drop is reproducible; the rejoin comes at whatever tick the request reaches the plant.
+  ASSERT_EQ(summary["unscheduled_drops"].size(), 1u);
+  EXPECT_EQ(summary["unscheduled_drops"][0]["tick"].get<long>(), 92);
+  const double rejoined_s = first_event(rows, "plant", "process_joined", "agent2: rejoined", 0.0);
+  EXPECT_LT(rejoined_s, 6.0);
+  EXPECT_FALSE(summary["reproducible"].get<bool>());
+  EXPECT_NEAR(summary["unreproducible_from_s"].get<double>(), rejoined_s, 1e-9);
+  EXPECT_EQ(summary["unreproducible_cause"], "rejoin after a drop");
   EXPECT_TRUE(csv_rows(out + "/plant.csv").back().ends_with(",127,63"));  // all back at the end
 }
 

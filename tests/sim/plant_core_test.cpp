@@ -66,10 +66,14 @@ struct Plant {
   void answer_all() {
     const Tick k = core.tick();
     for (auto id : s.ibr_ids()) {
-      if (mask_has(core.clock().live_agents, id)) core.on_command(k, {id, omega_sent_at(k), kNominalVPeak, 0});
+      if (mask_has(core.clock().live_agents, id)) {
+        core.on_command(k, {id, omega_sent_at(k), kNominalVPeak, 0}, core.clock().version);
+      }
     }
     for (auto id : s.breaker_ids()) {
-      if (mask_has(core.clock().live_relays, id)) core.on_breaker_command(k, id, relay_close(id), relay_trip(id));
+      if (mask_has(core.clock().live_relays, id)) {
+        core.on_breaker_command(k, id, relay_close(id), relay_trip(id), core.clock().version);
+      }
     }
     ASSERT_TRUE(core.tick_complete()) << "tick " << k;
     core.advance();
@@ -214,14 +218,16 @@ TEST(PlantCoreCommands, ACommandNoControllerSendsNeverReachesTheInverter) {
   p.core.on_command(k, {2, std::nan(""), kNominalVPeak, 0});
   p.core.on_command(k, {3, kNominalOmega, 1.6 * kNominalVPeak, 0});
   EXPECT_EQ(p.core.barrier().waiting_agents(), 0u);  // refused, but answered: the tick goes on
+  for (auto id : p.s.breaker_ids()) p.core.on_breaker_command(k, id, true, false);
+  p.core.advance();  // answers act here
   for (std::uint16_t ibr : {1, 2, 3}) EXPECT_EQ(p.omega[ibr], omega_sent_at(2)) << ibr;  // all hold their last
   EXPECT_TRUE(p.logged("3 command_refused IBR 1: omega 400 rad/s is 6.1 % off nominal (limit 5 %)"));
   EXPECT_EQ(std::count_if(p.events.begin(), p.events.end(),
                           [](const std::string& e) { return e.rfind("3 command_refused IBR ", 0) == 0; }),
             3);
   // 4.9 % off is still a command: the band is not a tuning limit.
-  p.core.advance();
   p.core.on_command(p.core.tick(), {1, 1.049 * kNominalOmega, kNominalVPeak, 0});
+  p.core.advance();
   EXPECT_DOUBLE_EQ(p.omega[1], 1.049 * kNominalOmega);
 }
 
@@ -270,6 +276,46 @@ TEST(PlantCoreFaults, ARejoinRequestIsGrantedAtTheNextTickUnlessTheScheduleKeeps
   p.answer_all();
   EXPECT_TRUE(mask_has(p.core.clock().live_agents, 2));
   EXPECT_FALSE(mask_has(p.core.clock().live_relays, 1));  // killed by the schedule: stays out
+}
+
+// A drop the plant decides while tick 5 is open (lease, stall) reopens the
+// tick: the run goes on exactly as with agent 2 killed by the schedule at 5,
+// the lost-agent policy's resets in tick 5's clock included. Answers of the
+// first version are discarded, also agent 2's own.
+TEST(PlantCoreFaults, ADropMidTickReopensTheTickAsIfTheScheduleHadTakenTheProcessOutThere) {
+  Scenario with_kill = three_mgs();
+  with_kill.policies.lost_agent = LostAgentPolicy::TripBreakers;
+  Scenario without = with_kill;
+  with_kill.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, 5, 0}});
+  Plant scheduled(std::move(with_kill)), dropped(std::move(without));
+  scheduled.run_to(5);
+  dropped.run_to(5);
+  const Tick k = 5;
+  dropped.core.on_command(k, {2, 999.0, kNominalVPeak, 0});  // agent 2 answered before it was lost
+  dropped.core.on_command(k, {1, 998.0, kNominalVPeak, 0});
+  dropped.core.on_breaker_command(k, 1, true, false);
+  EXPECT_TRUE(dropped.core.drop(kAgent2, "DDS liveliness lost"));
+  EXPECT_FALSE(dropped.core.drop(kAgent2, "DDS liveliness lost"));  // once
+  EXPECT_EQ(dropped.core.clock().version, 1u);
+  EXPECT_EQ(dropped.core.barrier().waiting_agents(), id_bit(1) | id_bit(3));  // all live answer again
+  EXPECT_EQ(dropped.core.barrier().waiting_relays(), id_bit(1) | id_bit(2));
+  dropped.core.on_command(k, {3, 997.0, kNominalVPeak, 0});  // computed at version 0: ignored
+  EXPECT_TRUE(mask_has(dropped.core.barrier().waiting_agents(), 3));
+  for (Tick t = 5; t < 20; ++t) {
+    const ClockData& a = scheduled.core.clock();
+    const ClockData& b = dropped.core.clock();
+    ASSERT_EQ(a.tick, b.tick);
+    EXPECT_EQ(a.live_agents, b.live_agents) << t;
+    EXPECT_EQ(a.live_relays, b.live_relays) << t;
+    EXPECT_EQ(a.breakers_closed, b.breakers_closed) << t;
+    EXPECT_EQ(a.breakers_reset, b.breakers_reset) << t;
+    EXPECT_EQ(scheduled.omega, dropped.omega) << t;
+    EXPECT_EQ(scheduled.breakers, dropped.breakers) << t;
+    scheduled.answer_all();
+    dropped.answer_all();
+    EXPECT_EQ(dropped.core.clock().version, 0u);  // a new tick starts at version 0
+  }
+  EXPECT_NE(dropped.core.clock().breakers_reset, 0u);  // the policy acted: the comparison saw it
 }
 
 }  // namespace

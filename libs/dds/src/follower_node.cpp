@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <thread>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -93,6 +94,7 @@ void FollowerNode::leave(int code, const std::string& kind, const std::string& d
 }
 
 void FollowerNode::end_run(int code) {
+  settle();
   finish();
   exit_code_ = code;
   leave_signal_.notify_one();
@@ -129,9 +131,32 @@ void FollowerNode::clock_arrived(const sim::ClockData& c) {
     next_tick_ = c.tick;  // a restarted process starts where the run is
     restarted_ = false;
   }
-  // A clock for a tick not yet handled replaces an earlier one of the same
-  // tick: the plant republishes it when it drops a process mid-tick.
-  if (c.tick >= next_tick_) clocks_[c.tick] = c;
+  // The plant reopens a tick when it drops a process mid-tick, with its clock
+  // at a higher version: the newest replaces an earlier one of a tick not
+  // yet handled, and a tick handled but not yet final is redone with it.
+  if (unsettled_ && c.tick == handled_.tick && c.version > handled_.version) {
+    if (!reopened_ || c.version > reopened_->version) reopened_ = c;
+    return;
+  }
+  if (c.tick < next_tick_) return;
+  const auto it = clocks_.find(c.tick);
+  if (it == clocks_.end()) clocks_.emplace(c.tick, c);
+  else if (c.version >= it->second.version) it->second = c;
+}
+
+void FollowerNode::settle() {
+  if (!unsettled_) return;
+  unsettled_ = false;
+  tick_settled(handled_.tick);
+}
+
+void FollowerNode::redo(const sim::ClockData& c) {
+  undo_tick(c.tick);
+  unsettled_ = false;
+  next_tick_ = c.tick;
+  clocks_[c.tick] = c;
+  heartbeat_.set_tick(next_tick_);
+  events_.log(c.tick, "tick_redone", "the plant reopened the tick at version " + std::to_string(c.version));
 }
 
 namespace {
@@ -157,6 +182,7 @@ void FollowerNode::step() {
   }
   drain_inputs();
   if (aborted_) return leave(1, "stopped", "the plant aborted the run");
+  if (reopened_) redo(*std::exchange(reopened_, std::nullopt));
   // Clocks come in order: a gap means the reader's history overflowed while
   // this process was stopped. In lockstep the plant got past those ticks
   // only without this process (it was out); in real time they are gone.
@@ -166,6 +192,7 @@ void FollowerNode::step() {
   }
   for (auto it = clocks_.find(next_tick_); it != clocks_.end(); it = clocks_.find(next_tick_)) {
     const sim::ClockData clock = it->second;
+    settle();  // a clock of a later tick: the one handled last is final
     if (clock.finished()) return end_run(0);
     if (!in_run(clock)) {
       out_of_run(clock);  // the live set only grows at a new tick: this clock is final for us
@@ -176,6 +203,8 @@ void FollowerNode::step() {
         heartbeat_.set_progress(next_tick_, missing_senders(clock));
         break;
       }
+      unsettled_ = true;
+      handled_ = {clock.tick, clock.version};
     }
     clocks_.erase(it);
     ++next_tick_;

@@ -125,21 +125,21 @@ void LeaderNode::publish_clock(IdMask to_agents, bool aborted) {
     if (!mask_has(to_agents, ms[i].ibr_id)) continue;
     dds::to_msg(ms[i], measurement_msg_);
     dds::clock_to_msg(core_.clock(), aborted, measurement_msg_);
-    measurement_writers_[i].publish(measurement_msg_, k);
+    measurement_writers_[i].publish(measurement_msg_, k, core_.clock().version);
   }
   dds::clock_to_msg(core_.clock(), aborted, clock_msg_);
-  clock_writer_.publish(clock_msg_, k);
+  clock_writer_.publish(clock_msg_, k, core_.clock().version);
 }
 
 void LeaderNode::take_answers() {
   for (auto& r : command_readers_) {
     r.take_all([&](const msg::Command& c, const dds::fdds::SampleInfo&) {
-      core_.on_command(c.header().tick(), dds::from_msg(c));
+      core_.on_command(c.header().tick(), dds::from_msg(c), c.header().version());
     });
   }
   for (auto& r : breaker_command_readers_) {
     r.take_all([&](const msg::BreakerCommand& c, const dds::fdds::SampleInfo&) {
-      core_.on_breaker_command(c.header().tick(), c.breaker_id(), c.close(), c.trip());
+      core_.on_breaker_command(c.header().tick(), c.breaker_id(), c.close(), c.trip(), c.header().version());
     });
   }
 }
@@ -149,13 +149,10 @@ int LeaderNode::answers_missing() const {
 }
 
 void LeaderNode::drop(ProcessId who, const std::string& reason) {
-  const sim::ClockData before = core_.clock();
-  core_.drop(who, reason);
-  // Republish this tick's clock with the smaller live set: a follower still
-  // waiting for a sample the dropped process owed it stops waiting.
-  if (before.live_agents != core_.clock().live_agents || before.live_relays != core_.clock().live_relays) {
-    publish_clock(wiring_.all_agents, false);
-  }
+  // The tick is reopened with the smaller live set: its clock goes out again
+  // at a higher version, and every live follower (re)does the tick with it,
+  // as if the schedule had taken the process out at this tick.
+  if (core_.drop(who, reason)) publish_clock(wiring_.all_agents, false);
 }
 
 bool LeaderNode::handle_control_and_liveness() {
@@ -265,18 +262,23 @@ int LeaderNode::run() {
   run_start_ = SteadyClock::now();
   int code = 0;
   while (true) {
-    recorder_.record(core_.tick());  // outside the timed exchange
     heartbeat_.set_tick(core_.tick());
     const auto t0 = SteadyClock::now();
     publish_tick();
-    if (core_.finished()) break;
+    // A tick's row is recorded once its live set is final: a drop reopens it.
+    if (core_.finished()) {
+      recorder_.record(core_.tick());
+      break;
+    }
     if (!wait_for_answers()) {
+      recorder_.record(core_.tick());
       stop_ = true;
       publish_tick();  // tells the followers the run is aborted
       code = 1;
       break;
     }
     exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
+    recorder_.record(core_.tick());  // outside the timed exchange
     if (!scenario_.faults.fault_points.empty())  // `nmg fault DIR short` (recording/short_requests.h)
       for (const OnDemandShort& r : recording::take_short_requests(args_.out_dir)) core_.request_short(r);
     publish_breaker_changes(core_.advance());

@@ -19,9 +19,34 @@ AgentCore::AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, 
   for (auto j : sync_ids_) sync_in_.add(PeerInbox<SyncData>({Role::Agent, j}, me, Stream::Sync, every_tick, link));
 }
 
-void AgentCore::on_consensus(Tick send_tick, const ConsensusData& c) { consensus_in_.receive(c.ibr_id, send_tick, c); }
+void AgentCore::on_consensus(Tick send_tick, const ConsensusData& c, std::uint32_t version) {
+  consensus_in_.receive(c.ibr_id, send_tick, c, version);
+  if (saved_.open) saved_.consensus_in.receive(c.ibr_id, send_tick, c, version);
+}
 
-void AgentCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.ibr_id, send_tick, s); }
+void AgentCore::on_sync(Tick send_tick, const SyncData& s, std::uint32_t version) {
+  sync_in_.receive(s.ibr_id, send_tick, s, version);
+  if (saved_.open) saved_.sync_in.receive(s.ibr_id, send_tick, s, version);
+}
+
+void AgentCore::save() {
+  saved_.consensus_in = consensus_in_;
+  saved_.sync_in = sync_in_;
+  saved_.last_sync = last_sync_;
+  saved_.last_handled = last_handled_;
+  if (saved_.logic) saved_.logic->assign_from(*logic_);
+  else saved_.logic = logic_->clone();
+  saved_.open = true;
+}
+
+void AgentCore::restore() {
+  consensus_in_ = saved_.consensus_in;
+  sync_in_ = saved_.sync_in;
+  last_sync_ = saved_.last_sync;
+  last_handled_ = saved_.last_handled;
+  logic_->assign_from(*saved_.logic);
+  saved_.open = false;  // used up: the next save() makes a fresh one
+}
 
 void AgentCore::report(Tick tick, const AgentTickOutput& out) {
   if (!events_) return;
@@ -35,15 +60,17 @@ void AgentCore::report(Tick tick, const AgentTickOutput& out) {
 }
 
 bool AgentCore::ready(const ClockData& clock) const {
-  return consensus_in_.complete_for(clock.tick, clock.live_agents) && sync_in_.complete_for(clock.tick, clock.live_agents);
+  return consensus_in_.complete_for(clock.tick, clock.live_agents, versions_) &&
+         sync_in_.complete_for(clock.tick, clock.live_agents, versions_);
 }
 
 IdMask AgentCore::missing_senders(const ClockData& clock) const {
-  return consensus_in_.missing_senders(clock.tick, clock.live_agents) |
-         sync_in_.missing_senders(clock.tick, clock.live_agents);
+  return consensus_in_.missing_senders(clock.tick, clock.live_agents, versions_) |
+         sync_in_.missing_senders(clock.tick, clock.live_agents, versions_);
 }
 
 AgentPublish AgentCore::handle(const ClockData& clock, const MeasurementData& m) {
+  versions_.saw(clock.tick, clock.version);
   input_.clock = clock;
   input_.measurement = m;
   consensus_in_.release(clock.tick, clock.live_agents, input_.consensus);

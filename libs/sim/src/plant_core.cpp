@@ -45,6 +45,8 @@ PlantCore::PlantCore(const Scenario& s, const Wiring& w, std::unique_ptr<PlantMo
     model_->set_breaker(b.id, b.initially_closed);
   }
   desired_closed_ = clock_.breakers_closed;
+  commands_in_.reserve(ibr_ids_.size() * 2);
+  breaker_answers_in_.reserve(breaker_ids_.size() * 2);
   open_tick();
 }
 
@@ -67,7 +69,7 @@ void PlantCore::apply_schedule() {
   const FaultSchedule& f = scenario_.faults.processes;
   const Tick k = clock_.tick;
   const auto follow = [&](ProcessId who) {
-    if (const auto kind = f.leaves_at(who, k)) drop(who, why_out(*kind));
+    if (const auto kind = f.leaves_at(who, k)) take_out(who, why_out(*kind));
     else if (k > 0 && f.out_at(who, k - 1) && !f.out_at(who, k)) admit(who, "back by the fault schedule");
   };
   for (auto id : ibr_ids_) follow({Role::Agent, id});
@@ -102,15 +104,35 @@ void PlantCore::request_rejoin(ProcessId who) {
   (who.role == Role::Agent ? rejoin_agents_ : rejoin_relays_) |= id_bit(who.id);
 }
 
-bool PlantCore::accepts(Tick t) const {
-  // Lockstep: only this tick's answers. Real time: the newest answer that
-  // came, even if it was computed for an earlier tick.
-  return scenario_.time.mode == ClockMode::Realtime ? t <= clock_.tick : t == clock_.tick;
+bool PlantCore::accepts(Tick t, std::uint32_t version) const {
+  // Lockstep: only this tick's answers, at its version. Real time: the newest
+  // answer that came, even if it was computed for an earlier tick.
+  const bool current = t == clock_.tick && version == clock_.version;
+  return scenario_.time.mode == ClockMode::Realtime ? t < clock_.tick || current : current;
 }
 
-void PlantCore::on_command(Tick t, const CommandData& c) {
-  if (!accepts(t) || !mask_has(clock_.live_agents, c.ibr_id)) return;
+void PlantCore::on_command(Tick t, const CommandData& c, std::uint32_t version) {
+  if (!accepts(t, version) || !mask_has(clock_.live_agents, c.ibr_id)) return;
   barrier_.answered({Role::Agent, c.ibr_id}, t);
+  commands_in_.emplace_back(t, c);
+}
+
+void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip, std::uint32_t version) {
+  if (!accepts(t, version) || !mask_has(clock_.live_relays, breaker_id)) return;
+  barrier_.answered({Role::Relay, breaker_id}, t);
+  breaker_answers_in_.push_back({t, breaker_id, close, trip});
+}
+
+// Commands and breaker commands touch state of their own: their order between
+// the two kinds never matters, and each kind keeps its arrival order.
+void PlantCore::apply_answers() {
+  for (const auto& [t, c] : commands_in_) apply_command(t, c);
+  for (const BreakerAnswer& a : breaker_answers_in_) apply_breaker_command(a.tick, a.breaker_id, a.close, a.trip);
+  commands_in_.clear();
+  breaker_answers_in_.clear();
+}
+
+void PlantCore::apply_command(Tick t, const CommandData& c) {
   if (refused(c)) return;
   const ControlClock cc = scenario_.clock();
   for (const CommandDelayConfig& d : scenario_.faults.command_delays) {
@@ -178,9 +200,7 @@ void PlantCore::publish_resets() {
   clock_.breakers_reset = reset_pending_;
 }
 
-void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip) {
-  if (!accepts(t) || !mask_has(clock_.live_relays, breaker_id)) return;
-  barrier_.answered({Role::Relay, breaker_id}, t);
+void PlantCore::apply_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip) {
   const std::size_t b = breaker_index(breaker_id);
   const IdMask bit = id_bit(breaker_id);
   if (trip && mask_has(desired_closed_, breaker_id)) {
@@ -207,7 +227,26 @@ void PlantCore::on_breaker_command(Tick t, std::uint16_t breaker_id, bool close,
   if (!mask_has(tripped_, breaker_id)) desired_closed_ |= bit;
 }
 
-void PlantCore::drop(ProcessId who, const std::string& reason) {
+bool PlantCore::drop(ProcessId who, const std::string& reason) {
+  const IdMask agents = clock_.live_agents, relays = clock_.live_relays;
+  take_out(who, reason);
+  if (agents == clock_.live_agents && relays == clock_.live_relays) return false;
+  reopen_tick();
+  return true;
+}
+
+// What open_tick() does after the schedule's membership, again: the resets
+// the drop asked for go into this tick's clock, as a scheduled drop's do.
+void PlantCore::reopen_tick() {
+  ++clock_.version;
+  commands_in_.clear();
+  breaker_answers_in_.clear();
+  publish_resets();
+  if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
+  else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
+}
+
+void PlantCore::take_out(ProcessId who, const std::string& reason) {
   IdMask& live = who.role == Role::Agent ? clock_.live_agents : clock_.live_relays;
   if ((who.role != Role::Agent && who.role != Role::Relay) || !mask_has(live, who.id)) return;
   live &= ~id_bit(who.id);
@@ -332,6 +371,7 @@ void PlantCore::request_short(const OnDemandShort& r) {
 }
 
 std::vector<BreakerChange> PlantCore::advance() {
+  apply_answers();
   apply_due_commands();
   std::vector<BreakerChange> changes;
   for (auto id : breaker_ids_) {
@@ -360,6 +400,7 @@ std::vector<BreakerChange> PlantCore::advance() {
   model_->advance(cc.time_of(clock_.tick), cc.time_of(clock_.tick + 1));
   log_shorts_between(cc.time_of(clock_.tick), cc.time_of(clock_.tick + 1));  // with what the period measured
   ++clock_.tick;
+  clock_.version = 0;
   open_tick();
   collect_closing_records();
   return changes;

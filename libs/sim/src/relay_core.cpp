@@ -13,15 +13,38 @@ RelayCore::RelayCore(const Scenario& s, const Wiring& w, const LinkModel& link, 
   input_.breaker_id = id_;
 }
 
-void RelayCore::on_sync(Tick send_tick, const SyncData& s) { sync_in_.receive(s.ibr_id, send_tick, s); }
+void RelayCore::on_sync(Tick send_tick, const SyncData& s, std::uint32_t version) {
+  sync_in_.receive(s.ibr_id, send_tick, s, version);
+  if (saved_.open) saved_.sync_in.receive(s.ibr_id, send_tick, s, version);
+}
 
-bool RelayCore::ready(const ClockData& clock) const { return sync_in_.complete_for(clock.tick, clock.live_agents); }
+bool RelayCore::ready(const ClockData& clock) const {
+  return sync_in_.complete_for(clock.tick, clock.live_agents, versions_);
+}
 
 IdMask RelayCore::missing_senders(const ClockData& clock) const {
-  return sync_in_.missing_senders(clock.tick, clock.live_agents);
+  return sync_in_.missing_senders(clock.tick, clock.live_agents, versions_);
+}
+
+void RelayCore::save() {
+  saved_.sync_in = sync_in_;
+  if (saved_.logic) saved_.logic->assign_from(*logic_);
+  else saved_.logic = logic_->clone();
+  saved_.last_close = last_close_;
+  saved_.last_trip = last_trip_;
+  saved_.open = true;
+}
+
+void RelayCore::restore() {
+  sync_in_ = saved_.sync_in;
+  logic_->assign_from(*saved_.logic);
+  last_close_ = saved_.last_close;
+  last_trip_ = saved_.last_trip;
+  saved_.open = false;  // used up: the next save() makes a fresh one
 }
 
 BreakerDecision RelayCore::handle(const ClockData& clock) {
+  versions_.saw(clock.tick, clock.version);
   input_.clock = clock;
   sync_in_.release(clock.tick, clock.live_agents, input_.sides);
   const bool close = logic_->step(input_);

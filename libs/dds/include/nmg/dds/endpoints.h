@@ -40,8 +40,8 @@ class Writer {
   int expected() const { return expected_; }
   std::string topic() const { return writer_->get_topic()->get_name(); }
 
-  // Stamps the header for tick k and writes.
-  bool publish(T& sample, Tick k) {
+  // Stamps the header for tick k (at its live-set version) and writes.
+  bool publish(T& sample, Tick k, std::uint32_t version = 0) {
     if constexpr (HasHeader<T>) {
       auto& h = sample.header();
       h.sender_role(static_cast<nmg::msg::Role>(self_.role));
@@ -49,6 +49,7 @@ class Writer {
       h.seq(++seq_);
       h.tick(k);
       h.sim_time_ns(k * period_ns_);
+      h.version(version);
     }
     return writer_->write(&sample);
   }

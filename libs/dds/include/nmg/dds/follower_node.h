@@ -56,8 +56,16 @@ class FollowerNode {
   void clock_arrived(const sim::ClockData& c);
   // The first tick not yet handled or skipped: inputs for earlier ticks are done with.
   Tick next_tick() const { return next_tick_; }
-  // Handles tick `clock.tick` if all its inputs are in; false to wait.
+  // Handles tick `clock.tick` if all its inputs are in; false to wait. The
+  // tick is not final yet: the plant may reopen it (docs/protocol.md,
+  // "Reopened ticks"), so the subclass keeps what it needs to undo it.
   virtual bool try_handle(const sim::ClockData& clock) = 0;
+  // The tick handled last is final (a clock of a later tick came, or the
+  // process leaves): its output rows may be written.
+  virtual void tick_settled(Tick k) = 0;
+  // The plant reopened tick k, handled last and not settled: back to the
+  // state before handling it, with every sample received since.
+  virtual void undo_tick(Tick k) = 0;
   // After try_handle said wait: the agents whose samples due by clock.tick are
   // not all in (reported in the heartbeats: a stall is blamed on them).
   virtual IdMask missing_senders(const sim::ClockData& clock) const = 0;
@@ -118,6 +126,10 @@ class FollowerNode {
   void leave(int code, const std::string& kind, const std::string& detail);
   // Under the runner's lock: flushes, and ends run() with this code.
   void end_run(int code);
+  // The tick handled last is final: tick_settled().
+  void settle();
+  // A newer version of the tick handled last: undo it and handle it again.
+  void redo(const sim::ClockData& c);
 
   std::condition_variable leave_signal_;  // wakes run() when a step left
   std::optional<int> exit_code_;
@@ -129,6 +141,15 @@ class FollowerNode {
   bool aborted_ = false;                            // a clock of this step said the run is aborted
   std::map<Tick, sim::ClockData> clocks_;
   Tick next_tick_ = 0;
+  // The tick handled last and the clock version it was handled at; until it
+  // is settled a newer version of its clock (reopened_) makes it be redone.
+  struct Handled {
+    Tick tick = -1;
+    std::uint32_t version = 0;
+  };
+  Handled handled_;
+  bool unsettled_ = false;
+  std::optional<sim::ClockData> reopened_;
   std::chrono::steady_clock::time_point last_progress_{};
   bool restarted_ = false;          // joins at the first clock seen
   bool announced_drop_ = false;     // the current absence is logged and a rejoin asked

@@ -13,7 +13,7 @@
 
 namespace nmg::models {
 
-class PaperAgent final : public sim::AgentModel {
+class PaperAgent final : public sim::CopyableModel<PaperAgent, sim::AgentModel> {
  public:
   // Throws InputError for a bad agents.paper section or a missing setpoint.
   PaperAgent(const Scenario& s, std::uint16_t ibr_id);

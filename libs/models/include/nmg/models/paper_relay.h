@@ -11,7 +11,7 @@
 
 namespace nmg::models {
 
-class PaperRelay final : public sim::RelayModel {
+class PaperRelay final : public sim::CopyableModel<PaperRelay, sim::RelayModel> {
  public:
   PaperRelay(const Scenario& s, std::uint16_t breaker_id);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nmg/core/periodic_schedule.h"
+#include "nmg/core/tick_versions.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/sim/agent_model.h"
 #include "nmg/sim/peer_inbox_set.h"
@@ -30,8 +31,9 @@ class AgentCore {
   const std::vector<std::uint16_t>& consensus_sources() const { return consensus_ids_; }
   const std::vector<std::uint16_t>& sync_sources() const { return sync_ids_; }
 
-  void on_consensus(Tick send_tick, const ConsensusData& c);
-  void on_sync(Tick send_tick, const SyncData& s);
+  // version: the send tick's live-set version the sender computed it at.
+  void on_consensus(Tick send_tick, const ConsensusData& c, std::uint32_t version = 0);
+  void on_sync(Tick send_tick, const SyncData& s, std::uint32_t version = 0);
 
   // Every sample the link model makes due by clock.tick from every live source is in.
   bool ready(const ClockData& clock) const;
@@ -40,6 +42,14 @@ class AgentCore {
   AgentPublish handle(const ClockData& clock, const MeasurementData& m);
 
   const AgentModel& logic() const { return *logic_; }
+
+  // Redoing a reopened tick (docs/protocol.md, "Reopened ticks"): save()
+  // before handle() keeps the state the tick starts from; restore() goes back
+  // to it, with every sample received since; settle() says the handled tick
+  // is final. Nothing is allocated once the copies are sized.
+  void save();
+  void restore();
+  void settle() { saved_.open = false; }
 
  private:
   void report(Tick tick, const AgentTickOutput& out);
@@ -54,6 +64,16 @@ class AgentCore {
   EventSink events_;
   SyncData last_sync_;  // flags of the previous tick: both start low
   Tick last_handled_ = -1;
+  TickVersions versions_;  // of the ticks handled: their final versions (not saved: they only grow)
+  struct Saved {
+    PeerInboxSet<ConsensusData> consensus_in;
+    PeerInboxSet<SyncData> sync_in;
+    SyncData last_sync;
+    Tick last_handled = -1;
+    std::unique_ptr<AgentModel> logic;
+    bool open = false;  // the inboxes file every sample here too
+  };
+  Saved saved_;
 };
 
 }  // namespace nmg::sim

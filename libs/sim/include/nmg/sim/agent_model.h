@@ -2,6 +2,7 @@
 // One IBR agent's control law, called once per control tick with everything
 // the link model lets it see. Implementations: the stand-in (protocol tests)
 // and the paper's controller.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -41,6 +42,19 @@ class AgentModel : public Recordable {
   // ticks (back from a pause, or restarted mid-run): set a safe state from
   // what it measures now, not from where it stopped or from zeros.
   virtual void rejoin(const AgentTickInput& in) { (void)in; }
+  // For redoing a reopened tick (docs/protocol.md, "Reopened ticks"): a copy
+  // made once, then brought to this model's state before each tick.
+  virtual std::unique_ptr<AgentModel> clone() const = 0;
+  virtual void assign_from(const AgentModel& other) = 0;
+};
+
+// A model whose state is its value: the copy above is its copy assignment,
+// which reuses the copy's storage (nothing allocated per tick once sized).
+template <class Derived, class Base>
+class CopyableModel : public Base {
+ public:
+  std::unique_ptr<Base> clone() const override { return std::make_unique<Derived>(static_cast<const Derived&>(*this)); }
+  void assign_from(const Base& other) override { static_cast<Derived&>(*this) = static_cast<const Derived&>(other); }
 };
 
 }  // namespace nmg::sim

@@ -21,21 +21,23 @@ class PeerInboxSet {
     live_through_.push_back(kNever);
   }
 
-  void receive(std::uint16_t sender, Tick send_tick, const T& value) {
+  void receive(std::uint16_t sender, Tick send_tick, const T& value, std::uint32_t version = 0) {
     for (auto& b : boxes_) {
-      if (b.sender().id == sender) b.receive(send_tick, value);
+      if (b.sender().id == sender) b.receive(send_tick, value, version);
     }
   }
 
-  // Every live sender's samples due by the tick are in.
-  bool complete_for(Tick k, IdMask live) const { return missing_senders(k, live) == 0; }
+  // Every live sender's samples due by the tick are in (in their send ticks' final versions).
+  bool complete_for(Tick k, IdMask live, const TickVersions& versions = {}) const {
+    return missing_senders(k, live, versions) == 0;
+  }
 
   // The live senders whose samples due by the tick are not all in (whom a stall is blamed on).
-  IdMask missing_senders(Tick k, IdMask live) const {
+  IdMask missing_senders(Tick k, IdMask live, const TickVersions& versions = {}) const {
     IdMask missing = 0;
     for (std::size_t i = 0; i < boxes_.size(); ++i) {
       if (!mask_has(live, boxes_[i].sender().id) || live_through_[i] != k - 1) continue;  // out, or starting afresh
-      if (!boxes_[i].complete_for(k)) missing |= id_bit(boxes_[i].sender().id);
+      if (!boxes_[i].complete_for(k, versions)) missing |= id_bit(boxes_[i].sender().id);
     }
     return missing;
   }

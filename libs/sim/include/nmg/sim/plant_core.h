@@ -36,12 +36,19 @@ class PlantCore : public Recordable {
   const ClockData& clock() const { return clock_; }
   const std::vector<MeasurementData>& measurements() const { return measurements_; }
 
-  void on_command(Tick t, const CommandData& c);
+  // An answer for tick t computed at the tick's live-set version `version`;
+  // one for an older version of the tick is ignored. Answers count in the
+  // barrier at once and act at advance(), so a reopened tick starts clean.
+  void on_command(Tick t, const CommandData& c, std::uint32_t version = 0);
   // trip: the relay's protection opens the breaker (logged as a trip; its
   // latch and the sides' sync checks start over, as for any plant opening).
-  void on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip = false);
-  // A process left the run: drop it from the barrier and from the next clocks.
-  void drop(ProcessId who, const std::string& reason);
+  void on_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip = false, std::uint32_t version = 0);
+  // A process left the run while the tick is open (lease, stall, the
+  // launcher): the tick is reopened as if the fault schedule had taken the
+  // process out at it: the clock's version goes up, this tick's answers are
+  // discarded and every live process answers again (docs/protocol.md,
+  // "Reopened ticks"). False if it was not live (nothing changed).
+  bool drop(ProcessId who, const std::string& reason);
   // A dropped process asks to come back: it is in the run from the next tick,
   // unless the fault schedule keeps it out then.
   void request_rejoin(ProcessId who);
@@ -74,11 +81,16 @@ class PlantCore : public Recordable {
  private:
   void open_tick();
   void apply_schedule();
+  void take_out(ProcessId who, const std::string& reason);
+  void reopen_tick();
+  void apply_answers();
+  void apply_command(Tick t, const CommandData& c);
+  void apply_breaker_command(Tick t, std::uint16_t breaker_id, bool close, bool trip);
   void admit(ProcessId who, const std::string& reason);
   void trip_breakers_of(std::uint16_t ibr_id);
   IdMask breakers_of_mg_of(std::uint16_t ibr_id) const;
   void apply_due_commands();
-  bool accepts(Tick answer_tick) const;
+  bool accepts(Tick answer_tick, std::uint32_t version) const;
   bool refused(const CommandData& c);
   void require_relay_reset(IdMask breakers);
   void publish_resets();
@@ -113,6 +125,14 @@ class PlantCore : public Recordable {
   ClosingLimits table1_;
   std::vector<ClosingContext> open_closings_;
   std::vector<ClosingRecord> finished_closings_;
+  // This tick's answers, in arrival order, until advance() applies them (reserved once).
+  struct BreakerAnswer {
+    Tick tick;
+    std::uint16_t breaker_id;
+    bool close, trip;
+  };
+  std::vector<std::pair<Tick, CommandData>> commands_in_;
+  std::vector<BreakerAnswer> breaker_answers_in_;
   IdMask rejoin_agents_ = 0, rejoin_relays_ = 0;  // admitted at the next tick
   IdMask joined_agents_ = 0, joined_relays_ = 0;
   // Commands the fault schedule delays, applied at their due tick; per IBR

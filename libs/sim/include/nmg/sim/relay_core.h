@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "nmg/core/tick_versions.h"
 #include "nmg/scenario/wiring.h"
 #include "nmg/sim/event_sink.h"
 #include "nmg/sim/peer_inbox_set.h"
@@ -19,7 +20,7 @@ class RelayCore {
   std::uint16_t id() const { return id_; }
   const std::vector<std::uint16_t>& sources() const { return source_ids_; }
 
-  void on_sync(Tick send_tick, const SyncData& s);
+  void on_sync(Tick send_tick, const SyncData& s, std::uint32_t version = 0);
   bool ready(const ClockData& clock) const;
   // The live IBRs whose sync samples due by clock.tick are not all in.
   IdMask missing_senders(const ClockData& clock) const;
@@ -27,6 +28,11 @@ class RelayCore {
   BreakerDecision handle(const ClockData& clock);
 
   const RelayModel& logic() const { return *logic_; }
+
+  // Redoing a reopened tick, as AgentCore's.
+  void save();
+  void restore();
+  void settle() { saved_.open = false; }
 
  private:
   std::uint16_t id_;
@@ -37,6 +43,14 @@ class RelayCore {
   EventSink events_;
   bool last_close_ = false;
   bool last_trip_ = false;
+  TickVersions versions_;  // of the ticks handled
+  struct Saved {
+    PeerInboxSet<SyncData> sync_in;
+    std::unique_ptr<RelayModel> logic;
+    bool last_close = false, last_trip = false;
+    bool open = false;
+  };
+  Saved saved_;
 };
 
 }  // namespace nmg::sim

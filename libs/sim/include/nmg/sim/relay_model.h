@@ -19,6 +19,9 @@ class RelayModel : public Recordable {
   // The last step's open is its protection operating: the plant opens the
   // breaker as a trip, whatever the latch held. Empty: no trip.
   virtual std::string trip_cause() const { return {}; }
+  // As AgentModel's: for redoing a reopened tick.
+  virtual std::unique_ptr<RelayModel> clone() const = 0;
+  virtual void assign_from(const RelayModel& other) = 0;
 };
 
 // What a relay sends the plant each tick.

@@ -12,6 +12,9 @@ namespace nmg::sim {
 
 struct ClockData {
   Tick tick = 0;
+  // 0, +1 each time the plant reopens the tick with a smaller live set (a
+  // process dropped mid-tick): the followers redo the tick with the newest.
+  std::uint32_t version = 0;
   IdMask live_agents = 0;
   IdMask live_relays = 0;
   IdMask breakers_closed = 0;

@@ -54,7 +54,7 @@ class StandinPlant : public PlantModel {
   std::vector<Closing> closings_;
 };
 
-class StandinAgent : public AgentModel {
+class StandinAgent : public CopyableModel<StandinAgent, AgentModel> {
  public:
   StandinAgent(const Scenario& s, std::uint16_t ibr_id);
   AgentTickOutput step(const AgentTickInput& in) override;
@@ -70,7 +70,7 @@ class StandinAgent : public AgentModel {
   bool sync_local_ = false, sync_ = false;
 };
 
-class StandinRelay : public RelayModel {
+class StandinRelay : public CopyableModel<StandinRelay, RelayModel> {
  public:
   bool step(const RelayTickInput& in) override;
   std::vector<std::string> record_columns() const override { return {"close"}; }
