@@ -4,3 +4,9 @@ nmg_add_test(sim_tests
     agent_core_redo_test.cpp
   LIBS nmg_sim nmg_recording nmg_scenario
   LABELS unit)
+
+# Replaces the global operator new to count allocations: alone in its executable.
+nmg_add_test(sim_allocation_tests
+  SOURCES save_allocation_test.cpp
+  LIBS nmg_sim nmg_scenario
+  LABELS unit)
