@@ -18,10 +18,6 @@ std::string long_scenario() {
                           "duration_s: 30.0");
 }
 
-pid_t pid_of(const std::string& out, const std::string& name) {
-  return read_json(out + "/processes.json")[name].get<pid_t>();
-}
-
 bool all_gone(const std::vector<pid_t>& pids, std::chrono::milliseconds within) {
   const auto deadline = std::chrono::steady_clock::now() + within;
   while (std::chrono::steady_clock::now() < deadline) {

@@ -196,6 +196,10 @@ bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds t
 
 int domain_of_running(const std::string& out_dir) { return read_json(out_dir + "/processes.json")["domain_id"]; }
 
+pid_t pid_of(const std::string& out_dir, const std::string& name) {
+  return read_json(out_dir + "/processes.json")[name].get<pid_t>();
+}
+
 std::vector<pid_t> child_pids(const std::string& out_dir) {
   std::vector<pid_t> pids;
   const nlohmann::json table = read_json(out_dir + "/processes.json");

@@ -64,6 +64,8 @@ bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds t
 // The DDS domain of a run that is still going (from its process table).
 int domain_of_running(const std::string& out_dir);
 
+// The pid of one child of a running run ("agent3"), from its processes.json.
+pid_t pid_of(const std::string& out_dir, const std::string& name);
 // Pids recorded in the run's processes.json, children only.
 std::vector<pid_t> child_pids(const std::string& out_dir);
 bool alive(pid_t pid);

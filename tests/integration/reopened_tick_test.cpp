@@ -1,11 +1,11 @@
 // An unscheduled drop is reproducible (docs/protocol.md, "Reopened ticks"):
-// agent 3 wedges inside its handler of tick 150 (test hook), its lease runs
-// out, and the plant drops it while tick 150 is open, after the others have
-// answered it with agent 3 still live. They redo the tick, so the DDS run is
-// the in-process run with agent 3 killed by the schedule at the tick of the
-// drop, read from the summary; at the next tick it is not (the control).
+// the plant drops a process while a tick is open, after others have answered
+// the tick with it still live. They redo the tick, so the DDS run is the
+// in-process run with that process killed by the schedule at the tick of the
+// drop, read from the summary; killed a tick later it is not (the control).
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <optional>
 #include <string>
 
@@ -17,11 +17,9 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr double kPeriod_s = 0.0111;  // configs/standin_7mg.yaml
-const std::vector<std::string> kSeries{"plant",  "agent1", "agent2", "agent4", "agent5", "agent6", "agent7",
-                                       "relay1", "relay2", "relay3", "relay4", "relay5", "relay6"};
 
 // The stand-in case with the lost-agent policy that also changes the clock's
-// breaker resets at the drop; a 1.5 s lease so the drop comes sooner.
+// breaker resets at the drop; a 1.5 s lease so a wedged process goes sooner.
 const std::string kOverrides = "policies: {lost_agent: trip_breakers}\ndds: {lease_ms: 1500}\n";
 
 std::string scenario(const std::string& name, const std::string& yaml) {
@@ -45,45 +43,72 @@ std::string complete_lines(const std::string& path) {
   return text.substr(0, text.rfind('\n') + 1);
 }
 
-TEST(ReopenedTick, ADropMidTickGivesTheRunWithTheProcessKilledByTheScheduleAtThatTick) {
-  const std::string dds = fresh_dir("reopened_tick_dds");
+// The finished DDS run in `dds` dropped `who` once, for `reason`: it is the
+// in-process run with `who` killed by the schedule at the drop's tick, which
+// it returns; and not the run with the kill a tick later.
+long expect_same_as_a_scheduled_kill(const std::string& dds, const std::string& who, const std::string& reason) {
+  const auto summary = read_json(dds + "/summary.json");
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  EXPECT_TRUE(summary["reproducible"].get<bool>()) << summary.value("unreproducible_cause", "");
+  const auto& drops = summary["unscheduled_drops"];
+  EXPECT_EQ(drops.size(), 1u) << drops.dump();
+  if (drops.size() != 1u) return -1;
+  EXPECT_EQ(drops[0]["process"], who);
+  EXPECT_EQ(drops[0]["reason"].get<std::string>().rfind(reason, 0), 0u) << drops[0]["reason"];
+  const long k = drops[0]["tick"].get<long>();
+
+  const std::string same = in_process_with_kill(who + "_same", who, k);
+  for (const std::string p : {"plant", "agent1", "agent2", "agent3", "agent4", "agent5", "agent6", "agent7", "relay1",
+                              "relay2", "relay3", "relay4", "relay5", "relay6"}) {
+    if (p == who) continue;
+    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", same + "/" + p + ".csv"), "") << p << ".csv";
+  }
+  // The dropped process may not have flushed its last rows: what it wrote is the start of the killed one's.
+  const std::string dropped = complete_lines(dds + "/" + who + ".csv"), killed = read_text(same + "/" + who + ".csv");
+  EXPECT_GT(dropped.size(), 0u);
+  EXPECT_EQ(killed.compare(0, dropped.size(), dropped), 0);
+  EXPECT_EQ(csv_rows(same + "/" + who + ".csv").size(), static_cast<std::size_t>(k + 1));  // header, ticks 0 to k - 1
+
+  // The control: the process killed a tick later is another run.
+  const std::string later = in_process_with_kill(who + "_later", who, k + 1);
+  EXPECT_NE(first_difference(dds + "/plant.csv", later + "/plant.csv"), "");
+  EXPECT_NE(first_difference(dds + "/agent1.csv", later + "/agent1.csv"), "");
+  return k;
+}
+
+// Wedged inside its handler of tick 150 (test hook): the lease runs out while the
+// plant waits for it at 150, the others having answered 150 long before.
+TEST(ReopenedTick, AProcessWedgedMidTickGivesTheRunWithItKilledByTheScheduleAtThatTick) {
+  const std::string dds = fresh_dir("wedged_dds");
   std::optional<NmgProcess> nmg;
   {
     const ScopedHooks hooks("hang:agent3@150");
-    nmg.emplace(std::vector<std::string>{"run", scenario("reopened_tick_dds", ""), "--out", dds, "--quiet", "--no-plots"});
+    nmg.emplace(std::vector<std::string>{"run", scenario("wedged_dds", ""), "--out", dds, "--quiet", "--no-plots"});
   }
   ASSERT_TRUE(wait_for_tick(dds, 100, 60s));
   const auto shm_files = shm_files_of(child_pids(dds));
   const Finished f = nmg->wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
-  const auto summary = read_json(dds + "/summary.json");
-  ASSERT_TRUE(summary["completed"].get<bool>());
-  EXPECT_TRUE(summary["reproducible"].get<bool>()) << summary.value("unreproducible_cause", "");
-  ASSERT_EQ(summary["unscheduled_drops"].size(), 1u) << summary["unscheduled_drops"].dump();
-  const auto& drop = summary["unscheduled_drops"][0];
-  EXPECT_EQ(drop["process"], "agent3");
-  EXPECT_EQ(drop["reason"], "DDS liveliness lost");
-  const long k = drop["tick"].get<long>();
-  EXPECT_EQ(k, 150);  // the tick it wedged in
-  // The others had answered tick 150 with agent 3 live: the redo is what the comparison checks.
+  EXPECT_EQ(expect_same_as_a_scheduled_kill(dds, "agent3", "DDS liveliness lost"), 150);  // the tick it wedged in
+  // The others had answered tick 150 with agent 3 live: the redo is what the comparison checked.
   const std::string events = read_text(dds + "/events.csv");
-  EXPECT_NE(events.find("tick_redone,the plant reopened the tick at version 1"), std::string::npos) << events;
-  EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
-
-  const std::string same = in_process_with_kill("reopened_tick_same", "agent3", k);
-  for (const std::string& p : kSeries) {
-    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", same + "/" + p + ".csv"), "") << p << ".csv";
+  for (const std::string p : {"agent1", "agent2", "agent4", "relay1", "relay6"}) {
+    EXPECT_NE(events.find(p + ",tick_redone,the plant reopened the tick at version 1"), std::string::npos) << p;
   }
-  // Agent 3 never got to write its last rows: what it wrote is the start of the killed one's.
-  const std::string wedged = complete_lines(dds + "/agent3.csv"), killed = read_text(same + "/agent3.csv");
-  EXPECT_GT(wedged.size(), 0u);
-  EXPECT_EQ(killed.compare(0, wedged.size(), wedged), 0);
-  EXPECT_EQ(csv_rows(same + "/agent3.csv").size(), static_cast<std::size_t>(k + 1));  // header, ticks 0 to k - 1
+  EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
+}
 
-  // The control: agent 3 killed a tick later is another run.
-  const std::string later = in_process_with_kill("reopened_tick_later", "agent3", k + 1);
-  EXPECT_NE(first_difference(dds + "/plant.csv", later + "/plant.csv"), "");
-  EXPECT_NE(first_difference(dds + "/agent2.csv", later + "/agent2.csv"), "");
+// Killed from outside at a tick the wall clock picks: the launcher's word drops it.
+TEST(ReopenedTick, AProcessKilledAtAnyTickGivesTheRunWithItKilledByTheScheduleThere) {
+  const std::string dds = fresh_dir("sigkill_dds");
+  NmgProcess nmg({"run", scenario("sigkill_dds", ""), "--out", dds, "--quiet", "--no-plots"});
+  ASSERT_TRUE(wait_for_tick(dds, 150, 60s));
+  const auto shm_files = shm_files_of(child_pids(dds));
+  ASSERT_EQ(kill(pid_of(dds, "agent5"), SIGKILL), 0);
+  const Finished f = nmg.wait(120s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  EXPECT_GE(expect_same_as_a_scheduled_kill(dds, "agent5", "launcher:"), 150);
+  EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
 }  // namespace
