@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -16,23 +17,34 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr double kPeriod_s = 0.0111;  // configs/standin_7mg.yaml
+constexpr double kPeriod_s = 0.0111;  // both cases' control period
 
-// The stand-in case with the lost-agent policy that also changes the clock's
-// breaker resets at the drop; a 1.5 s lease so a wedged process goes sooner.
-const std::string kOverrides = "policies: {lost_agent: trip_breakers}\ndds: {lease_ms: 1500}\n";
-
-std::string scenario(const std::string& name, const std::string& yaml) {
-  return scenario_extending(source_path("configs/standin_7mg.yaml"), name + ".yaml", kOverrides + yaml);
+// A scenario file and what the tests lay over it.
+struct Case {
+  std::string file, overrides;
+};
+// A 1.5 s lease so a wedged process goes sooner.
+const std::string kLease = "dds: {lease_ms: 1500}\n";
+// The stand-in case, with the lost-agent policy that also changes the clock's breaker resets at the drop.
+Case standin() { return {source_path("configs/standin_7mg.yaml"), "policies: {lost_agent: trip_breakers}\n" + kLease}; }
+// The paper's case, averaged inverters, 4 s (an absolute feeder path: the file is elsewhere).
+Case paper() {
+  return {source_path("configs/ieee123_nmg7_averaged.yaml"),
+          "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}\ntime: {duration_s: 4.0}\n" +
+              kLease};
 }
 
-// The in-process run with `who` killed by the schedule from tick k on.
-std::string in_process_with_kill(const std::string& name, const std::string& who, long k) {
+// The case with `yaml` laid over it too, in the test folder.
+std::string scenario(const Case& base, const std::string& name, const std::string& yaml) {
+  return scenario_extending(base.file, name + ".yaml", base.overrides + yaml);
+}
+
+// The in-process run of `base` with `who` killed by the schedule from tick k on.
+std::string in_process_with_kill(const Case& base, const std::string& name, const std::string& who, long k) {
   const std::string out = fresh_dir(name);
   const std::string at_s = std::to_string((static_cast<double>(k) - 0.5) * kPeriod_s);  // first tick at or after: k
-  const Finished f = run_nmg(
-      {"run", scenario(name, "faults:\n  - {kill: " + who + ", at_s: " + at_s + "}\n"), "--out", out, "--in-process",
-       "--quiet", "--no-plots"});
+  const Finished f = run_nmg({"run", scenario(base, name, "faults:\n  - {kill: " + who + ", at_s: " + at_s + "}\n"),
+                              "--out", out, "--in-process", "--quiet", "--no-plots"});
   EXPECT_EQ(f.exit_code, 0) << f.stderr_text;
   return out;
 }
@@ -46,7 +58,8 @@ std::string complete_lines(const std::string& path) {
 // The finished DDS run in `dds` dropped `who` once, for `reason`: it is the
 // in-process run with `who` killed by the schedule at the drop's tick, which
 // it returns; and not the run with the kill a tick later.
-long expect_same_as_a_scheduled_kill(const std::string& dds, const std::string& who, const std::string& reason) {
+long expect_same_as_a_scheduled_kill(const Case& base, const std::string& dds, const std::string& who,
+                                     const std::string& reason) {
   const auto summary = read_json(dds + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
   EXPECT_TRUE(summary["reproducible"].get<bool>()) << summary.value("unreproducible_cause", "");
@@ -57,7 +70,8 @@ long expect_same_as_a_scheduled_kill(const std::string& dds, const std::string& 
   EXPECT_EQ(drops[0]["reason"].get<std::string>().rfind(reason, 0), 0u) << drops[0]["reason"];
   const long k = drops[0]["tick"].get<long>();
 
-  const std::string same = in_process_with_kill(who + "_same", who, k);
+  const std::string name = std::filesystem::path(dds).filename().string();
+  const std::string same = in_process_with_kill(base, name + "_same", who, k);
   for (const std::string p : {"plant", "agent1", "agent2", "agent3", "agent4", "agent5", "agent6", "agent7", "relay1",
                               "relay2", "relay3", "relay4", "relay5", "relay6"}) {
     if (p == who) continue;
@@ -70,7 +84,7 @@ long expect_same_as_a_scheduled_kill(const std::string& dds, const std::string& 
   EXPECT_EQ(csv_rows(same + "/" + who + ".csv").size(), static_cast<std::size_t>(k + 1));  // header, ticks 0 to k - 1
 
   // The control: the process killed a tick later is another run.
-  const std::string later = in_process_with_kill(who + "_later", who, k + 1);
+  const std::string later = in_process_with_kill(base, name + "_later", who, k + 1);
   EXPECT_NE(first_difference(dds + "/plant.csv", later + "/plant.csv"), "");
   EXPECT_NE(first_difference(dds + "/agent1.csv", later + "/agent1.csv"), "");
   return k;
@@ -78,18 +92,18 @@ long expect_same_as_a_scheduled_kill(const std::string& dds, const std::string& 
 
 // Wedged inside its handler of tick 150 (test hook): the lease runs out while the
 // plant waits for it at 150, the others having answered 150 long before.
-TEST(ReopenedTick, AProcessWedgedMidTickGivesTheRunWithItKilledByTheScheduleAtThatTick) {
-  const std::string dds = fresh_dir("wedged_dds");
+void expect_a_process_wedged_mid_tick_to_give_the_scheduled_kill(const Case& base, const std::string& name) {
+  const std::string dds = fresh_dir(name);
   std::optional<NmgProcess> nmg;
   {
     const ScopedHooks hooks("hang:agent3@150");
-    nmg.emplace(std::vector<std::string>{"run", scenario("wedged_dds", ""), "--out", dds, "--quiet", "--no-plots"});
+    nmg.emplace(std::vector<std::string>{"run", scenario(base, name, ""), "--out", dds, "--quiet", "--no-plots"});
   }
   ASSERT_TRUE(wait_for_tick(dds, 100, 60s));
   const auto shm_files = shm_files_of(child_pids(dds));
   const Finished f = nmg->wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
-  EXPECT_EQ(expect_same_as_a_scheduled_kill(dds, "agent3", "DDS liveliness lost"), 150);  // the tick it wedged in
+  EXPECT_EQ(expect_same_as_a_scheduled_kill(base, dds, "agent3", "DDS liveliness lost"), 150);  // the tick it wedged in
   // The others had answered tick 150 with agent 3 live: the redo is what the comparison checked.
   const std::string events = read_text(dds + "/events.csv");
   for (const std::string p : {"agent1", "agent2", "agent4", "relay1", "relay6"}) {
@@ -98,16 +112,25 @@ TEST(ReopenedTick, AProcessWedgedMidTickGivesTheRunWithItKilledByTheScheduleAtTh
   EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
+TEST(ReopenedTick, AProcessWedgedMidTickGivesTheRunWithItKilledByTheScheduleAtThatTick) {
+  expect_a_process_wedged_mid_tick_to_give_the_scheduled_kill(standin(), "wedged_standin");
+}
+
+// The paper's controllers and the EMT plant: their state is copied and restored as the stand-in's.
+TEST(ReopenedTick, TheSameWithThePapersControllersAndTheEmtPlant) {
+  expect_a_process_wedged_mid_tick_to_give_the_scheduled_kill(paper(), "wedged_paper");
+}
+
 // Killed from outside at a tick the wall clock picks: the launcher's word drops it.
 TEST(ReopenedTick, AProcessKilledAtAnyTickGivesTheRunWithItKilledByTheScheduleThere) {
   const std::string dds = fresh_dir("sigkill_dds");
-  NmgProcess nmg({"run", scenario("sigkill_dds", ""), "--out", dds, "--quiet", "--no-plots"});
+  NmgProcess nmg({"run", scenario(standin(), "sigkill_dds", ""), "--out", dds, "--quiet", "--no-plots"});
   ASSERT_TRUE(wait_for_tick(dds, 150, 60s));
   const auto shm_files = shm_files_of(child_pids(dds));
   ASSERT_EQ(kill(pid_of(dds, "agent5"), SIGKILL), 0);
   const Finished f = nmg.wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
-  EXPECT_GE(expect_same_as_a_scheduled_kill(dds, "agent5", "launcher:"), 150);
+  EXPECT_GE(expect_same_as_a_scheduled_kill(standin(), dds, "agent5", "launcher:"), 150);
   EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
