@@ -29,9 +29,9 @@ const std::string kLease = "dds: {lease_ms: 1500}\n";
 Case standin() { return {source_path("configs/standin_7mg.yaml"), "policies: {lost_agent: trip_breakers}\n" + kLease}; }
 // The paper's case, averaged inverters, 4 s (an absolute feeder path: the file is elsewhere).
 Case paper() {
+  const std::string feeder = source_path("configs/ieee123/IEEE123Master.dss");
   return {source_path("configs/ieee123_nmg7_averaged.yaml"),
-          "plant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}\ntime: {duration_s: 4.0}\n" +
-              kLease};
+          "plant: {emt: {feeder: " + feeder + "}}\ntime: {duration_s: 4.0}\n" + kLease};
 }
 
 // The case with `yaml` laid over it too, in the test folder.
@@ -109,7 +109,8 @@ void expect_a_process_wedged_mid_tick_to_give_the_scheduled_kill(const Case& bas
   for (const std::string p : {"agent1", "agent2", "agent4", "relay1", "relay6"}) {
     EXPECT_NE(events.find(p + ",tick_redone,the plant reopened the tick at version 1"), std::string::npos) << p;
   }
-  EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
+  const int domain = read_json(dds + "/summary.json")["domain_id"].get<int>();
+  EXPECT_EQ(left_behind(shm_files, domain), std::vector<std::string>{});
 }
 
 TEST(ReopenedTick, AProcessWedgedMidTickGivesTheRunWithItKilledByTheScheduleAtThatTick) {
@@ -131,7 +132,8 @@ TEST(ReopenedTick, AProcessKilledAtAnyTickGivesTheRunWithItKilledByTheScheduleTh
   const Finished f = nmg.wait(120s);
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   EXPECT_GE(expect_same_as_a_scheduled_kill(standin(), dds, "agent5", "launcher:"), 150);
-  EXPECT_EQ(left_behind(shm_files, read_json(dds + "/summary.json")["domain_id"].get<int>()), std::vector<std::string>{});
+  const int domain = read_json(dds + "/summary.json")["domain_id"].get<int>();
+  EXPECT_EQ(left_behind(shm_files, domain), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -12,8 +12,9 @@ namespace nmg::dds {
 // the breakers' side voltages in both.
 template <class ClockFields>
 sim::ClockData clock_from_msg(const ClockFields& m) {
-  sim::ClockData d{m.header().tick(), m.header().version(), m.live_agents(), m.live_relays(), m.breakers_closed(), m.breakers_reset(),
-                   m.last_tick(), m.state() == msg::RUN_ABORTED, {}, m.breaker_side_v_pu()};
+  sim::ClockData d{m.header().tick(),  m.header().version(), m.live_agents(), m.live_relays(),
+                   m.breakers_closed(), m.breakers_reset(),  m.last_tick(),   m.state() == msg::RUN_ABORTED,
+                   {},                  m.breaker_side_v_pu()};
   if constexpr (requires { m.breaker_current_rms_a(); }) d.breaker_current_rms_a = m.breaker_current_rms_a();
   return d;
 }
