@@ -169,8 +169,10 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
   return out;
 }
 
-std::string first_difference(const std::string& path_a, const std::string& path_b) {
-  const auto a = csv_rows(path_a), b = csv_rows(path_b);
+std::string first_difference(const std::string& path_a, const std::string& path_b, std::size_t lines) {
+  auto a = csv_rows(path_a), b = csv_rows(path_b);
+  a.resize(std::min(a.size(), lines));
+  b.resize(std::min(b.size(), lines));
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     if (a[i] != b[i]) return "line " + std::to_string(i + 1) + ": " + a[i].substr(0, 120) + " | " + b[i].substr(0, 120);
   }

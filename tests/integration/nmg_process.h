@@ -2,6 +2,7 @@
 // Runs `nmg` as a child process for the end-to-end tests, and reads what a
 // run leaves behind.
 #include <chrono>
+#include <limits>
 #include <set>
 #include <string>
 #include <sys/types.h>
@@ -54,7 +55,9 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
                              const std::string& to);
 // "" when the two files are equal, else their first differing line (numbered
 // from 1, each side cut to 120 characters) or which one is shorter.
-std::string first_difference(const std::string& path_a, const std::string& path_b);
+// Only the first `lines` lines count, if given.
+std::string first_difference(const std::string& path_a, const std::string& path_b,
+                             std::size_t lines = std::numeric_limits<std::size_t>::max());
 // A scenario in the test folder that extends `base` (docs/scenario.md) with the YAML text
 // `overrides` laid over it.
 std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides);

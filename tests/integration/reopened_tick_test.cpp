@@ -7,6 +7,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -23,15 +24,17 @@ constexpr double kPeriod_s = 0.0111;  // both cases' control period
 struct Case {
   std::string file, overrides;
 };
-// A 1.5 s lease so a wedged process goes sooner.
-const std::string kLease = "dds: {lease_ms: 1500}\n";
+// A 1.5 s lease so a wedged process goes sooner; `more` adds to the dds section.
+std::string dds_section(const std::string& more = "") { return "dds: {lease_ms: 1500" + more + "}\n"; }
 // The stand-in case, with the lost-agent policy that also changes the clock's breaker resets at the drop.
-Case standin() { return {source_path("configs/standin_7mg.yaml"), "policies: {lost_agent: trip_breakers}\n" + kLease}; }
+Case standin(const std::string& more_dds = "") {
+  return {source_path("configs/standin_7mg.yaml"), "policies: {lost_agent: trip_breakers}\n" + dds_section(more_dds)};
+}
 // The paper's case, averaged inverters, 4 s (an absolute feeder path: the file is elsewhere).
 Case paper() {
   const std::string feeder = source_path("configs/ieee123/IEEE123Master.dss");
   return {source_path("configs/ieee123_nmg7_averaged.yaml"),
-          "plant: {emt: {feeder: " + feeder + "}}\ntime: {duration_s: 4.0}\n" + kLease};
+          "plant: {emt: {feeder: " + feeder + "}}\ntime: {duration_s: 4.0}\n" + dds_section()};
 }
 
 // The case with `yaml` laid over it too, in the test folder.
@@ -57,12 +60,17 @@ std::string complete_lines(const std::string& path) {
 
 // The finished DDS run in `dds` dropped `who` once, for `reason`: it is the
 // in-process run with `who` killed by the schedule at the drop's tick, which
-// it returns; and not the run with the kill a tick later.
+// it returns; and not the run with the kill a tick later. If `who` rejoined,
+// up to the tick of its rejoin (summary.json's unreproducible_from_tick).
 long expect_same_as_a_scheduled_kill(const Case& base, const std::string& dds, const std::string& who,
                                      const std::string& reason) {
   const auto summary = read_json(dds + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
-  EXPECT_TRUE(summary["reproducible"].get<bool>()) << summary.value("unreproducible_cause", "");
+  const bool rejoined = summary.value("unreproducible_cause", "") == "rejoin after a drop";
+  EXPECT_TRUE(summary["reproducible"].get<bool>() || rejoined) << summary.value("unreproducible_cause", "");
+  // Lines that count: the header and every tick before the rejoin.
+  const std::size_t lines = rejoined ? summary["unreproducible_from_tick"].get<std::size_t>() + 1
+                                     : std::numeric_limits<std::size_t>::max();
   const auto& drops = summary["unscheduled_drops"];
   EXPECT_EQ(drops.size(), 1u) << drops.dump();
   if (drops.size() != 1u) return -1;
@@ -75,18 +83,23 @@ long expect_same_as_a_scheduled_kill(const Case& base, const std::string& dds, c
   for (const std::string p : {"plant", "agent1", "agent2", "agent3", "agent4", "agent5", "agent6", "agent7", "relay1",
                               "relay2", "relay3", "relay4", "relay5", "relay6"}) {
     if (p == who) continue;
-    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", same + "/" + p + ".csv"), "") << p << ".csv";
+    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", same + "/" + p + ".csv", lines), "") << p << ".csv";
   }
-  // The dropped process may not have flushed its last rows: what it wrote is the start of the killed one's.
-  const std::string dropped = complete_lines(dds + "/" + who + ".csv"), killed = read_text(same + "/" + who + ".csv");
+  // The dropped process may not have flushed its last rows: what it wrote up to
+  // the drop is the start of the killed one's (header, ticks 0 to k - 1).
+  std::string dropped = complete_lines(dds + "/" + who + ".csv");
+  for (std::size_t at = 0, n = 0; at < dropped.size(); ++at) {
+    if (dropped[at] == '\n' && ++n == static_cast<std::size_t>(k + 1)) dropped.resize(at + 1);
+  }
+  const std::string killed = read_text(same + "/" + who + ".csv");
   EXPECT_GT(dropped.size(), 0u);
   EXPECT_EQ(killed.compare(0, dropped.size(), dropped), 0);
-  EXPECT_EQ(csv_rows(same + "/" + who + ".csv").size(), static_cast<std::size_t>(k + 1));  // header, ticks 0 to k - 1
+  EXPECT_EQ(csv_rows(same + "/" + who + ".csv").size(), static_cast<std::size_t>(k + 1));
 
   // The control: the process killed a tick later is another run.
   const std::string later = in_process_with_kill(base, name + "_later", who, k + 1);
-  EXPECT_NE(first_difference(dds + "/plant.csv", later + "/plant.csv"), "");
-  EXPECT_NE(first_difference(dds + "/agent1.csv", later + "/agent1.csv"), "");
+  EXPECT_NE(first_difference(dds + "/plant.csv", later + "/plant.csv", lines), "");
+  EXPECT_NE(first_difference(dds + "/agent1.csv", later + "/agent1.csv", lines), "");
   return k;
 }
 
@@ -134,6 +147,24 @@ TEST(ReopenedTick, AProcessKilledAtAnyTickGivesTheRunWithItKilledByTheScheduleTh
   EXPECT_GE(expect_same_as_a_scheduled_kill(standin(), dds, "agent5", "launcher:"), 150);
   const int domain = read_json(dds + "/summary.json")["domain_id"].get<int>();
   EXPECT_EQ(left_behind(shm_files, domain), std::vector<std::string>{});
+}
+
+// Agent 2 does not write its consensus sample of tick 91 (test hook): at 92 its
+// neighbours wait for it, and the stall timeout drops agent 2, which had
+// answered 92 itself, so it redoes nothing but undoes its tick. It rejoins at
+// a wall-clock tick; up to there the run is the scheduled kill's.
+TEST(ReopenedTick, ASenderDroppedByTheStallTimeoutAfterItAnsweredGivesTheScheduledKillUntilItRejoins) {
+  const Case base = standin(", stall_timeout_ms: 2000");
+  const std::string dds = fresh_dir("stalled_dds");
+  std::optional<NmgProcess> nmg;
+  {
+    const ScopedHooks hooks("lose_consensus:agent2@91");
+    nmg.emplace(std::vector<std::string>{"run", scenario(base, "stalled_dds", ""), "--out", dds, "--quiet", "--no-plots"});
+  }
+  const Finished f = nmg->wait(120s);
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  EXPECT_EQ(expect_same_as_a_scheduled_kill(base, dds, "agent2", "a sample agent"), 92);
+  EXPECT_NE(read_text(dds + "/events.csv").find("agent2,tick_redone"), std::string::npos);  // undone, then skipped
 }
 
 }  // namespace
