@@ -121,6 +121,9 @@ Finished NmgProcess::wait(std::chrono::seconds timeout) {
   return f;
 }
 
+ScopedHooks::ScopedHooks(const std::string& hooks) { setenv("NMG_TEST_HOOKS", hooks.c_str(), 1); }
+ScopedHooks::~ScopedHooks() { unsetenv("NMG_TEST_HOOKS"); }
+
 Finished run_nmg(const std::vector<std::string>& args, std::chrono::seconds timeout) {
   NmgProcess p(args);
   return p.wait(timeout);
@@ -166,8 +169,10 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
   return out;
 }
 
-std::string first_difference(const std::string& path_a, const std::string& path_b) {
-  const auto a = csv_rows(path_a), b = csv_rows(path_b);
+std::string first_difference(const std::string& path_a, const std::string& path_b, std::size_t lines) {
+  auto a = csv_rows(path_a), b = csv_rows(path_b);
+  a.resize(std::min(a.size(), lines));
+  b.resize(std::min(b.size(), lines));
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     if (a[i] != b[i]) return "line " + std::to_string(i + 1) + ": " + a[i].substr(0, 120) + " | " + b[i].substr(0, 120);
   }
@@ -192,6 +197,10 @@ bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds t
 }
 
 int domain_of_running(const std::string& out_dir) { return read_json(out_dir + "/processes.json")["domain_id"]; }
+
+pid_t pid_of(const std::string& out_dir, const std::string& name) {
+  return read_json(out_dir + "/processes.json")[name].get<pid_t>();
+}
 
 std::vector<pid_t> child_pids(const std::string& out_dir) {
   std::vector<pid_t> pids;

@@ -2,6 +2,7 @@
 // Runs `nmg` as a child process for the end-to-end tests, and reads what a
 // run leaves behind.
 #include <chrono>
+#include <limits>
 #include <set>
 #include <string>
 #include <sys/types.h>
@@ -31,6 +32,16 @@ class NmgProcess {
   bool reaped_ = false;
 };
 
+// NMG_TEST_HOOKS (docs/faults.md, "Test hooks") for the processes a run
+// started while it is in scope inherit.
+class ScopedHooks {
+ public:
+  explicit ScopedHooks(const std::string& hooks);
+  ~ScopedHooks();
+  ScopedHooks(const ScopedHooks&) = delete;
+  ScopedHooks& operator=(const ScopedHooks&) = delete;
+};
+
 Finished run_nmg(const std::vector<std::string>& args, std::chrono::seconds timeout = std::chrono::seconds(120));
 
 // A fresh, empty output folder for a test.
@@ -44,7 +55,9 @@ std::string scenario_variant(const std::string& path, const std::string& name, c
                              const std::string& to);
 // "" when the two files are equal, else their first differing line (numbered
 // from 1, each side cut to 120 characters) or which one is shorter.
-std::string first_difference(const std::string& path_a, const std::string& path_b);
+// Only the first `lines` lines count, if given.
+std::string first_difference(const std::string& path_a, const std::string& path_b,
+                             std::size_t lines = std::numeric_limits<std::size_t>::max());
 // A scenario in the test folder that extends `base` (docs/scenario.md) with the YAML text
 // `overrides` laid over it.
 std::string scenario_extending(const std::string& base, const std::string& name, const std::string& overrides);
@@ -54,6 +67,8 @@ bool wait_for_tick(const std::string& out_dir, long tick, std::chrono::seconds t
 // The DDS domain of a run that is still going (from its process table).
 int domain_of_running(const std::string& out_dir);
 
+// The pid of one child of a running run ("agent3"), from its processes.json.
+pid_t pid_of(const std::string& out_dir, const std::string& name);
 // Pids recorded in the run's processes.json, children only.
 std::vector<pid_t> child_pids(const std::string& out_dir);
 bool alive(pid_t pid);
