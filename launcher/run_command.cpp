@@ -315,11 +315,15 @@ int run_scenario(const RunOptions& opt) {
       std::ofstream(opt.out_dir + "/processes.json") << nlohmann::json{{"launcher", getpid()}, {"in_process", true}}.dump(2)
                                                      << "\n";
       const auto t0 = SteadyClock::now();
-      const models::InProcessStats stats = models::run_in_process(s, opt.out_dir, epoch);
+      const models::InProcessStats stats = models::run_in_process(s, opt.out_dir, epoch, interrupted);
       outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
       outcome.ticks_run = stats.ticks;
-      outcome.completed = true;
-      code = 0;
+      outcome.completed = !stats.stopped;
+      if (stats.stopped) {
+        outcome.incomplete_reason = "interrupted by a signal";
+        events.log(outcome.ticks_run, "run_stopped", outcome.incomplete_reason);
+      }
+      code = outcome.completed ? 0 : 1;
     } else {
       DdsRun run{s, opt, fs::absolute(opt.scenario_path).string(), epoch, events, outcome};
       code = run.go();

@@ -142,6 +142,25 @@ TEST_P(StopSignal, ToTheLauncherEndsEveryChildWithinTwoSecondsAndMarksResultsInc
   EXPECT_EQ(left_behind(shm_files, summary["domain_id"].get<int>()), std::vector<std::string>{});
 }
 
+// The same in one process: the run stops at the next tick, its rows so far written.
+TEST_P(StopSignal, ToAnInProcessRunEndsItAtTheNextTickAndMarksResultsIncomplete) {
+  const std::string out = fresh_dir(std::string("signal_in_process_") + sigabbrev_np(GetParam()));
+  // The averaged EMT case: the stand-in would finish in one process before the signal came.
+  const std::string slow = scenario_extending(source_path("configs/ieee123_nmg7_averaged.yaml"), "long_averaged.yaml",
+                                              "time: {duration_s: 60.0}");
+  NmgProcess nmg({"run", slow, "--out", out, "--in-process", "--quiet"});
+  ASSERT_TRUE(wait_for_tick(out, 100, 60s));
+  ASSERT_EQ(kill(nmg.pid(), GetParam()), 0);
+  const Finished f = nmg.wait(30s);
+  EXPECT_EQ(f.exit_code, 1);
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_FALSE(summary["completed"].get<bool>());
+  EXPECT_EQ(summary["incomplete_reason"], "interrupted by a signal");
+  const auto rows = csv_rows(out + "/plant.csv").size();
+  EXPECT_GT(rows, 100u);
+  EXPECT_LT(rows, static_cast<std::size_t>(summary["last_tick"].get<long>()));
+}
+
 INSTANTIATE_TEST_SUITE_P(Failures, StopSignal, ::testing::Values(SIGINT, SIGTERM),
                          [](const ::testing::TestParamInfo<int>& p) { return std::string(sigabbrev_np(p.param)); });
 

@@ -22,7 +22,8 @@ namespace nmg::models {
 using namespace nmg::sim;        // the cores this runner drives
 using namespace nmg::recording;  // and the files they write, as the DDS nodes do
 
-InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns) {
+InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std::int64_t run_epoch_ns,
+                              const std::function<bool()>& stop_requested) {
   const Wiring wiring = make_wiring(s);
   const LinkModel link = make_link_model(s);
   const bool write = !out_dir.empty();
@@ -89,6 +90,10 @@ InProcessStats run_in_process(const Scenario& s, const std::string& out_dir, std
     const ClockData clock = plant.clock();
     if (plant_rec) plant_rec->record(clock.tick);
     if (clock.finished()) break;
+    if (stop_requested && stop_requested()) {
+      stats.stopped = true;
+      break;
+    }
     report_progress(false);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t a = 0; a < agents.size(); ++a) {
