@@ -89,9 +89,12 @@ PlantEventFacts plant_event_facts(const std::string& out_dir) {
       const Tick k = e.value("tick", Tick{0});
       if (kind == "process_dropped") {
         const std::size_t colon = detail.find(": ");
-        f.drops.push_back({{"process", detail.substr(0, colon)},
-                           {"tick", k},
-                           {"reason", colon == std::string::npos ? "" : detail.substr(colon + 2)}});
+        const std::string reason = colon == std::string::npos ? "" : detail.substr(colon + 2);
+        // The schedule's own kills and pauses ("scheduled kill", PlantCore::apply_schedule)
+        // are the scenario's: listing them would have them applied twice.
+        if (!reason.starts_with("scheduled ")) {
+          f.drops.push_back({{"process", detail.substr(0, colon)}, {"tick", k}, {"reason", reason}});
+        }
       }
       if (kind == "process_joined" && detail.ends_with(": rejoined")) note_unreproducible(f, k, "rejoin after a drop");
       if (kind == "short_applied" && detail.find("(on demand;") != std::string::npos) {
@@ -109,15 +112,16 @@ PlantEventFacts plant_event_facts(const std::string& out_dir) {
 void add_reproducibility(const std::string& out_dir, const Scenario& s, const RunOutcome& r, nlohmann::json& j) {
   std::optional<Tick> from;
   std::string why;
+  // Both modes: an in-process run takes on-demand shorts too.
+  PlantEventFacts f = plant_event_facts(out_dir);
   if (!r.in_process && s.time.mode == ClockMode::Realtime) {
     from = 0;
     why = "real-time mode";
-  } else if (!r.in_process) {
-    PlantEventFacts f = plant_event_facts(out_dir);
+  } else {
     from = f.first_unreproducible;
     why = f.cause;
-    j["unscheduled_drops"] = std::move(f.drops);
   }
+  j["unscheduled_drops"] = std::move(f.drops);
   j["reproducible"] = !from.has_value();
   if (from) {
     j["unreproducible_from_tick"] = *from;

@@ -82,6 +82,9 @@ TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
   const auto summary = read_json(dds + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
   EXPECT_TRUE(summary["stable"].get<bool>());
+  // The schedule's kill and pause are the scenario's, not unscheduled drops.
+  EXPECT_TRUE(summary["reproducible"].get<bool>());
+  EXPECT_TRUE(summary["unscheduled_drops"].empty()) << summary["unscheduled_drops"].dump();
 }
 
 TEST(ScheduledFaults, AfterAnAgentDiesPostConnectionTheSurvivorsHold60HzAndShare) {

@@ -137,6 +137,10 @@ TEST(ShortFaultRun, AnOnDemandShortAtADeclaredFaultPointTripsTheFaultedMicrogrid
     }
   }
   EXPECT_TRUE(std::filesystem::is_empty(out + "/short_requests"));  // taken
+  // In one process too, a short on demand acts at a wall-clock tick.
+  const auto summary = read_json(out + "/summary.json");
+  EXPECT_FALSE(summary["reproducible"].get<bool>());
+  EXPECT_EQ(summary["unreproducible_cause"], "on-demand short");
 }
 
 }  // namespace

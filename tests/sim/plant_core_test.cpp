@@ -318,5 +318,31 @@ TEST(PlantCoreFaults, ADropMidTickReopensTheTickAsIfTheScheduleHadTakenTheProces
   EXPECT_NE(dropped.core.clock().breakers_reset, 0u);  // the policy acted: the comparison saw it
 }
 
+// A reset asked for before the drop (relay 2's protection trip answered at tick 4) starts at
+// tick 5 in the reopened tick as in the scheduled one, so the relay's open answer at tick 5
+// clears it in both runs alike.
+TEST(PlantCoreFaults, AReopenedTickKeepsAnEarlierResetWhereTheScheduledDropHasIt) {
+  Scenario with_kill = three_mgs();
+  with_kill.policies.lost_agent = LostAgentPolicy::TripBreakers;
+  Scenario without = with_kill;
+  with_kill.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, 5, 0}});
+  Plant scheduled(std::move(with_kill)), dropped(std::move(without));
+  for (Plant* p : {&scheduled, &dropped}) {
+    p->relay_trip = [p](std::uint16_t b) { return b == 2 && p->core.tick() == 4; };
+    p->relay_close = [p](std::uint16_t b) { return resetting_relay(p->core, b); };
+    p->run_to(5);
+  }
+  ASSERT_TRUE(dropped.core.drop(kAgent2, "DDS liveliness lost"));
+  bool reset_seen = false;
+  for (Tick t = 5; t < 12; ++t) {
+    EXPECT_EQ(scheduled.core.clock().breakers_reset, dropped.core.clock().breakers_reset) << t;
+    EXPECT_EQ(scheduled.breakers, dropped.breakers) << t;
+    reset_seen |= mask_has(dropped.core.clock().breakers_reset, 2);
+    scheduled.answer_all();
+    dropped.answer_all();
+  }
+  EXPECT_TRUE(reset_seen);
+}
+
 }  // namespace
 }  // namespace nmg::sim

@@ -59,6 +59,7 @@ void PlantCore::open_tick() {
   model_->breaker_side_v_pu(clock_.breaker_side_v_pu);
   model_->breaker_side_unbalance(clock_.breaker_side_unbalance);
   // The last tick is recorded but not answered: the run ends there.
+  resets_before_tick_ = clock_.breakers_reset;
   publish_resets();
   if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
   else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
@@ -192,9 +193,11 @@ void PlantCore::require_relay_reset(IdMask breakers) {
 }
 
 // The clock of this tick carries every pending reset; one asked for while
-// the tick opened (a scheduled drop or rejoin) is already in it.
+// the tick opened (a scheduled drop or rejoin) is already in it. New is
+// against the previous tick's clock, also when a drop reopens this one: a
+// reopened tick's resets then start where a scheduled drop's would.
 void PlantCore::publish_resets() {
-  const IdMask newly = reset_pending_ & ~clock_.breakers_reset;
+  const IdMask newly = reset_pending_ & ~resets_before_tick_;
   for (std::size_t b = 0; b < breaker_ids_.size(); ++b) {
     if (mask_has(newly, breaker_ids_[b])) reset_since_[b] = clock_.tick;
   }

@@ -118,6 +118,7 @@ class PlantCore : public Recordable {
   // (reset_acked_) counts. So no latched close from before an opening ever
   // recloses a breaker (docs/protocol.md, "Breaker openings").
   IdMask reset_pending_ = 0;
+  IdMask resets_before_tick_ = 0;  // breakers_reset of the previous tick's clock
   std::vector<Tick> reset_since_, reset_acked_;  // per breaker, in breaker_ids_ order
   IdMask close_refused_logged_ = 0;
   IdMask refusing_ = 0;  // IBRs whose last command was refused (logged once per run of them)
