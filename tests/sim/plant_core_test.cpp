@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "nmg/sim/plant_core.h"
 #include "nmg/sim/standin.h"
@@ -282,12 +283,17 @@ TEST(PlantCoreFaults, ARejoinRequestIsGrantedAtTheNextTickUnlessTheScheduleKeeps
 // tick: the run goes on exactly as with agent 2 killed by the schedule at 5,
 // the lost-agent policy's resets in tick 5's clock included. Answers of the
 // first version are discarded, also agent 2's own.
+// Three MGs under the trip-breakers policy, with agent 2 killed by the schedule at `tick`, or
+// (none) not: the run in which the plant drops it mid-tick instead.
+Scenario trip_breakers_killing_agent2_at(std::optional<Tick> tick) {
+  Scenario s = three_mgs();
+  s.policies.lost_agent = LostAgentPolicy::TripBreakers;
+  if (tick) s.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, *tick, 0}});
+  return s;
+}
+
 TEST(PlantCoreFaults, ADropMidTickReopensTheTickAsIfTheScheduleHadTakenTheProcessOutThere) {
-  Scenario with_kill = three_mgs();
-  with_kill.policies.lost_agent = LostAgentPolicy::TripBreakers;
-  Scenario without = with_kill;
-  with_kill.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, 5, 0}});
-  Plant scheduled(std::move(with_kill)), dropped(std::move(without));
+  Plant scheduled(trip_breakers_killing_agent2_at(5)), dropped(trip_breakers_killing_agent2_at(std::nullopt));
   scheduled.run_to(5);
   dropped.run_to(5);
   const Tick k = 5;
@@ -322,11 +328,7 @@ TEST(PlantCoreFaults, ADropMidTickReopensTheTickAsIfTheScheduleHadTakenTheProces
 // tick 5 in the reopened tick as in the scheduled one, so the relay's open answer at tick 5
 // clears it in both runs alike.
 TEST(PlantCoreFaults, AReopenedTickKeepsAnEarlierResetWhereTheScheduledDropHasIt) {
-  Scenario with_kill = three_mgs();
-  with_kill.policies.lost_agent = LostAgentPolicy::TripBreakers;
-  Scenario without = with_kill;
-  with_kill.faults.processes = FaultSchedule({{ProcessFaultKind::Kill, kAgent2, 5, 0}});
-  Plant scheduled(std::move(with_kill)), dropped(std::move(without));
+  Plant scheduled(trip_breakers_killing_agent2_at(5)), dropped(trip_breakers_killing_agent2_at(std::nullopt));
   for (Plant* p : {&scheduled, &dropped}) {
     p->relay_trip = [p](std::uint16_t b) { return b == 2 && p->core.tick() == 4; };
     p->relay_close = [p](std::uint16_t b) { return resetting_relay(p->core, b); };
