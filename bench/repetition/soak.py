@@ -6,7 +6,9 @@
 Runs `nmg run` (15 processes over DDS) of the averaged paper case for DURATION simulated
 seconds, samples every process's RSS from /proc every 5 s of wall time with the simulated
 time the plant has reached (progress.json), and reports per process the mean RSS over the
-first WINDOW simulated seconds after start-up and over the last WINDOW, and the plant's
+first WINDOW simulated seconds after start-up and over the last WINDOW (the launcher's
+while the plant runs: its results stage after the run reads the whole time series and
+is reported apart), and the plant's
 per-tick exchange median over the same two windows (plant_timing.json's
 exchange_median_us_per_minute). Not in CI: an hour of simulated time takes about half an
 hour on 2 cores. Exit 1 if the run failed, a process grew by more than --max-growth-mb,
@@ -71,14 +73,20 @@ def main():
             samples = {}  # name -> [(sim_s, rss_kb)]
             pids = {}
             shm = set()  # every /dev/shm file the run's processes were seen holding
+            results_peak_kb = 0  # the launcher's RSS once the plant is gone: the results stage
             while proc.poll() is None:
                 time.sleep(5)
                 pids = pids or process_table(out)
                 sim = progress_sim_s(out)
+                plant_alive = "plant" in pids and proc_status(pids["plant"]) is not None
                 for name, pid in pids.items():
                     s = proc_status(pid)
-                    if s is not None and sim >= 0:
-                        samples.setdefault(name, []).append((sim, s[0]))
+                    if s is None or sim < 0:
+                        continue
+                    if name == "launcher" and not plant_alive:
+                        results_peak_kb = max(results_peak_kb, s[0])
+                        continue
+                    samples.setdefault(name, []).append((sim, s[0]))
                     if name != "launcher":
                         shm |= shm_files_of(pid)
         wall = time.time() - t0
@@ -101,6 +109,9 @@ def main():
             a, b = statistics.mean(early) / 1024, statistics.mean(late) / 1024
             print(f"{name:10} {a:8.1f} {b:8.1f} {b - a:8.2f} {len(rows):8d}")
             ok &= (b - a) <= args.max_growth_mb
+
+        print(f"(the launcher's RSS during the run; afterwards its results stage, which reads the whole "
+              f"time series, peaked at {results_peak_kb / 1024:.1f} MB)")
 
         per_minute = timing.get("exchange_median_us_per_minute", [])
         n = max(1, int(args.window_s // 60))
