@@ -187,10 +187,15 @@ struct DdsRun {
     std::optional<ChildExit> plant_exit;
     std::string stop_reason;
     auto last_observed = SteadyClock::now() - std::chrono::seconds(1);
+    bool ticking = false;
     PlantWatch plant_watch(s);
     while (!plant_exit && stop_reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
+      // Every second, and once the first tick is out: by then every process has its
+      // segment, so one killed within the next second is not missed.
+      const bool first_tick = !ticking && recording::read_progress(opt.out_dir).has_value();
+      ticking = ticking || first_tick;
+      if (first_tick || SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
         last_observed = SteadyClock::now();
         janitor.observe(sup.running_pids());
       }
