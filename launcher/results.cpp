@@ -144,6 +144,11 @@ nlohmann::json run_facts(const Scenario& s, const RunOutcome& r) {
   j["sim_time_s"] = sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.wall_time_s > 0 ? sim_time_s / r.wall_time_s : 0.0;
+  if (r.wall_breakdown) {
+    j["run_wall_s"] = {{"start_up", r.wall_breakdown->start_up_s},
+                       {"ticks", r.wall_breakdown->ticks_s},
+                       {"shutdown", r.wall_breakdown->shutdown_s}};
+  }
   j["domain_id"] = r.domain_id;
   j["processes_lost"] = nlohmann::json::array();
   for (const auto& l : r.lost) {

@@ -2,6 +2,7 @@
 // What a run leaves in its output folder besides each process's own files:
 // the merged events table, summary.json (run facts and physical metrics) and
 // the results stage of libs/results (timeseries.csv, fig6.png, COMTRADE).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,15 @@ struct LostProcess {
   std::string detail;
 };
 
+// Where a DDS run's wall time went (summary.json run_wall_s): from the processes' spawn
+// to the first tick (start-up: each process builds its models and matches the others),
+// from there to the plant's exit (the ticks, and the plant's final wait for the last
+// clock to be delivered), and the end (the followers leaving, the launcher ending
+// stragglers). A phase not reached is 0.
+struct RunWallBreakdown {
+  double start_up_s = 0, ticks_s = 0, shutdown_s = 0;
+};
+
 struct RunOutcome {
   bool completed = false;
   std::string incomplete_reason;
@@ -26,6 +36,7 @@ struct RunOutcome {
   bool in_process = false;
   std::vector<LostProcess> lost;
   std::vector<std::string> shm_files_removed;
+  std::optional<RunWallBreakdown> wall_breakdown;  // DDS runs
 };
 
 // Merges every events_*.jsonl into events.csv, in the canonical order of

@@ -55,6 +55,14 @@ void prepare_out_dir(const std::string& dir) {
   fs::remove_all(recording::short_requests_dir(dir));  // an earlier run's would act at tick 0
 }
 
+RunWallBreakdown wall_breakdown(SteadyClock::time_point spawned, std::optional<SteadyClock::time_point> first_tick,
+                                std::optional<SteadyClock::time_point> plant_exit, SteadyClock::time_point end) {
+  const auto seconds = [](auto from, auto to) { return std::chrono::duration<double>(to - from).count(); };
+  const auto plant_done = plant_exit.value_or(end);
+  const auto ticking_from = first_tick.value_or(plant_done);  // no tick: start-up until the plant went
+  return {seconds(spawned, ticking_from), seconds(ticking_from, plant_done), seconds(plant_done, end)};
+}
+
 // A child's last line of output: a process that fails at start says why there
 // (a bad security file: its name, docs/security.md).
 std::string last_line_of(const std::string& path) {
@@ -188,6 +196,7 @@ struct DdsRun {
     std::string stop_reason;
     auto last_observed = SteadyClock::now() - std::chrono::seconds(1);
     bool ticking = false;
+    std::optional<SteadyClock::time_point> first_tick_at, plant_exit_at;
     PlantWatch plant_watch(s);
     while (!plant_exit && stop_reason.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -195,6 +204,7 @@ struct DdsRun {
       // segment, so one killed within the next second is not missed.
       const bool first_tick = !ticking && recording::read_progress(opt.out_dir).has_value();
       ticking = ticking || first_tick;
+      if (first_tick) first_tick_at = SteadyClock::now();
       if (first_tick || SteadyClock::now() - last_observed >= std::chrono::seconds(1)) {
         last_observed = SteadyClock::now();
         janitor.observe(sup.running_pids());
@@ -202,6 +212,7 @@ struct DdsRun {
       for (const auto& e : sup.reap()) {
         if (e.who == plant) {
           plant_exit = e;
+          plant_exit_at = SteadyClock::now();
         } else if (e.signaled || e.exit_code != 0) {
           // A follower exits 0 only after the final clock or a stop command.
           note_lost(e);
@@ -243,7 +254,9 @@ struct DdsRun {
     for (const auto& e : sup.terminate_all(std::chrono::milliseconds(1500))) {
       if (plant_exit && (e.signaled || e.exit_code != 0)) note_lost(e);
     }
-    outcome.wall_time_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+    const auto end = SteadyClock::now();
+    outcome.wall_time_s = std::chrono::duration<double>(end - t0).count();
+    outcome.wall_breakdown = wall_breakdown(t0, first_tick_at, plant_exit_at, end);
     outcome.ticks_run = current_tick();
     outcome.completed = plant_exit && !plant_exit->signaled && plant_exit->exit_code == 0;
     if (plant_exit && !outcome.completed) {

@@ -85,6 +85,12 @@ TEST(ScheduledFaults, EveryKindOverDdsReproducesTheInProcessRunExactly) {
   // The schedule's kill and pause are the scenario's, not unscheduled drops.
   EXPECT_TRUE(summary["reproducible"].get<bool>());
   EXPECT_TRUE(summary["unscheduled_drops"].empty()) << summary["unscheduled_drops"].dump();
+  // Where the wall time went: start-up, ticks and shutdown add up to it.
+  const auto& w = summary["run_wall_s"];
+  EXPECT_NEAR(w["start_up"].get<double>() + w["ticks"].get<double>() + w["shutdown"].get<double>(),
+              summary["wall_time_s"].get<double>(), 1e-6);
+  EXPECT_GT(w["start_up"].get<double>(), 0.0);
+  EXPECT_GT(w["ticks"].get<double>(), w["shutdown"].get<double>());
 }
 
 TEST(ScheduledFaults, AfterAnAgentDiesPostConnectionTheSurvivorsHold60HzAndShare) {
