@@ -13,7 +13,8 @@ function(nmg_fastddsgen)
     add_custom_command(
       OUTPUT ${gen}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
-      COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -d ${out_dir} ${idl}
+      # -t: its preprocessed copy of the IDL goes into the build tree, not /tmp
+      COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -t ${out_dir} -d ${out_dir} ${idl}
       DEPENDS ${idl}
       COMMENT "fastddsgen ${stem}.idl"
       VERBATIM)
