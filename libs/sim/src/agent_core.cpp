@@ -34,8 +34,7 @@ void AgentCore::save() {
   saved_.sync_in = sync_in_;
   saved_.last_sync = last_sync_;
   saved_.last_handled = last_handled_;
-  if (saved_.logic) saved_.logic->assign_from(*logic_);
-  else saved_.logic = logic_->clone();
+  copy_model_into(saved_.logic, *logic_);
   saved_.open = true;
 }
 

@@ -60,9 +60,7 @@ void PlantCore::open_tick() {
   model_->breaker_side_unbalance(clock_.breaker_side_unbalance);
   // The last tick is recorded but not answered: the run ends there.
   resets_before_tick_ = clock_.breakers_reset;
-  publish_resets();
-  if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
-  else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
+  publish_and_wait_for_answers();
 }
 
 // Membership at this tick: the fault schedule first (the same in every
@@ -192,6 +190,14 @@ void PlantCore::require_relay_reset(IdMask breakers) {
   reset_pending_ |= breakers;
 }
 
+// The clock's resets, then the barrier for every live process's answer (none
+// for the last tick, which is recorded but not answered).
+void PlantCore::publish_and_wait_for_answers() {
+  publish_resets();
+  if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
+  else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
+}
+
 // The clock of this tick carries every pending reset; one asked for while
 // the tick opened (a scheduled drop or rejoin) is already in it. New is
 // against the previous tick's clock, also when a drop reopens this one: a
@@ -245,9 +251,7 @@ void PlantCore::reopen_tick() {
   ++clock_.version;
   commands_in_.clear();
   breaker_answers_in_.clear();
-  publish_resets();
-  if (clock_.finished()) barrier_.begin(clock_.tick, 0, 0);
-  else barrier_.begin(clock_.tick, clock_.live_agents, clock_.live_relays);
+  publish_and_wait_for_answers();
 }
 
 void PlantCore::take_out(ProcessId who, const std::string& reason) {

@@ -28,8 +28,7 @@ IdMask RelayCore::missing_senders(const ClockData& clock) const {
 
 void RelayCore::save() {
   saved_.sync_in = sync_in_;
-  if (saved_.logic) saved_.logic->assign_from(*logic_);
-  else saved_.logic = logic_->clone();
+  copy_model_into(saved_.logic, *logic_);
   saved_.last_close = last_close_;
   saved_.last_trip = last_trip_;
   saved_.open = true;

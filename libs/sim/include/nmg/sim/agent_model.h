@@ -57,4 +57,11 @@ class CopyableModel : public Base {
   void assign_from(const Base& other) override { static_cast<Derived&>(*this) = static_cast<const Derived&>(other); }
 };
 
+// `copy` brought to `model`'s state: cloned the first time, assigned in place after.
+template <class Model>
+void copy_model_into(std::unique_ptr<Model>& copy, const Model& model) {
+  if (copy) copy->assign_from(model);
+  else copy = model.clone();
+}
+
 }  // namespace nmg::sim

@@ -94,6 +94,7 @@ class PlantCore : public Recordable {
   bool refused(const CommandData& c);
   void require_relay_reset(IdMask breakers);
   void publish_resets();
+  void publish_and_wait_for_answers();
   void start_closing_record(std::uint16_t breaker_id);
   void collect_closing_records();
   void log_shorts_between(SimTimeNs from_ns, SimTimeNs to_ns);
