@@ -36,8 +36,8 @@ class AgentNode : public dds::FollowerNode {
   dds::Writer<msg::Command> command_writer_;
   dds::Writer<msg::SyncStatus> sync_writer_;
   dds::Writer<msg::Consensus> consensus_writer_;
-  std::map<Tick, sim::MeasurementData> measurements_;
-  sim::MeasurementData handled_measurement_;  // of the tick handled last: a redo needs it again
+  std::map<Tick, nmg::MeasurementData> measurements_;
+  nmg::MeasurementData handled_measurement_;  // of the tick handled last: a redo needs it again
   recording::CsvRecorder recorder_;
   msg::Command command_msg_;
   msg::SyncStatus sync_msg_;

@@ -69,10 +69,10 @@ TEST(PaperAgent, SetpointsRelayedHopByHopCompleteTheClusterShareFromConsensusAlo
   const Scenario s = load_scenario(path);
   // IBR 2 (a neighbour) sends its own setpoints and relays MG3's, two hops from IBR 1.
   sim::AgentTickInput in = joined_input();
-  sim::ConsensusData from2{.ibr_id = 2, .p_star_islanded_w = *ibr(s, 2).p_star_w,
+  nmg::ConsensusData from2{.ibr_id = 2, .p_star_islanded_w = *ibr(s, 2).p_star_w,
                           .q_star_islanded_var = *ibr(s, 2).q_star_var, .s_rated_va = 1e6, .relayed = {}};
   from2.relayed.push_back({3, *ibr(s, 3).p_star_w, *ibr(s, 3).q_star_var, 1e6});
-  in.consensus[0].latest = HeldSample<sim::ConsensusData>{99, from2};
+  in.consensus[0].latest = HeldSample<nmg::ConsensusData>{99, from2};
   PaperAgent agent(s, 1);
   const sim::AgentTickOutput out = agent.step(in);
   const control::ClusterShare& share = agent.last_outputs().share;

@@ -8,11 +8,11 @@
 namespace nmg::models {
 namespace {
 
-sim::NeighbourView<sim::SyncData> side(std::uint16_t ibr, bool sync, Tick sent, bool live = true) {
-  return {ibr, live, HeldSample<sim::SyncData>{sent, sim::SyncData{ibr, sync, sync, 0.0, 0.0}}};
+sim::NeighbourView<nmg::SyncData> side(std::uint16_t ibr, bool sync, Tick sent, bool live = true) {
+  return {ibr, live, HeldSample<nmg::SyncData>{sent, nmg::SyncData{ibr, sync, sync, 0.0, 0.0}}};
 }
 
-sim::RelayTickInput at_tick(Tick k, std::vector<sim::NeighbourView<sim::SyncData>> sides) {
+sim::RelayTickInput at_tick(Tick k, std::vector<sim::NeighbourView<nmg::SyncData>> sides) {
   sim::RelayTickInput in;
   in.clock.tick = k;
   in.clock.last_tick = 1000;

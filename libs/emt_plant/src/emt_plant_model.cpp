@@ -87,7 +87,7 @@ std::string EmtPlantModel::start_short(std::size_t point, const ShortCircuitConf
 
 bool EmtPlantModel::breaker_closed(std::uint16_t breaker_id) const { return breaker(breaker_id).closed(); }
 
-void EmtPlantModel::apply_command(const sim::CommandData& command) {
+void EmtPlantModel::apply_command(const nmg::CommandData& command) {
   inverter::GridFormingInverter& inv = *inverters_[ibr_index(command.ibr_id)];
   if (!std::isfinite(command.omega_rad_s) || !std::isfinite(command.v_peak_v) || !std::isfinite(command.delta_rad))
     throw std::invalid_argument(at_time(time_ns()) + "non-finite command for IBR " + std::to_string(command.ibr_id));
@@ -144,7 +144,7 @@ void EmtPlantModel::check_measurements_finite() const {
   }
 }
 
-sim::MeasurementData EmtPlantModel::measure(std::uint16_t ibr_id) const {
+nmg::MeasurementData EmtPlantModel::measure(std::uint16_t ibr_id) const {
   const inverter::Measurements& m = inverters_[ibr_index(ibr_id)]->measurements();
   return {.ibr_id = ibr_id, .p_w = m.p_w, .q_var = m.q_var, .v_peak_v = m.v_peak_v, .omega_rad_s = m.omega_rad_s,
           .theta_rad = m.theta_rad};

@@ -43,11 +43,11 @@ class EmtPlantModel final : public sim::PlantModel {
   // breaker_id 1..6 (EmtPlantConfig::breaker_ids); throws std::out_of_range otherwise.
   void set_breaker(std::uint16_t breaker_id, bool closed) override;
   // Throws std::out_of_range for an unknown IBR, std::invalid_argument for a non-finite value.
-  void apply_command(const sim::CommandData& command) override;
+  void apply_command(const nmg::CommandData& command) override;
   // t_from must be the model's time and t_to - t_from a positive multiple of the EMT step;
   // std::invalid_argument otherwise.
   void advance(SimTimeNs t_from, SimTimeNs t_to) override;
-  sim::MeasurementData measure(std::uint16_t ibr_id) const override;
+  nmg::MeasurementData measure(std::uint16_t ibr_id) const override;
   // The requested node voltages of the last advance (EmtPlantConfig::waveforms), or null.
   const sim::WaveformSource* waveforms() const override { return waveforms_.get(); }
   // Every closing's figures (closing_monitor.hpp): those whose 100 ms window has run since the

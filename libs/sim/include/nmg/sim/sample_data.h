@@ -37,11 +37,6 @@ struct ClockData {
 };
 
 // The per-IBR messages are core's (nmg/core/messages.h), one type shared with
-// the control laws; named here too for the code that says sim::.
-using nmg::CommandData;
-using nmg::ConsensusData;
-using nmg::MeasurementData;
-using nmg::RelayedSetpointData;
-using nmg::SyncData;
+// the control laws.
 
 }  // namespace nmg::sim
