@@ -1,6 +1,7 @@
 #include "nmg/results/run_folder.h"
 
 #include <filesystem>
+#include <fstream>
 
 #include "nmg/core/input_error.h"
 #include "nmg/core/input_file.h"
@@ -12,7 +13,10 @@ namespace nmg::results {
 std::string read_text_file(const std::string& path) { return read_input_file(path, "file"); }
 
 Table read_csv_table(const std::string& path) {
-  return parse_csv_table(read_text_file(path), path);
+  check_input_file(path, "file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "file", "cannot be opened");
+  return parse_csv_table(in, path);
 }
 
 RunTables load_run_tables(const std::string& dir, const Scenario& s) {

@@ -5,6 +5,7 @@
 // without its newline: that line is dropped, whatever it holds (an empty
 // file or a cut header gives a table without columns). Anything else
 // malformed is an InputError naming `source` and the line.
+#include <istream>
 #include <string>
 #include <string_view>
 
@@ -12,6 +13,8 @@
 
 namespace nmg::results {
 
+// Read a line at a time: the file is never held whole.
+Table parse_csv_table(std::istream& in, const std::string& source);
 Table parse_csv_table(std::string_view text, const std::string& source);
 
 }  // namespace nmg::results
