@@ -16,6 +16,7 @@ add_library(nmg_results STATIC
   src/metrics.cpp
   src/metrics_json.cpp
   src/merged_timeseries.cpp
+  src/fig6_data.cpp
   src/fig6_script.cpp
   src/comtrade_record.cpp
   src/comtrade_writer.cpp

@@ -24,7 +24,7 @@ TEST(Fig6Script, DrawsEachRecordedQuantityInItsPanelUnit) {
   EXPECT_TRUE(has(gp, "set output 'fig6.png'"));
   EXPECT_TRUE(has(gp, "set multiplot layout 5,1 title 'it''s a test'"));  // gnuplot's quote escape
   EXPECT_TRUE(has(gp, "set xrange [0:2]"));
-  EXPECT_TRUE(has(gp, "'plant.csv' using (column('time_s')):(column('ibr1_p_w')*0.001)"));  // kW
+  EXPECT_TRUE(has(gp, "'fig6.csv' using (column('time_s')):(column('ibr1_p_w')*0.001)"));  // kW
   EXPECT_TRUE(has(gp, "title 'IBR2'"));
   EXPECT_TRUE(has(gp, "(column('ibr1_f_hz')*1)"));
   EXPECT_TRUE(has(gp, "(column('ibr2_omega_rad_s')*0.15915494309189535)"));  // 1 / (2 pi)
@@ -39,9 +39,9 @@ TEST(Fig6Script, DrawsEachRecordedQuantityInItsPanelUnit) {
 TEST(Fig6Script, MarksAQuantityNoIbrRecords) {
   const Table plant = series({"ibr1_p_w", "ibr1_theta_rad"}, {{1, 2}, {3, 4}});
   const std::string gp = fig6_script(fig6_plot(plant, testing::scenario(1, 0), {}, 400.0));
-  EXPECT_TRUE(has(gp, "'f is not recorded in plant.csv'"));
-  EXPECT_TRUE(has(gp, "'Q is not recorded in plant.csv'"));
-  EXPECT_TRUE(has(gp, "'V is not recorded in plant.csv'"));
+  EXPECT_TRUE(has(gp, "'f is not recorded by the plant'"));
+  EXPECT_TRUE(has(gp, "'Q is not recorded by the plant'"));
+  EXPECT_TRUE(has(gp, "'V is not recorded by the plant'"));
   EXPECT_FALSE(has(gp, "with lines dashtype 2 linecolor rgb 'black'"));  // no V band without V
 }
 

@@ -65,7 +65,7 @@ TEST(RunResults, WritesEveryOutputAndReportsAMissingGnuplotAsPlotError) {
   EXPECT_NE(r.summary_fields["plot_error"].get<std::string>().find("/nonexistent/gnuplot"), std::string::npos);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_EQ(r.written, (std::vector<std::string>{"timeseries.csv", "comtrade/nmg.cfg", "comtrade/nmg.dat",
-                                                 "fig6.gp"}));
+                                                 "fig6.csv", "fig6.gp"}));
   EXPECT_EQ(r.summary_fields["breaker_close_time_s"]["1"], 0.0222);
   EXPECT_EQ(r.summary_fields["sync_time_s"]["1"], 0.0111);
   EXPECT_EQ(r.summary_fields["sync_time_s"]["2"], 0.0111);  // before agent 2's cut line
@@ -97,7 +97,8 @@ TEST(RunResults, WithoutPlotsWritesTheMetricsAndTimeseriesButNoFigureOrComtrade)
   const RunResults r = write_run_results(dir, standin_scenario(), true, o);
   EXPECT_EQ(r.written, std::vector<std::string>{"timeseries.csv"});
   EXPECT_TRUE(fs::exists(dir + "/timeseries.csv"));
-  for (const char* f : {"fig6.gp", "fig6.png", "comtrade/nmg.cfg", "comtrade/nmg.dat"}) EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
+  for (const char* f : {"fig6.csv", "fig6.gp", "fig6.png", "comtrade/nmg.cfg", "comtrade/nmg.dat"})
+    EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
   EXPECT_FALSE(r.summary_fields.contains("plot_error"));  // not drawn on purpose: not an error
   EXPECT_TRUE(r.warnings.empty());
   EXPECT_EQ(r.summary_fields["breaker_close_time_s"]["1"], 0.0222);  // the metrics as with plots

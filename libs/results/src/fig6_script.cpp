@@ -128,8 +128,8 @@ void write_panel_axes(std::ostream& out, const Fig6Plot& p, std::size_t panel) {
         << round_trip_number(p.shorts[k].to_s) << ", graph 0.03 left rotate by 90 front textcolor rgb '#b22222'\n";
 }
 
-void write_empty_panel(std::ostream& out, const Fig6Plot& p, Quantity q) {
-  out << "set label 100 " << quoted(std::string(symbol_of(q)) + " is not recorded in " + p.data_file)
+void write_empty_panel(std::ostream& out, Quantity q) {
+  out << "set label 100 " << quoted(std::string(symbol_of(q)) + " is not recorded by the plant")
       << " at graph 0.5, graph 0.5 center\nset yrange [0:1]\nunset ytics\nplot NaN notitle\n"
          "unset label 100\nset yrange [*:*]\nset ytics\n";
 }
@@ -138,7 +138,7 @@ void write_panel(std::ostream& out, const Fig6Plot& p, std::size_t panel) {
   write_panel_axes(out, p, panel);
   std::vector<std::string> lines = panel_lines(p, panel);
   if (lines.empty()) {
-    write_empty_panel(out, p, kQuantities[panel]);
+    write_empty_panel(out, kQuantities[panel]);
   } else {
     if (kQuantities[panel] == Quantity::Voltage) write_band(out, p, lines);
     out << "plot ";

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "nmg/results/comtrade_writer.h"
+#include "nmg/results/fig6_data.h"
 #include "nmg/results/fig6_script.h"
 #include "nmg/results/merged_timeseries.h"
 #include "nmg/results/metrics_json.h"
@@ -62,8 +63,11 @@ std::string said(std::string output) {
 std::string draw_fig6(const fs::path& dir, const RunTables& t, const Scenario& s, RunResults& r,
                       const ResultsOptions& o) {
   const Fig6Plot plot = fig6_plot(t.plant, s, r.metrics.breaker_close_time_s, o.metrics.v_star_v, t.closings);
+  write_file(dir / plot.data_file, [&](std::ostream& out) {
+    write_fig6_data(out, t.plant, fig6_columns(plot), static_cast<std::size_t>(s.plot_max_rows));
+  });
   write_file(dir / "fig6.gp", [&](std::ostream& out) { out << fig6_script(plot); });
-  r.written.push_back("fig6.gp");
+  r.written.insert(r.written.end(), {plot.data_file, "fig6.gp"});
   const ProgramResult run = run_program({o.gnuplot, "fig6.gp"}, dir.string());
   if (!run.ok())
     return o.gnuplot + (run.started ? " failed (exit " + std::to_string(run.exit_code) + ")" : " did not run") +
@@ -92,7 +96,7 @@ void add_fig6(const fs::path& dir, const RunTables& t, const Scenario& s, const 
 // pass for this run's, even if this stage fails.
 void remove_earlier_outputs(const fs::path& dir) {
   if (!fs::exists(dir / "plant.csv")) return;  // not a run folder: touch nothing
-  for (const char* f : {"timeseries.csv", "fig6.gp", "fig6.png", "comtrade/nmg.cfg", "comtrade/nmg.dat"})
+  for (const char* f : {"timeseries.csv", "fig6.csv", "fig6.gp", "fig6.png", "comtrade/nmg.cfg", "comtrade/nmg.dat"})
     fs::remove(dir / f);
 }
 

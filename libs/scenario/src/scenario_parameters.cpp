@@ -135,6 +135,11 @@ const Table<Scenario>& output_parameters() {
   static const Table<Scenario> table{
       integer<Scenario>("decimation", [](auto& s) -> auto& { return s.record_decimation; }, 1, 1000000,
                         "record every n-th control tick"),
+      integer<Scenario>("plot_max_rows", [](auto& s) -> auto& { return s.plot_max_rows; }, 100, 100000000,
+                        "most rows of fig6.csv, the data fig6.gp draws: a run with more recorded ticks is drawn as "
+                        "its min/max envelope over this many / 2 buckets. 4000: 2000 buckets over the plot's "
+                        "1250-pixel-wide axes, under a pixel each, so the envelope is the full line's picture and "
+                        "gnuplot reads a 1 MB file however long the run"),
   };
   return table;
 }

@@ -2,8 +2,9 @@
 // fig6.gp: a gnuplot script drawing the paper's Fig. 6 for one run, five
 // stacked panels over a shared time axis (P in kW, f in Hz, Q in kvar, V in
 // V peak with V* +-5 %, the phase theta in deg), one line per IBR, a dashed
-// vertical line at each breaker closing, a shaded band over each electrical short. It reads plant.csv by column name,
-// so a user can edit it and re-run it in the run folder (`gnuplot fig6.gp`).
+// vertical line at each breaker closing, a shaded band over each electrical short. It reads fig6.csv
+// (fig6_data.h: plant.csv's plotted columns) by column name, so a user can edit it and re-run it in
+// the run folder (`gnuplot fig6.gp`).
 // A quantity the plant does not record leaves its panel empty, marked so.
 #include <array>
 #include <optional>
@@ -27,7 +28,7 @@ struct Fig6Plot {
     double time_s = 0;
   };
   std::string title;
-  std::string data_file = "plant.csv";
+  std::string data_file = "fig6.csv";  // written by write_fig6_data
   std::string png_file = "fig6.png";
   double t_begin_s = 0, t_end_s = 0;
   double v_star_v = 0;

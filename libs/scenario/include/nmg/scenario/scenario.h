@@ -201,6 +201,8 @@ struct Scenario {
   StandinConfig standin;
   CommandLimits command_limits;
   int record_decimation = 1;  // record every n-th control tick
+  // fig6.csv's most rows: a longer run is drawn as its min/max envelope (libs/results/fig6_data.h).
+  int plot_max_rows = 4000;
   FaultsConfig faults;
   PolicyConfig policies;
 
