@@ -17,6 +17,7 @@ add_library(nmg_control STATIC
   src/topology_gains.cpp
   src/participation.cpp
   src/tie_voltage_matching.cpp
+  src/consensus_attack.cpp
   src/ibr_controller.cpp)
 target_include_directories(nmg_control PUBLIC include)
 # For the message structs (nmg/core/messages.h) the laws read and write.

@@ -134,6 +134,14 @@ cases:
      expect: ["fault_points", "needs plant.model: emt"]}
   - {name: FaultPointDeclaredTwice, file: scenarios/fault_point_twice.yaml,
      expect: ["fault_points[1] (line 3)", "bus 60 is declared twice"]}
+  - {name: FalsifyUnknownField, file: scenarios/falsify_unknown_field.yaml,
+     expect: ["faults[0].field (line 4)", "'omega_secondary_rad_s' is not a consensus field", "omega_secondary,"]}
+  - {name: FalsifyEndsBeforeItStarts, file: scenarios/falsify_ends_before_start.yaml,
+     expect: ["faults[0].until_s (line 4)", "must be after at_s"]}
+  - {name: FalsifyARelay, file: scenarios/falsify_relay.yaml,
+     expect: ["faults[0].falsify (line 4)", "only an agent sends consensus samples"]}
+  - {name: ReplayRecordedAfterTheAttackStarts, file: scenarios/replay_from_after_start.yaml,
+     expect: ["faults[0].replay_from_s (line 4)", "must be before at_s"]}
 
   # Feeders (OpenDSS): the file and line of the problem
   - {name: TruncatedFeederMidLine, file: scenarios/feeder_truncated.yaml,

@@ -85,6 +85,32 @@ TEST(FaultLoader, ShortsKeepTheirBusPhasesResistancesAndWindow) {
   EXPECT_EQ(ll.window.end_ns, s.time.duration_ns);  // no until_s: only a breaker clears it
 }
 
+TEST(FaultLoader, FalsifyFaultsBecomeAttacksOfTheirAgentWithKindFieldWindowAndValue) {
+  const Scenario s = with_faults("f_attack.yaml",
+                                 "faults:\n"
+                                 "  - {falsify: agent4, at_s: 2, until_s: 3, field: omega_secondary, offset: 0.5}\n"
+                                 "  - {falsify: agent4, at_s: 3, until_s: 4, field: q_ratio, scale: -2}\n"
+                                 "  - {falsify: agent2, at_s: 3, until_s: 5, replay_from_s: 0.5}\n"
+                                 "  - {falsify: agent3, at_s: 1, until_s: 2, field: theta, freeze: true}\n");
+  using control::AttackKind, control::ConsensusField;
+  ASSERT_EQ(s.faults.attacks.size(), 4u);
+  const auto& a = s.faults.attacks;
+  EXPECT_EQ(a[0].ibr_id, 4);
+  EXPECT_EQ(a[0].kind, AttackKind::offset);
+  EXPECT_EQ(a[0].field, ConsensusField::omega_secondary);
+  EXPECT_EQ(a[0].value, 0.5);
+  EXPECT_EQ(a[0].at_ns, 2'000'000'000);
+  EXPECT_EQ(a[0].until_ns, 3'000'000'000);
+  EXPECT_EQ(a[1].kind, AttackKind::scale);
+  EXPECT_EQ(a[1].value, -2.0);  // back to back with the first: [2, 3) and [3, 4) do not overlap
+  EXPECT_EQ(a[2].kind, AttackKind::replay);
+  EXPECT_EQ(a[2].field, ConsensusField::all);  // replay and freeze play the whole sample by default
+  EXPECT_EQ(a[2].replay_from_ns, 500'000'000);
+  EXPECT_EQ(a[3].kind, AttackKind::freeze);
+  EXPECT_EQ(a[3].field, ConsensusField::theta);
+  EXPECT_TRUE(s.faults.links.empty());  // an attack changes the samples, not the links
+}
+
 void expect_error(const std::string& name, const std::string& yaml, const std::string& field,
                   const std::string& problem) {
   try {
@@ -123,6 +149,38 @@ TEST(FaultLoader, BadFaultsNameTheFaultTheFieldAndTheProblem) {
   expect_error("e17.yaml", "faults: [{short: {phases: ag}, at_s: 1}]", "faults[0].short.bus", "required");
   expect_error("e18.yaml", "faults: [{short: {bus: '1', phases: ag}, at_s: 1, loss: 0.5}]", "faults[0].loss",
                "not used");
+}
+
+TEST(FaultLoader, BadFalsifyFaultsNameTheFieldAndTheProblem) {
+  const auto bad = [](const std::string& name, const std::string& fault, const std::string& field,
+                      const std::string& problem) { expect_error(name, "faults: [" + fault + "]", field, problem); };
+  bad("a1.yaml", "{falsify: agent9, at_s: 1, until_s: 2, field: q_ratio, offset: 1}", "faults[0].falsify",
+      "not a process");
+  bad("a2.yaml", "{falsify: relay1, at_s: 1, until_s: 2, field: q_ratio, offset: 1}", "faults[0].falsify",
+      "only an agent");
+  bad("a3.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: omega_secondary_rad_s, offset: 1}",
+      "faults[0].field", "not a consensus field (omega_secondary, q_ratio");
+  bad("a4.yaml", "{falsify: agent1, at_s: 2, until_s: 2, field: q_ratio, offset: 1}", "faults[0].until_s",
+      "after at_s");
+  bad("a5.yaml", "{falsify: agent1, at_s: 1, field: q_ratio, offset: 1}", "faults[0].until_s", "required");
+  bad("a6.yaml", "{falsify: agent1, at_s: 1, until_s: 2, offset: 1}", "faults[0].field", "required");
+  bad("a7.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: q_ratio}", "faults[0]", "exactly one of offset");
+  bad("a8.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: q_ratio, offset: 1, scale: 2}", "faults[0]",
+      "exactly one of offset");
+  bad("a9.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: all, scale: 2}", "faults[0].field",
+      "'all' needs replay_from_s or freeze");
+  bad("a10.yaml", "{falsify: agent1, at_s: 1, until_s: 2, replay_from_s: 1}", "faults[0].replay_from_s",
+      "before at_s");
+  bad("a11.yaml", "{falsify: agent1, at_s: 1, until_s: 2, freeze: false}", "faults[0].freeze", "freeze: true");
+  bad("a12.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: q_ratio, offset: .nan}", "faults[0].offset",
+      "must be a number");
+  bad("a13.yaml", "{falsify: agent1, at_s: 1, until_s: 2, field: q_ratio, offset: 1, loss: 0.5}", "faults[0].loss",
+      "not used");
+  bad("a14.yaml", "{kill: agent1, at_s: 1, offset: 0.5}", "faults[0].offset", "not used");
+  expect_error("a15.yaml",
+               "faults: [{falsify: agent1, at_s: 1, until_s: 3, freeze: true}, "
+               "{falsify: agent1, at_s: 2, until_s: 4, field: q_ratio, offset: 1}]",
+               "faults[1].at_s", "overlaps another falsify of agent1");
 }
 
 }  // namespace

@@ -139,13 +139,64 @@ void read_short(const YamlField& f, const Window& w, std::size_t index, Scenario
   s.faults.shorts.push_back(c);
 }
 
+// {falsify: agent4, at_s: 6, until_s: 9, field: omega_secondary, offset: 0.5}, or
+// scale: 2, replay_from_s: 2 or freeze: true in place of offset (docs/attacks.md).
+void read_attack(const YamlField& f, const Window& w, Scenario& s) {
+  const ProcessId who = read_process(f["falsify"], s);
+  if (who.role != Role::Agent) f["falsify"].fail("only an agent sends consensus samples");
+  const std::vector<const char*> kinds = {"offset", "scale", "replay_from_s", "freeze"};
+  if (std::count_if(kinds.begin(), kinds.end(), [&](const char* k) { return f[k].present(); }) != 1)
+    f.fail("a falsify fault needs exactly one of offset, scale, replay_from_s or freeze");
+  control::ConsensusAttackParams a;
+  a.ibr_id = who.id;
+  a.at_ns = w.at_ns;
+  a.until_ns = w.until_ns;
+  const bool plays_back = f["replay_from_s"].present() || f["freeze"].present();
+  if (f["offset"].present()) {
+    a.kind = control::AttackKind::offset;
+    a.value = f["offset"].as_double();  // in the field's unit; any finite number
+  }
+  if (f["scale"].present()) {
+    a.kind = control::AttackKind::scale;
+    a.value = f["scale"].as_double();
+  }
+  if (f["replay_from_s"].present()) {
+    a.kind = control::AttackKind::replay;
+    a.replay_from_ns = f["replay_from_s"].as_duration_ns(kS);
+    if (a.replay_from_ns >= w.at_ns) f["replay_from_s"].fail("must be before at_s (the replay plays a recording made earlier)");
+  }
+  if (f["freeze"].present()) {
+    if (!f["freeze"].as_bool()) f["freeze"].fail("write freeze: true, or another kind of falsify");
+    a.kind = control::AttackKind::freeze;
+  }
+  // Which value: one field, or (replay and freeze, the default there) the whole sample.
+  const YamlField field = plays_back ? f["field"] : f.required("field");
+  a.field = control::ConsensusField::all;
+  if (field.present()) {
+    const std::string name = field.as_string();
+    const auto& names = control::consensus_field_names();
+    const auto known = std::find_if(names.begin(), names.end(), [&](const auto& n) { return n.first == name; });
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n.first;
+    if (known == names.end()) field.fail("'" + name + "' is not a consensus field (" + list + ")");
+    if (known->second == control::ConsensusField::all && !plays_back)
+      field.fail("'all' needs replay_from_s or freeze: an offset or a scale changes one field");
+    a.field = known->second;
+  }
+  for (const control::ConsensusAttackParams& other : s.faults.attacks) {
+    if (other.ibr_id == a.ibr_id && other.at_ns < a.until_ns && a.at_ns < other.until_ns)
+      f["at_s"].fail("overlaps another falsify of agent" + std::to_string(a.ibr_id));
+  }
+  s.faults.attacks.push_back(a);
+}
+
 // One entry of `faults`: the key that names its kind, its target and window.
 void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<ProcessFault>& processes) {
-  f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "short", "at_s", "until_s", "delay_ms", "loss",
-                "latency_ms"});
-  const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut", "short"};
+  f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "short", "falsify", "at_s", "until_s", "delay_ms",
+                "loss", "latency_ms", "field", "offset", "scale", "replay_from_s", "freeze"});
+  const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut", "short", "falsify"};
   const auto named = std::count_if(kinds.begin(), kinds.end(), [&](const char* k) { return f[k].present(); });
-  if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link, cut or short");
+  if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link, cut, short or falsify");
   const ControlClock clock = s.clock();
   const auto tick = [&](SimTimeNs t) { return clock.first_tick_at_or_after(t); };
   const auto only = [&](std::initializer_list<const char*> unused) {
@@ -153,6 +204,12 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
       if (f[k].present()) f[k].fail("not used by this fault");
     }
   };
+  if (f["falsify"].present()) {
+    only({"delay_ms", "loss", "latency_ms"});
+    read_attack(f, read_window(f, s, true), s);
+    return;
+  }
+  only({"field", "offset", "scale", "replay_from_s", "freeze"});
 
   if (f["kill"].present() || f["restart"].present() || f["pause"].present()) {
     only({"delay_ms", "loss", "latency_ms"});

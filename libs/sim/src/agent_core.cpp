@@ -1,11 +1,11 @@
 #include "nmg/sim/agent_core.h"
 
-
 namespace nmg::sim {
 
 AgentCore::AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, std::uint16_t ibr_id,
                      std::unique_ptr<AgentModel> logic, EventSink events)
     : id_(ibr_id),
+      clock_(s.clock()),
       consensus_schedule_(s.clock(), s.communication.t_com_ns),
       consensus_ids_(w.comm_neighbours(ibr_id)),
       sync_ids_(w.physical_neighbours(ibr_id)),
@@ -17,6 +17,8 @@ AgentCore::AgentCore(const Scenario& s, const Wiring& w, const LinkModel& link, 
     consensus_in_.add(PeerInbox<ConsensusData>({Role::Agent, j}, me, Stream::Consensus, consensus_schedule_, link));
   }
   for (auto j : sync_ids_) sync_in_.add(PeerInbox<SyncData>({Role::Agent, j}, me, Stream::Sync, every_tick, link));
+  for (const control::ConsensusAttackParams& a : s.faults.attacks)
+    if (a.ibr_id == id_) attacks_.emplace_back(a);
 }
 
 void AgentCore::on_consensus(Tick send_tick, const ConsensusData& c, std::uint32_t version) {
@@ -34,6 +36,7 @@ void AgentCore::save() {
   saved_.sync_in = sync_in_;
   saved_.last_sync = last_sync_;
   saved_.last_handled = last_handled_;
+  saved_.last_consensus_tick = last_consensus_tick_;
   copy_model_into(saved_.logic, *logic_);
   saved_.open = true;
 }
@@ -43,8 +46,25 @@ void AgentCore::restore() {
   sync_in_ = saved_.sync_in;
   last_sync_ = saved_.last_sync;
   last_handled_ = saved_.last_handled;
+  last_consensus_tick_ = saved_.last_consensus_tick;
   logic_->assign_from(*saved_.logic);
   saved_.open = false;  // used up: the next save() makes a fresh one
+}
+
+// Each attack keeps the genuine sample first (a replay or freeze plays it
+// back later), then the one whose window holds this tick changes it.
+void AgentCore::falsify(Tick tick, ConsensusData& sample) {
+  const control::Nanoseconds t = clock_.time_of(tick);
+  const control::Nanoseconds before = last_consensus_tick_ < 0 ? -1 : clock_.time_of(last_consensus_tick_);
+  last_consensus_tick_ = tick;
+  for (control::ConsensusAttack& a : attacks_) a.observe(t, sample);
+  for (const control::ConsensusAttack& a : attacks_) {
+    a.falsify(t, sample);
+    if (!events_) continue;
+    const bool was = before >= 0 && a.active_at(before), is = a.active_at(t);
+    if (is && !was) events_(tick, "attack_began", "IBR " + std::to_string(id_) + " sends " + a.describe());
+    if (was && !is) events_(tick, "attack_ended", "IBR " + std::to_string(id_) + " sends genuine samples again");
+  }
 }
 
 void AgentCore::report(Tick tick, const AgentTickOutput& out) {
@@ -87,6 +107,7 @@ AgentPublish AgentCore::handle(const ClockData& clock, const MeasurementData& m)
   if (consensus_schedule_.fires_at(clock.tick)) {
     pub.consensus = out.consensus;
     pub.consensus->ibr_id = id_;
+    if (!attacks_.empty()) falsify(clock.tick, *pub.consensus);
   }
   return pub;
 }

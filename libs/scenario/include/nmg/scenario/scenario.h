@@ -11,6 +11,7 @@
 #include "nmg/core/fault_schedule.h"
 #include "nmg/core/link_model.h"
 #include "nmg/core/sim_time.h"
+#include "nmg/control/consensus_attack.h"
 #include "nmg/control/paper_parameters.h"
 #include "nmg/scenario/yaml_field.h"
 
@@ -148,6 +149,8 @@ struct FaultsConfig {
   std::vector<LinkFaultConfig> links;
   std::vector<CommandDelayConfig> command_delays;
   std::vector<ShortCircuitConfig> shorts;
+  // Staged attacks on consensus samples (`falsify`, docs/attacks.md): at most one at a time per agent.
+  std::vector<control::ConsensusAttackParams> attacks;
   // Buses that can take an on-demand short (`fault_points`, lower case): their fault paths
   // are in the plant's matrix from the start (docs/faults.md, "On demand").
   std::vector<std::string> fault_points;

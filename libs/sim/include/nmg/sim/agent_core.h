@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "nmg/control/consensus_attack.h"
 #include "nmg/core/periodic_schedule.h"
 #include "nmg/core/tick_versions.h"
 #include "nmg/scenario/wiring.h"
@@ -53,8 +54,11 @@ class AgentCore {
 
  private:
   void report(Tick tick, const AgentTickOutput& out);
+  // A staged attack on this agent (docs/attacks.md) changes the sample it sends.
+  void falsify(Tick tick, ConsensusData& sample);
 
   std::uint16_t id_;
+  ControlClock clock_;
   PeriodicSchedule consensus_schedule_;
   std::vector<std::uint16_t> consensus_ids_, sync_ids_;
   PeerInboxSet<ConsensusData> consensus_in_;
@@ -62,6 +66,8 @@ class AgentCore {
   AgentTickInput input_;  // reused every tick
   std::unique_ptr<AgentModel> logic_;
   EventSink events_;
+  std::vector<control::ConsensusAttack> attacks_;  // the scenario's falsify faults of this agent
+  Tick last_consensus_tick_ = -1;  // of the previous consensus sample: an attack's start and end are events
   SyncData last_sync_;  // flags of the previous tick: both start low
   Tick last_handled_ = -1;
   TickVersions versions_;  // of the ticks handled: their final versions (not saved: they only grow)
@@ -70,6 +76,7 @@ class AgentCore {
     PeerInboxSet<SyncData> sync_in;
     SyncData last_sync;
     Tick last_handled = -1;
+    Tick last_consensus_tick = -1;
     std::unique_ptr<AgentModel> logic;
     bool open = false;  // the inboxes file every sample here too
   };
