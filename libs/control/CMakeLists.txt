@@ -18,6 +18,7 @@ add_library(nmg_control STATIC
   src/participation.cpp
   src/tie_voltage_matching.cpp
   src/consensus_attack.cpp
+  src/consensus_plausibility.cpp
   src/ibr_controller.cpp)
 target_include_directories(nmg_control PUBLIC include)
 # For the message structs (nmg/core/messages.h) the laws read and write.

@@ -3,7 +3,7 @@
 nmg_add_test(control_blocks_test
   SOURCES discretization_test.cpp sync_and_latch_test.cpp topology_participation_test.cpp
           neighbour_angle_test.cpp overcurrent_test.cpp tie_voltage_matching_test.cpp
-          consensus_attack_test.cpp
+          consensus_attack_test.cpp consensus_plausibility_test.cpp
   LIBS nmg_control
   LABELS unit)
 

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "nmg/control/paper_parameters.h"
 #include "nmg/models/paper_agent.h"
@@ -120,6 +121,51 @@ TEST(PaperAgent, AnotherMicrogridsBreakerOpeningLeavesItsSyncAlone) {
   PaperAgent agent(s, 1);
   ASSERT_EQ(ticks_to_sync(agent, 100, 0), kDwellTicks);
   EXPECT_EQ(ticks_to_sync(agent, 300, id_bit(4)), 0);  // breaker 60-160 (MG4-MG5) is not MG1's
+}
+
+// The plausibility guard (agents.paper.plausibility_guard): IBR 1, joined to IBR 2 (breaker
+// 13-18 closed), gets a working sample of IBR 2 at tick 100 and a wrong one (Omega past the
+// frequency band plus 2 m S_rated, 20.85 rad/s) at tick 101.
+std::vector<double> state_after_wrong_sample(const std::string& guard, double wrong_omega_secondary,
+                                             std::vector<sim::LogicEvent>* events = nullptr) {
+  const std::string path = ::testing::TempDir() + "/guard_" + guard + ".yaml";
+  std::ofstream(path) << "extends: " << kScenario << "\nagents: {paper: {plausibility_guard: {enabled: " << guard
+                      << "}}}\nplant: {emt: {feeder: " << NMG_SOURCE_DIR << "/configs/ieee123/IEEE123Master.dss}}\n";
+  const Scenario s = load_scenario(path);
+  PaperAgent agent(s, 1);
+  const ConsensusData working{.ibr_id = 2, .omega_secondary_rad_s = 0.2, .q_ratio = 1.0, .theta_rad = 0.1,
+                              .omega_rad_s = control::paper::kOmegaStarRadS, .p_star_islanded_w = 3.4e5,
+                              .q_star_islanded_var = 1.9e5, .s_rated_va = 1e6};
+  ConsensusData wrong = working;
+  wrong.omega_secondary_rad_s = wrong_omega_secondary;
+  for (Tick k : {100, 101, 102}) {
+    sim::AgentTickInput in = joined_input();
+    in.clock.tick = k;
+    in.consensus[0].latest = HeldSample<ConsensusData>{k == 100 ? 99 : 100, k == 100 ? working : wrong};
+    const sim::AgentTickOutput out = agent.step(in);
+    if (!events) continue;
+    for (const sim::LogicEvent& e : out.events)
+      if (e.kind == "consensus_refused") events->push_back(e);
+  }
+  std::vector<double> state;
+  agent.record_values(state);
+  return state;
+}
+
+TEST(PaperAgent, TheGuardRefusesAnImplausibleSampleAndKeepsTheSendersLastWorkingOne) {
+  std::vector<sim::LogicEvent> events;
+  // 30 rad/s: refused, so IBR 1 goes on as if IBR 2's newest sample were the working one of
+  // tick 99 (a second send of the working sample: the same state).
+  const std::vector<double> refused = state_after_wrong_sample("true", 30.0, &events);
+  EXPECT_EQ(refused, state_after_wrong_sample("true", 0.2));
+  ASSERT_EQ(events.size(), 1u);  // once per sample, not per tick it stays the newest
+  EXPECT_NE(events[0].detail.find("IBR 2's sample of tick 100: |Omega| 30 rad/s is past its bound 20.8"),
+            std::string::npos)
+      << events[0].detail;
+  // Negative control: without the guard the same sample moves IBR 1's state.
+  EXPECT_NE(state_after_wrong_sample("false", 30.0), state_after_wrong_sample("false", 0.2));
+  // Inside the bounds the guard lets it through: it catches gross falsification only.
+  EXPECT_EQ(state_after_wrong_sample("true", 20.0), state_after_wrong_sample("false", 20.0));
 }
 
 }  // namespace

@@ -129,6 +129,11 @@ const Table<PaperAgentSection>& paper_agent_parameters() {
                 "where the other MGs' islanded setpoints come from: `consensus` (every MG's entry relayed hop by "
                 "hop in each Consensus sample: an MG k hops away is known after k T_com) or `scenario` (every MG, "
                 "\"determined by the operator at the tertiary level beforehand\", Sec. IV)"),
+      flag<S>("plausibility_guard.enabled", [](auto& s) -> auto& { return s.plausibility_guard; },
+              "refuse a neighbour's consensus sample that no working IBR sends (an addition to the paper, against "
+              "a compromised agent): a frequency past `plant.command_limits`, an Omega past that band plus twice the "
+              "sender's droop m S_rated, |Q/Q*| past S_rated/Q*, |theta| past pi, |P*| or |Q*| past S_rated; the "
+              "agent uses the sender's last plausible sample until it is stale (docs/attacks.md)"),
   };
   return table;
 }

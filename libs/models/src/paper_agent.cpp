@@ -52,6 +52,10 @@ PaperAgent::PaperAgent(const Scenario& s, std::uint16_t ibr_id)
       my_breakers_(breaker_mask(my_ties_)),
       clusters_(mg_count(s), breaker_links(s)),
       controller_(paper_controller_params(s, ibr_id), mg_count(s)) {
+  if (paper_plausibility_guard(s)) {
+    bounds_of_ibr_.resize(kMaxIds + 1);
+    for (const IbrConfig& i : s.ibrs) bounds_of_ibr_[i.id] = paper_consensus_bounds(s, i.id);
+  }
   // Farther MGs: preloaded from the scenario, or learnt hop by hop (relayed_setpoints()).
   if (paper_setpoint_source(s) != SetpointSource::scenario) return;
   for (const IbrConfig& i : s.ibrs) controller_.ledger().record(i.mg, paper_controller_params(s, i.id).islanded);
@@ -78,26 +82,48 @@ std::vector<RelayedSetpointData> PaperAgent::relayed_setpoints() const {
   return out;
 }
 
-void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
-  const Tick now = in.clock.tick;
-  // What neighbours relay is static per MG: any sample that got through is good evidence.
-  for (const auto& view : in.consensus) {
-    if (!view.live || !view.latest) continue;
-    for (const RelayedSetpointData& r : view.latest->value.relayed) {
-      if (r.mg_id < 1 || r.mg_id > controller_.ledger().mg_count()) continue;
-      controller_.ledger().record(r.mg_id, {r.p_star_islanded_w, r.q_star_islanded_var, r.s_rated_va});
+// Neighbour j's newest sample as this agent uses it: as received, or with the
+// guard on, the newest that passed it (a refused one is an event, and the
+// sender's last plausible sample ages until it is stale).
+const std::optional<HeldSample<ConsensusData>>& PaperAgent::screened(std::size_t j,
+                                                                    const sim::NeighbourView<ConsensusData>& view) {
+  if (bounds_of_ibr_.empty()) return view.latest;
+  Screened& s = screened_[j];
+  if (!view.latest) {
+    s = Screened{};  // forgotten with its sender
+  } else if (view.latest->send_tick != s.looked_at) {
+    s.looked_at = view.latest->send_tick;
+    if (const auto why = control::implausible(view.latest->value, bounds_of_ibr_[view.ibr_id])) {
+      refusals_.push_back({"consensus_refused", "IBR " + std::to_string(view.ibr_id) + "'s sample of tick " +
+                                                    std::to_string(view.latest->send_tick) + ": " + *why});
+    } else {
+      s.accepted = view.latest;
     }
   }
-  // The samples go to the controller as received, under the sender's MG id.
+  return s.accepted;
+}
+
+void PaperAgent::convert_inputs(const sim::AgentTickInput& in) {
+  const Tick now = in.clock.tick;
+  screened_.resize(in.consensus.size());
   consensus_.resize(in.consensus.size());
   for (std::size_t j = 0; j < in.consensus.size(); ++j) {
     const auto& view = in.consensus[j];
+    const auto& latest = screened(j, view);
+    // What neighbours relay is static per MG: any sample that got through is good evidence.
+    if (view.live && latest) {
+      for (const RelayedSetpointData& r : latest->value.relayed) {
+        if (r.mg_id < 1 || r.mg_id > controller_.ledger().mg_count()) continue;
+        controller_.ledger().record(r.mg_id, {r.p_star_islanded_w, r.q_star_islanded_var, r.s_rated_va});
+      }
+    }
+    // The samples go to the controller as received, under the sender's MG id.
     control::NeighbourConsensus& n = consensus_[j];
     n.ibr_id = mg_of_ibr_[view.ibr_id];
-    n.age = sample_age(view, now, clock_);
+    n.age = sample_age(latest, view.live, now, clock_);
     // Assigned in place, so that the relayed list reuses its storage from tick to tick.
-    if (view.latest) {
-      n.last = view.latest->value;
+    if (latest) {
+      n.last = latest->value;
     } else {
       n.last = ConsensusData{};
     }
@@ -137,7 +163,7 @@ control::IbrControllerInputs PaperAgent::controller_inputs(const sim::AgentTickI
 void PaperAgent::rejoin(const sim::AgentTickInput& in) {
   clusters_.update(cluster_mask(in.clock.breakers_closed));
   seen_reset_ = in.clock.breakers_reset;  // resume_from starts the dwell over anyway
-  convert_inputs(in);
+  convert_inputs(in);  // what it refuses here, the step after reports
   controller_.resume_from(controller_inputs(in), clusters_);
   was_ramping_ = false;  // a soft start done before it left is not reported again
 }
@@ -158,6 +184,8 @@ sim::AgentTickOutput PaperAgent::step(const sim::AgentTickInput& in) {
   last_ = controller_.step(controller_inputs(in), clusters_);
 
   sim::AgentTickOutput out;
+  out.events.swap(refusals_);
+  refusals_.clear();
   out.command = {m.ibr_id, last_.omega_ref_rad_s, last_.v_ref_v, last_.delta_ref_rad, last_.unbalance_ref.real(),
                  last_.unbalance_ref.imag()};
   out.consensus = last_.consensus;

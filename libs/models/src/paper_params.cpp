@@ -1,6 +1,7 @@
 #include "nmg/models/paper_params.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "nmg/core/input_error.h"
@@ -61,6 +62,24 @@ control::IbrControllerParams paper_controller_params(const Scenario& s, std::uin
 }
 
 SetpointSource paper_setpoint_source(const Scenario& s) { return paper_agent_section(s).setpoints_from; }
+
+bool paper_plausibility_guard(const Scenario& s) { return paper_agent_section(s).plausibility_guard; }
+
+// Where each bound comes from: the frequency band is the one the plant holds
+// every inverter's frequency reference to (plant.command_limits); Omega of
+// eq. (6) enters that reference beside the droop term m (P - P*), which is at
+// most 2 m S_rated with P and P* within the rating; |Q| <= S_rated bounds
+// Q/Q*; P* and Q* are loads one IBR of that rating serves.
+control::ConsensusBounds paper_consensus_bounds(const Scenario& s, std::uint16_t sender) {
+  const control::IbrControllerParams p = paper_controller_params(s, sender);
+  const double band = s.command_limits.max_frequency_deviation_pct / 100.0;
+  return {.omega_star_rad_s = p.droop.omega_star_rad_s,
+          .max_frequency_deviation = band,
+          .max_abs_omega_secondary_rad_s = band * p.droop.omega_star_rad_s +
+                                           2.0 * p.droop.m_rad_s_per_w * p.islanded.s_rated_va,
+          .max_abs_q_ratio = p.islanded.s_rated_va / std::abs(p.q_ratio_base_var),
+          .s_rated_va = p.islanded.s_rated_va};
+}
 
 sim::ClosingLimits table1_closing_limits(const Scenario& s) {
   const control::SyncCheckLocalParams c = paper_agent_section(s).controller.sync_local;

@@ -34,6 +34,7 @@ struct PaperAgentSection {
   QRatioBase q_ratio_base = QRatioBase::connected_share;
   std::optional<control::Nanoseconds> consensus_max_age_ns;  // unset: 2.5 T_com
   SetpointSource setpoints_from = SetpointSource::consensus;
+  bool plausibility_guard = false;  // refuse neighbours' implausible consensus samples (docs/attacks.md)
 };
 
 // The relays' overcurrent protection (docs/protection.md gives the reasons). Phase pickup:

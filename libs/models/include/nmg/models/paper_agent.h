@@ -5,8 +5,10 @@
 // as they are, one type: nmg/core/messages.h) and the controller's outputs
 // into the command, consensus and sync samples. No control law here.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "nmg/control/consensus_plausibility.h"
 #include "nmg/control/ibr_controller.h"
 #include "nmg/scenario/scenario.h"
 #include "nmg/sim/agent_model.h"
@@ -37,6 +39,7 @@ class PaperAgent final : public sim::CopyableModel<PaperAgent, sim::AgentModel> 
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
+  const std::optional<HeldSample<ConsensusData>>& screened(std::size_t j, const sim::NeighbourView<ConsensusData>& view);
   std::vector<RelayedSetpointData> relayed_setpoints() const;
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
@@ -58,6 +61,16 @@ class PaperAgent final : public sim::CopyableModel<PaperAgent, sim::AgentModel> 
   std::vector<control::TieSides> open_ties_;
   control::IbrControllerOutputs last_;
   bool was_ramping_ = true;  // for the soft_start_done event
+  // The plausibility guard (agents.paper.plausibility_guard, docs/attacks.md):
+  // the bounds of each sender by IBR id (empty: off), and per neighbour its
+  // newest sample that passed and the send tick of the newest one looked at.
+  std::vector<control::ConsensusBounds> bounds_of_ibr_;
+  struct Screened {
+    std::optional<HeldSample<ConsensusData>> accepted;
+    Tick looked_at = -1;
+  };
+  std::vector<Screened> screened_;
+  std::vector<sim::LogicEvent> refusals_;  // of this tick's convert_inputs
 };
 
 }  // namespace nmg::models

@@ -5,6 +5,7 @@
 // naming file and field.
 #include <cstdint>
 
+#include "nmg/control/consensus_plausibility.h"
 #include "nmg/control/ibr_controller.h"
 #include "nmg/control/overcurrent_50_51.h"
 #include "nmg/control/relay_logic.h"
@@ -18,6 +19,11 @@ namespace nmg::models {
 control::IbrControllerParams paper_controller_params(const Scenario& s, std::uint16_t ibr_id);
 
 SetpointSource paper_setpoint_source(const Scenario& s);
+
+// agents.paper.plausibility_guard.enabled, and the bounds it holds the
+// samples of IBR `sender` to.
+bool paper_plausibility_guard(const Scenario& s);
+control::ConsensusBounds paper_consensus_bounds(const Scenario& s, std::uint16_t sender);
 
 control::RelayLogicParams paper_relay_params(const Scenario& s);
 

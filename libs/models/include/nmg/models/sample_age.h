@@ -8,11 +8,18 @@
 
 namespace nmg::models {
 
+// `latest` the newest sample the receiver uses, `live` whether its sender is in the run.
+template <class T>
+control::SampleAge sample_age(const std::optional<HeldSample<T>>& latest, bool live, Tick now,
+                              const ControlClock& clock) {
+  return control::SampleAge{.received = latest.has_value(),
+                            .lost = !live,
+                            .age_ns = latest ? clock.time_of(now - latest->send_tick) : 0};
+}
+
 template <class T>
 control::SampleAge sample_age(const sim::NeighbourView<T>& view, Tick now, const ControlClock& clock) {
-  return control::SampleAge{.received = view.latest.has_value(),
-                            .lost = !view.live,
-                            .age_ns = view.latest ? clock.time_of(now - view.latest->send_tick) : 0};
+  return sample_age(view.latest, view.live, now, clock);
 }
 
 }  // namespace nmg::models
