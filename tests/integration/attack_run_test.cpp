@@ -75,7 +75,8 @@ TEST(StagedAttacks, OverDdsEveryKindOfAttackReproducesTheInProcessRunExactly) {
   const Finished f = run_nmg({"run", scenario, "--out", dds, "--quiet"});
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   ASSERT_EQ(run_nmg({"run", scenario, "--out", ref, "--in-process", "--quiet"}).exit_code, 0);
-  for (const std::string& p : kFiles) EXPECT_EQ(first_difference(dds + "/" + p + ".csv", ref + "/" + p + ".csv"), "") << p;
+  for (const std::string& p : kFiles)
+    EXPECT_EQ(first_difference(dds + "/" + p + ".csv", ref + "/" + p + ".csv"), "") << p;
   const auto events = event_rows(dds);
   for (const std::string agent : {"agent2", "agent4", "agent6"})
     EXPECT_LT(first_event(events, agent, "attack_began", "IBR", 0.0), 4.0) << agent;

@@ -163,7 +163,8 @@ void read_attack(const YamlField& f, const Window& w, Scenario& s) {
   if (f["replay_from_s"].present()) {
     a.kind = control::AttackKind::replay;
     a.replay_from_ns = f["replay_from_s"].as_duration_ns(kS);
-    if (a.replay_from_ns >= w.at_ns) f["replay_from_s"].fail("must be before at_s (the replay plays a recording made earlier)");
+    if (a.replay_from_ns >= w.at_ns)
+      f["replay_from_s"].fail("must be before at_s (the replay plays a recording made earlier)");
   }
   if (f["freeze"].present()) {
     if (!f["freeze"].as_bool()) f["freeze"].fail("write freeze: true, or another kind of falsify");

@@ -39,7 +39,8 @@ class PaperAgent final : public sim::CopyableModel<PaperAgent, sim::AgentModel> 
 
  private:
   void convert_inputs(const sim::AgentTickInput& in);
-  const std::optional<HeldSample<ConsensusData>>& screened(std::size_t j, const sim::NeighbourView<ConsensusData>& view);
+  const std::optional<HeldSample<ConsensusData>>& screened(std::size_t j,
+                                                           const sim::NeighbourView<ConsensusData>& view);
   std::vector<RelayedSetpointData> relayed_setpoints() const;
   control::IbrControllerInputs controller_inputs(const sim::AgentTickInput& in) const;
   std::uint64_t cluster_mask(IdMask breakers_closed) const;
