@@ -1,5 +1,5 @@
-# The launch plan alone (pure: no I/O, no DDS), so its test links nothing else.
-add_library(nmg_launch_plan STATIC launch_plan.cpp)
+# The launch plan and the test-host plan (pure: no I/O, no DDS), so their test links nothing else.
+add_library(nmg_launch_plan STATIC launch_plan.cpp host_plan.cpp wire_rules.cpp)
 target_include_directories(nmg_launch_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nmg_launch_plan PUBLIC nmg_core nmg_scenario)
 nmg_set_warnings(nmg_launch_plan)
@@ -17,6 +17,9 @@ add_library(nmg_launcher STATIC
   network_commands.cpp
   fault_actions.cpp
   fault_command.cpp
+  test_hosts.cpp
+  wire_fault_actions.cpp
+  clean_command.cpp
   served_load_command.cpp
   params_command.cpp
   sweep_local.cpp

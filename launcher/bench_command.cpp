@@ -41,16 +41,18 @@ struct ExchangeTiming {
 };
 
 // One DDS run of the scenario into out_dir and the plant's per-tick exchange timing.
+// `what` names the run: plain, secure or test hosts.
 std::optional<ExchangeTiming> dds_run(const BenchOptions& opt, const std::string& scenario_path,
-                                      const std::string& out_dir, bool secure) {
+                                      const std::string& out_dir, const std::string& what) {
   RunOptions run;
   run.scenario_path = scenario_path;
   run.out_dir = out_dir;
   run.bin_dir = opt.bin_dir;
   run.quiet = true;
-  run.secure = secure;
+  run.secure = what == "secure";
+  run.hosts = what == "test hosts" ? "netns" : "single";
   if (run_scenario(run) != 0) {
-    std::fprintf(stderr, "nmg bench-lockstep: the %s DDS run did not complete (see %s)\n", secure ? "secure" : "plain",
+    std::fprintf(stderr, "nmg bench-lockstep: the %s DDS run did not complete (see %s)\n", what.c_str(),
                  out_dir.c_str());
     return std::nullopt;
   }
@@ -62,14 +64,20 @@ std::optional<ExchangeTiming> dds_run(const BenchOptions& opt, const std::string
 int bench_in(const BenchOptions& opt) {
   const std::string scenario_path = with_duration(opt);
   const Scenario s = load_scenario(scenario_path);
-  const auto plain = dds_run(opt, scenario_path, opt.work_dir, false);
+  const auto plain = dds_run(opt, scenario_path, opt.work_dir, "plain");
   if (!plain) return 1;
   const double dds_median = plain->median_us, dds_p99 = plain->p99_us;
   // The same run with DDS-Security (docs/security.md), in its own folder.
   std::optional<ExchangeTiming> secure;
   if (opt.secure) {
-    secure = dds_run(opt, scenario_path, opt.work_dir + "/secure", true);
+    secure = dds_run(opt, scenario_path, opt.work_dir + "/secure", "secure");
     if (!secure) return 1;
+  }
+  // The same run across test hosts: UDP over veth pairs and a bridge instead of shared memory.
+  std::optional<ExchangeTiming> hosts;
+  if (opt.netns_hosts) {
+    hosts = dds_run(opt, scenario_path, opt.work_dir + "/netns", "test hosts");
+    if (!hosts) return 1;
   }
 
   // The same cores and models without DDS (no files written).
@@ -87,6 +95,11 @@ int bench_in(const BenchOptions& opt) {
     std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "DDS-Security", secure->median_us, secure->p99_us);
     std::printf("  ratio secure / plain DDS: median %.2fx, p99 %.2fx\n", secure->median_us / std::max(dds_median, 1e-3),
                 secure->p99_us / std::max(dds_p99, 1e-3));
+  }
+  if (hosts) {
+    std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "test hosts (UDP)", hosts->median_us, hosts->p99_us);
+    std::printf("  ratio test hosts / one host: median %.2fx, p99 %.2fx\n", hosts->median_us / std::max(dds_median, 1e-3),
+                hosts->p99_us / std::max(dds_p99, 1e-3));
   }
   return 0;
 }

@@ -17,6 +17,9 @@ struct BenchOptions {
   double duration_s = 30.0;
   // Also a DDS-Security run of the same scenario, and the ratio secure / plain.
   bool secure = false;
+  // Also the same run across test hosts (UDPv4 between network namespaces,
+  // docs/deployment.md), and the ratio test hosts / one host.
+  bool netns_hosts = false;
 };
 
 int bench_lockstep(const BenchOptions& opt);

@@ -14,9 +14,10 @@ DdsConfig udp_only(DdsConfig cfg) {
 }
 }  // namespace
 
-ControlChannel::ControlChannel(int domain_id, const Scenario& s, std::optional<dds::SecurityFiles> security)
+ControlChannel::ControlChannel(int domain_id, const Scenario& s, std::optional<dds::SecurityFiles> security,
+                               std::optional<dds::HostNetwork> host)
     : ctx_(dds::ParticipantSpec{domain_id, ProcessId{Role::Launcher, 0}, 0, make_wiring(s).discovery_range(), 1,
-                                   std::nullopt, std::move(security)},
+                                   std::nullopt, std::move(security), std::move(host)},
            udp_only(s.dds)),
       heartbeat_(ctx_),
       writer_(ctx_.writer<msg::RunControlPubSubType>(dds::kRunControlTopic, dds::QosClass::State, 0)) {}

@@ -12,8 +12,10 @@ namespace nmg::launcher {
 
 class ControlChannel {
  public:
-  // `security`: the launcher's own identity and permissions in a secure run.
-  ControlChannel(int domain_id, const Scenario& s, std::optional<dds::SecurityFiles> security);
+  // `security`: the launcher's own identity and permissions in a secure run;
+  // `host`: its address on the test hosts' bridge (docs/deployment.md).
+  ControlChannel(int domain_id, const Scenario& s, std::optional<dds::SecurityFiles> security,
+                 std::optional<dds::HostNetwork> host = std::nullopt);
 
   void process_lost(ProcessId who, const std::string& reason);
   void stop(const std::string& reason);

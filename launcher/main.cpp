@@ -9,6 +9,7 @@
 #include "nmg/models/model_checks.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "bench_command.h"
+#include "clean_command.h"
 #include "fault_command.h"
 #include "launch_plan.h"
 #include "network_commands.h"
@@ -68,6 +69,11 @@ int main(int argc, char** argv) {
                     "`nmg report DIR` draws them later)");
   run_cmd->add_flag("--secure", run.secure,
                     "DDS-Security for this run, as `security: {enabled: true}` in the scenario (docs/security.md)");
+  run_cmd->add_option("--hosts", run.hosts,
+                      "netns: every process on a test host of its own (a network namespace, UDPv4 over a bridge), as "
+                      "`hosts: {mode: netns}` in the scenario; needs root (docs/deployment.md); single: all on this "
+                      "host (default: the scenario's hosts.mode)")
+      ->check(CLI::IsMember({"netns", "single"}));
 
   std::string validate_path;
   auto* validate_cmd = app.add_subcommand("validate", "Check a scenario file without running it");
@@ -92,6 +98,11 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_flag("--secure", bench.secure,
                       "also the same run with DDS-Security, and the per-tick ratio secure / plain (docs/security.md)");
+  bench_cmd->add_option_function<std::string>(
+             "--hosts", [&bench](const std::string&) { bench.netns_hosts = true; },
+             "netns: also the same run across test hosts (UDPv4 between network namespaces), and the per-tick "
+             "ratio test hosts / one host; needs root (docs/deployment.md)")
+      ->check(CLI::IsMember({"netns"}));
 
   nmg::launcher::FeederOptions pf;
   auto* pf_cmd = app.add_subcommand("powerflow", "Solve the feeder in phasor steady state (grid-connected, regulators "
@@ -183,6 +194,12 @@ int main(int argc, char** argv) {
                         "slurm: at most this many tasks at once (the array's %N; default: no limit)")
       ->check(CLI::NonNegativeNumber);
 
+  nmg::launcher::CleanOptions clean;
+  auto* clean_cmd = app.add_subcommand("clean", "Remove what killed runs left on this machine: the network namespaces, "
+                                                "bridge and veth pairs of their test hosts (docs/deployment.md)");
+  clean_cmd->add_option("--domain", clean.domain_id, "only this DDS domain's, even if a run still holds it")
+      ->check(CLI::Range(0, 232));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -205,6 +222,7 @@ int main(int argc, char** argv) {
     if (*report_cmd) return nmg::launcher::report_command(report);
     if (*params_cmd) return nmg::launcher::params_command(params);
     if (*sweep_cmd) return nmg::launcher::sweep_command(sweep);
+    if (*clean_cmd) return nmg::launcher::clean_command(clean);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

@@ -33,6 +33,8 @@
 #include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/writer_owner.h"
 #include "supervisor.h"
+#include "test_hosts.h"
+#include "wire_fault_actions.h"
 
 namespace nmg::launcher {
 
@@ -125,6 +127,18 @@ struct DdsRun {
   recording::EventLog& events;
   RunOutcome& outcome;
   LaunchPlan plan = make_launch_plan(s);
+  const TestHosts* hosts = nullptr;  // a test-host run's (docs/deployment.md)
+
+  // The entry's command line, on a test host with its address and peers.
+  std::vector<std::string> argv_of(const LaunchEntry& e, const RunValues& values) const {
+    std::vector<std::string> argv = command_line(e, values);
+    if (hosts) {
+      const auto extra = host_arguments(hosts->plan(), e.who);
+      argv.insert(argv.end(), extra.begin(), extra.end());
+    }
+    return argv;
+  }
+  std::string netns_of(ProcessId who) const { return hosts ? hosts->netns_path(who) : std::string(); }
 
   Tick current_tick() const {
     auto p = recording::read_progress(opt.out_dir);
@@ -141,6 +155,17 @@ struct DdsRun {
     DomainLock lock = DomainLock::acquire(opt.domain_id ? opt.domain_id : s.dds.domain_id);
     outcome.domain_id = lock.id();
     dds::ShmJanitor janitor(lock.id());
+    // Before the channel, whose participant binds to the bridge's address; gone after it.
+    std::optional<TestHosts> test_hosts;
+    std::optional<dds::HostNetwork> launcher_host;
+    if (s.hosts.mode == HostsMode::Netns) {
+      test_hosts.emplace(make_host_plan(plan, s, lock.id()));
+      hosts = &*test_hosts;
+      launcher_host = dds::HostNetwork{hosts->plan().bridge_address, peer_locators(hosts->plan())};
+      events.log(0, "test_hosts_ready",
+                 std::to_string(plan.size()) + " network namespaces on bridge " + hosts->plan().bridge + ", subnet " +
+                     hosts->plan().subnet);
+    }
     // Made for this run's domain; private keys removed when `security` goes.
     std::optional<SecurityMaterial> security;
     if (s.security.enabled) {
@@ -151,7 +176,8 @@ struct DdsRun {
                  "CA, " + std::to_string(plan.size() + 1) + " identities and permissions made in " + took);
     }
     ControlChannel channel(lock.id(), s,
-                           security ? std::optional(security->files_of({Role::Launcher, 0})) : std::nullopt);
+                           security ? std::optional(security->files_of({Role::Launcher, 0})) : std::nullopt,
+                           launcher_host);
     // In every child's GUID prefix: readers take a per-sender topic only from its owner.
     const dds::RunToken token = dds::random_run_token();
     Supervisor sup;
@@ -172,10 +198,10 @@ struct DdsRun {
         return;
       }
       const int participant = make_wiring(s).replacement_participant_index(*slot);
-      std::vector<std::string> argv = command_line(e, values);
+      std::vector<std::string> argv = argv_of(e, values);
       const auto extra = replacement_arguments(std::to_string(participant));
       argv.insert(argv.end(), extra.begin(), extra.end());
-      sup.spawn(e.who, argv, log_path(e), true);
+      sup.spawn(e.who, argv, log_path(e), true, netns_of(e.who));
       events.log(current_tick(), "process_restarted",
                  name + " (" + why + "; participant id " + std::to_string(participant) + ")");
       write_process_table(sup, values);
@@ -186,7 +212,9 @@ struct DdsRun {
         respawn(*e, "scheduled restart");
       }
     });
-    for (const auto& e : plan) sup.spawn(e.who, command_line(e, values), log_path(e), false);
+    std::optional<WireFaultActions> wire;
+    if (test_hosts) wire.emplace(s.faults.wire, s.clock(), *test_hosts, events);
+    for (const auto& e : plan) sup.spawn(e.who, argv_of(e, values), log_path(e), false, netns_of(e.who));
     write_process_table(sup, values);
     events.log(0, "processes_started", std::to_string(plan.size()) + " processes");
 
@@ -227,6 +255,7 @@ struct DdsRun {
         }
       }
       faults.on_progress(current_tick());
+      if (wire) wire->on_progress(current_tick());
       take_restart_requests(sup, respawn);
       if (interrupted()) stop_reason = "interrupted by a signal";
       if (plant_watch.stalled(recording::read_progress(opt.out_dir))) stop_reason = "the plant stopped making progress";
@@ -296,7 +325,7 @@ struct DdsRun {
     for (const auto& who : sup.running()) j[to_string(who)] = *sup.pid_of(who);
     nlohmann::json entries = nlohmann::json::array();
     for (const auto& e : plan) {
-      const auto argv = command_line(e, values);
+      const auto argv = argv_of(e, values);
       entries.push_back({{"name", to_string(e.who)},
                          {"role", role_name(e.who.role)},
                          {"executable", argv.front()},
@@ -315,8 +344,21 @@ std::string security_dir_of(const std::string& out_dir) { return out_dir + "/sec
 int run_scenario(const RunOptions& opt) {
   Scenario s = load_scenario(opt.scenario_path);
   if (opt.secure) s.security.enabled = true;
+  if (!opt.hosts.empty()) s.hosts.mode = opt.hosts == "netns" ? HostsMode::Netns : HostsMode::Single;
   if (s.security.enabled && opt.in_process) {
     throw InputError(opt.scenario_path, "security.enabled", "a secure run needs DDS: not with --in-process");
+  }
+  if (s.hosts.mode == HostsMode::Netns) {
+    if (opt.in_process) throw InputError(opt.scenario_path, "hosts.mode", "test hosts need DDS: not with --in-process");
+    if (!s.dds.profiles_xml.empty()) {
+      throw InputError(opt.scenario_path, "dds.profiles_xml", "test hosts set their own transports: not with profiles");
+    }
+    // Checked before anything is made or started (docs/deployment.md).
+    if (const std::string missing = missing_privileges(!s.faults.wire.empty()); !missing.empty()) {
+      throw InputError(opt.scenario_path, "hosts.mode", "netns: " + missing);
+    }
+  } else if (!s.faults.wire.empty()) {
+    throw InputError(opt.scenario_path, "faults", "a fault with `wire: true` needs test hosts (hosts.mode: netns)");
   }
   models::check_models(s);
   prepare_out_dir(opt.out_dir);

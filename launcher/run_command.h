@@ -15,6 +15,7 @@ struct RunOptions {
   bool quiet = false;
   bool secure = false;             // DDS-Security, as the scenario's security.enabled (docs/security.md)
   bool plots = true;               // fig6.png and comtrade/ in the results stage (off: --no-plots)
+  std::string hosts;               // netns | single: overrides the scenario's hosts.mode; "": the scenario's
 };
 
 // A run's security folder (secure runs, docs/security.md).

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <sched.h>
 #include <stdexcept>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -22,7 +23,7 @@ Supervisor::~Supervisor() {
 }
 
 pid_t Supervisor::spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path,
-                        bool append_log) {
+                        bool append_log, const std::string& netns) {
   std::vector<char*> cargv;
   for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
   cargv.push_back(nullptr);
@@ -42,6 +43,16 @@ pid_t Supervisor::spawn(ProcessId who, const std::vector<std::string>& argv, con
     }
     const int null_in = open("/dev/null", O_RDONLY);
     if (null_in >= 0) dup2(null_in, STDIN_FILENO);
+    if (!netns.empty()) {
+      const int ns = open(netns.c_str(), O_RDONLY | O_CLOEXEC);
+      if (ns < 0 || setns(ns, CLONE_NEWNET) != 0) {
+        // write(2), not stdio: the launcher may have other threads, whose locks the child does not own.
+        const char why[] = "cannot enter the test host's network namespace\n";
+        [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, why, sizeof why - 1);
+        _exit(127);
+      }
+      close(ns);
+    }
     execv(cargv[0], cargv.data());
     _exit(127);
   }

@@ -29,8 +29,10 @@ class Supervisor {
 
   // Starts `argv[0]` with the arguments; stdout/stderr go to log_path
   // (appended to: a restarted process continues its predecessor's log).
+  // With `netns` (a file under /run/netns) the child enters that network
+  // namespace before exec; one it cannot enter exits 127.
   pid_t spawn(ProcessId who, const std::vector<std::string>& argv, const std::string& log_path,
-              bool append_log = false);
+              bool append_log = false, const std::string& netns = "");
 
   // Reaps every child that exited since the last call.
   std::vector<ChildExit> reap();

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   openssl libssl-dev  # DDS-Security: the run's CA, identities and signed documents (docs/security.md)
+  iproute2 nftables  # test hosts: network namespaces and wire faults (docs/deployment.md)
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-dev)  # the runtimes are only a recommendation of clang

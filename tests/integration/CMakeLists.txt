@@ -21,6 +21,15 @@ nmg_add_test(starvation_tests
   SERIAL)
 add_dependencies(starvation_tests nmg)
 
+# Runs across test hosts (network namespaces, docs/deployment.md): root only,
+# skipped elsewhere; a binary of its own so it builds and runs without the rest.
+nmg_add_test(test_hosts_tests
+  SOURCES nmg_process.cpp test_hosts_run_test.cpp
+  LIBS nmg_launcher nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(test_hosts_tests nmg)
+
 # A stray writer on a run's domain, for WhoMayWrite (writer_owner_run_test.cpp).
 add_executable(nmg_intruder intruder.cpp)
 target_link_libraries(nmg_intruder PRIVATE nmg_dds nmg_idl fastrtps fastcdr)

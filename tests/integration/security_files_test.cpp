@@ -36,7 +36,7 @@ class SecurityFiles : public ::testing::Test {
   dds::ParticipantSpec spec(ProcessId who, const dds::SecurityFiles& files) const {
     const Wiring w = make_wiring(scenario_);
     return {lock_.id(), who, w.participant_index(who), w.discovery_range(), scenario_.time.control_period_ns,
-            std::nullopt, files};
+            std::nullopt, files, std::nullopt};
   }
 
   Scenario scenario_;

@@ -17,6 +17,22 @@ namespace {
 namespace rtps = eprosima::fastdds::rtps;
 
 
+// On a test host packets are really lost (wire faults, docs/deployment.md).
+// A reliable reader learns of a lost sample from the writer's next heartbeat:
+// the one sent along with the sample is lost with it, and in lockstep no next
+// sample comes before the answer to this one, so Fast DDS's periodic 3 s
+// would stall the run 3 s per loss. 20 ms is about two ticks of 11.1 ms, and
+// periodic heartbeats go out only while a sample is unacknowledged. The NACK
+// suppression of TickStream (qos.cpp) would hold the resend back as well.
+constexpr std::int64_t kTestHostHeartbeatNs = 20'000'000;
+
+void set_discovery_timing(fdds::DomainParticipantQos& q, const DdsConfig& cfg) {
+  q.wire_protocol().builtin.avoid_builtin_multicast = true;
+  q.wire_protocol().builtin.discovery_config.leaseDuration = duration_of(cfg.participant_lease_ns);
+  q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      duration_of(cfg.participant_lease_ns / 4);
+}
+
 // Transports as configured: shared memory (optional) and UDP restricted to
 // loopback, which is always on because the launcher uses only UDP. A run
 // lives on one host; other hosts come through XML profiles.
@@ -34,10 +50,28 @@ void set_transports(fdds::DomainParticipantQos& q, const DdsConfig& cfg, int dis
   eprosima::fastrtps::rtps::Locator_t peer;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
   q.wire_protocol().builtin.initialPeersList.push_back(peer);
-  q.wire_protocol().builtin.avoid_builtin_multicast = true;
-  q.wire_protocol().builtin.discovery_config.leaseDuration = duration_of(cfg.participant_lease_ns);
-  q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      duration_of(cfg.participant_lease_ns / 4);
+  set_discovery_timing(q, cfg);
+}
+
+// On a test host (docs/deployment.md): one UDPv4 transport on the host's own
+// address and nothing else, since the namespaces share /dev/shm and shared
+// memory would bypass the wire. Every peer locator names its port, so no
+// maxInitialPeersRange expansion is involved.
+void set_host_transport(fdds::DomainParticipantQos& q, const DdsConfig& cfg, const HostNetwork& host) {
+  q.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back(host.address);
+  q.transport().user_transports.push_back(udp);
+  for (const std::string& p : host.peers) {
+    const auto colon = p.rfind(':');
+    eprosima::fastrtps::rtps::Locator_t peer;
+    if (colon == std::string::npos || !eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, p.substr(0, colon))) {
+      throw std::runtime_error("peer locator '" + p + "' is not IPv4-address:port");
+    }
+    peer.port = static_cast<uint32_t>(std::stoul(p.substr(colon + 1)));
+    q.wire_protocol().builtin.initialPeersList.push_back(peer);
+  }
+  set_discovery_timing(q, cfg);
 }
 
 }  // namespace
@@ -62,6 +96,12 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
     cfg_.data_sharing = false;
     cfg_.transport = "udp";
   }
+  if (spec.host) {
+    on_test_host_ = true;
+    if (!cfg.profiles_xml.empty()) throw std::runtime_error("a test host's participant takes no dds.profiles_xml");
+    cfg_.data_sharing = false;
+    cfg_.transport = "udp";
+  }
   fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
   if (!cfg.profiles_xml.empty()) {
     if (factory->load_XML_profiles_file(cfg.profiles_xml) != ReturnCode_t::RETCODE_OK) {
@@ -70,6 +110,8 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
     if (factory->get_participant_qos_from_profile("nmg_participant", q) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error(cfg.profiles_xml + " has no participant profile named 'nmg_participant'");
     }
+  } else if (spec.host) {
+    set_host_transport(q, cfg_, *spec.host);
   } else {
     set_transports(q, cfg_, spec.discovery_range);
   }
@@ -97,6 +139,15 @@ DdsContext::~DdsContext() {
   if (!participant_) return;
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::DataWriterQos DdsContext::writer_qos_here(QosClass c) const {
+  fdds::DataWriterQos q = writer_qos(c, cfg_);
+  if (on_test_host_) {
+    q.reliable_writer_qos().times.heartbeatPeriod = duration_of(kTestHostHeartbeatNs);
+    q.reliable_writer_qos().times.nackSupressionDuration = duration_of(0);
+  }
+  return q;
 }
 
 void DdsContext::check(const void* entity, const char* what, const std::string& topic) const {

@@ -61,7 +61,9 @@ void clean_up_after_a_dead_launcher(int domain_id) {
 ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
   const Wiring w = make_wiring(s);
   const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
-  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt, std::nullopt};
+  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt, std::nullopt,
+                       std::nullopt};
+  if (!args.host_address.empty()) spec.host = HostNetwork{args.host_address, args.peers};
   if (!args.run_token.empty()) spec.run_token = parse_run_token(args.run_token);
   if (!args.security_dir.empty()) {
     spec.security = security_files(args.security_dir, self);
@@ -97,6 +99,10 @@ int node_main(int argc, char** argv, Role role,
       ->check([](const std::string& t) { return parse_run_token(t) ? "" : "expected 12 lower-case hex digits"; });
   app.add_option("--security-dir", args.security_dir,
                  "a secure run's security folder (docs/security.md): CA, certificates, keys, signed documents");
+  app.add_option("--host-address", args.host_address,
+                 "on a test host (docs/deployment.md): its IPv4 address, the only one DDS uses");
+  app.add_option("--peers", args.peers, "on a test host: the run's discovery locators, address:port, comma-separated")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

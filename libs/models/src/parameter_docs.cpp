@@ -16,7 +16,7 @@ const std::string kClose = "<!-- /parameters -->";
 }  // namespace
 
 std::vector<std::string> parameter_sections() {
-  return {"time", "communication", "dds", "security", "plant.standin", "plant.command_limits", "output",
+  return {"time", "communication", "dds", "security", "hosts", "plant.standin", "plant.command_limits", "output",
           "plant.emt", "agents.paper", "relays.paper"};
 }
 

@@ -108,6 +108,33 @@ std::vector<LinkFaultConfig> read_links(const YamlField& l, const Scenario& s) {
   return out;
 }
 
+// "plant", "agent3" or "relay2": the host of a process of this scenario.
+ProcessId read_host(const YamlField& f, const Scenario& s) {
+  if (f.as_string() == "plant") return {Role::Plant, 0};
+  return read_process(f, s);
+}
+
+// A link or cut fault with `wire: true` (docs/deployment.md): nftables on the
+// test hosts instead of the link model; {host: NAME} is everything in or out
+// of one host. No netem here, so no latency on the wire.
+void read_wire_fault(const YamlField& f, const OutageWindow& window, Scenario& s) {
+  const bool cut = f["cut"].present();
+  if (f["latency_ms"].present()) {
+    f["latency_ms"].fail("not on the wire: this kernel has no netem; latency stays in the link model");
+  }
+  if (!cut && !f["loss"].present()) f.fail("a wire link fault needs loss");
+  const double loss = cut ? 1.0 : f["loss"].as_double_in(0.0, 1.0);
+  const YamlField target = f[cut ? "cut" : "link"];
+  if (target["host"].present()) {
+    target.allow_keys({"host"});
+    s.faults.wire.push_back({read_host(target["host"], s), std::nullopt, window, loss});
+    return;
+  }
+  for (const LinkFaultConfig& c : read_links(target, s)) {
+    s.faults.wire.push_back({ProcessId{Role::Agent, c.from_ibr}, c.to, window, loss});
+  }
+}
+
 void read_short_phases(const YamlField& f, ShortCircuitConfig& c) {
   if (const std::string problem = parse_phases(f.as_string(), c); !problem.empty()) f.fail(problem);
 }
@@ -142,7 +169,7 @@ void read_short(const YamlField& f, const Window& w, std::size_t index, Scenario
 // One entry of `faults`: the key that names its kind, its target and window.
 void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<ProcessFault>& processes) {
   f.allow_keys({"kill", "pause", "restart", "delay", "link", "cut", "short", "at_s", "until_s", "delay_ms", "loss",
-                "latency_ms"});
+                "latency_ms", "wire"});
   const std::vector<const char*> kinds = {"kill", "pause", "restart", "delay", "link", "cut", "short"};
   const auto named = std::count_if(kinds.begin(), kinds.end(), [&](const char* k) { return f[k].present(); });
   if (named != 1) f.fail("needs exactly one of kill, pause, restart, delay, link, cut or short");
@@ -154,6 +181,9 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
     }
   };
 
+  if (f["wire"].present() && f["wire"].as_bool() && !f["link"].present() && !f["cut"].present()) {
+    f["wire"].fail("only a link or cut fault can be on the wire");
+  }
   if (f["kill"].present() || f["restart"].present() || f["pause"].present()) {
     only({"delay_ms", "loss", "latency_ms"});
     const char* key = f["kill"].present() ? "kill" : f["restart"].present() ? "restart" : "pause";
@@ -191,6 +221,10 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
   only({"delay_ms"});
   const bool cut = f["cut"].present();
   if (cut) only({"loss", "latency_ms"});
+  if (f["wire"].present() && f["wire"].as_bool()) {
+    read_wire_fault(f, window, s);
+    return;
+  }
   if (!cut && !f["loss"].present() && !f["latency_ms"].present()) f.fail("a link fault needs loss or latency_ms");
   LinkChange change{window, std::nullopt, std::nullopt, 0};
   if (f["loss"].present()) change.loss_probability = f["loss"].as_double_in(0.0, 1.0);

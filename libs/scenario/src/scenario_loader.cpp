@@ -143,8 +143,8 @@ void read_models(const YamlField& root, Scenario& s) {
 
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
-  root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "microgrids", "ibrs", "breakers", "plant",
-                   "agents", "relays", "output", "faults", "fault_points", "policies"});
+  root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "hosts", "microgrids", "ibrs", "breakers",
+                   "plant", "agents", "relays", "output", "faults", "fault_points", "policies"});
   Scenario s;
   s.source_file = path;
   s.name = root.required("name").as_string();
@@ -154,6 +154,7 @@ Scenario load_scenario(const std::string& path) {
   read_communication(root["communication"], s, s.communication);
   read_dds(root["dds"], s.dds);
   params::read_section(root["security"], security_parameters(), s.security);
+  params::read_section(root["hosts"], hosts_parameters(), s.hosts);
   read_models(root, s);
   check_scenario(s);
   read_faults(root["faults"], s);  // refers to the checked topology and graph

@@ -1,5 +1,7 @@
 #include "nmg/scenario/scenario_parameters.h"
 
+#include <cstdio>
+
 namespace nmg {
 
 namespace {
@@ -92,6 +94,31 @@ const Table<SecurityConfig>& security_parameters() {
   return table;
 }
 
+const Table<HostsConfig>& hosts_parameters() {
+  static const Table<HostsConfig> table{
+      choice<HostsConfig>("mode", [](auto& c) -> auto& { return c.mode; },
+                          std::vector<std::pair<std::string, HostsMode>>{{"single", HostsMode::Single},
+                                                                         {"netns", HostsMode::Netns}},
+                          "single: every process on this host (shared memory and loopback); netns: each in a network "
+                          "namespace of its own, UDPv4 only over a bridge, as on separate machines; needs root or "
+                          "CAP_NET_ADMIN (docs/deployment.md); `nmg run --hosts netns` sets it too"),
+      {"prefix16", "", "two octets `a.b`", "netns: the run on DDS domain d takes the subnet a.b.d.0/24 (host n of the "
+       "launch plan at .n+2, the bridge and launcher at .1), so runs on other domains never collide; pick one no "
+       "network of the machine uses",
+       [](const YamlField& f, HostsConfig& c) {
+         const std::string v = f.as_string();
+         int a = -1, b = -1;
+         char rest = 0;
+         if (std::sscanf(v.c_str(), "%d.%d%c", &a, &b, &rest) != 2 || a < 0 || a > 255 || b < 0 || b > 255) {
+           f.fail("must be two octets like 10.213, not '" + v + "'");
+         }
+         c.prefix16 = std::to_string(a) + "." + std::to_string(b);
+       },
+       [](const HostsConfig& c) { return c.prefix16; }},
+  };
+  return table;
+}
+
 const Table<StandinConfig>& standin_parameters() {
   // Stand-in values are chosen only to exercise every topic (breakers close
   // after a few seconds); they are not physics.
@@ -144,6 +171,7 @@ std::vector<DocRow> scenario_doc_rows(const std::string& section) {
   if (section == "communication") return doc_rows("communication", communication_parameters());
   if (section == "dds") return doc_rows("dds", dds_parameters());
   if (section == "security") return doc_rows("security", security_parameters());
+  if (section == "hosts") return doc_rows("hosts", hosts_parameters());
   if (section == "plant.standin") return doc_rows("plant.standin", standin_parameters());
   if (section == "plant.command_limits") return doc_rows("plant.command_limits", command_limit_parameters());
   if (section == "output") return doc_rows("output", output_parameters());

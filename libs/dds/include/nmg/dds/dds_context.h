@@ -20,6 +20,14 @@
 
 namespace nmg::dds {
 
+// A participant on a test host (docs/deployment.md): UDPv4 on `address`
+// alone, discovery by unicast to `peers` ("a.b.c.d:port", every participant
+// port of the run's hosts).
+struct HostNetwork {
+  std::string address;
+  std::vector<std::string> peers;
+};
+
 // Who a participant is within its run.
 struct ParticipantSpec {
   int domain_id = 0;
@@ -33,6 +41,7 @@ struct ParticipantSpec {
   std::optional<RunToken> run_token;
   // A secure run's files (docs/security.md); none: a plain participant.
   std::optional<SecurityFiles> security;
+  std::optional<HostNetwork> host;  // none: this host only, over loopback (and shared memory)
 };
 
 class DdsContext {
@@ -44,7 +53,7 @@ class DdsContext {
 
   template <class PubSubType>
   Writer<typename PubSubType::type> writer(const std::string& topic, QosClass c, int expected_readers) {
-    fdds::DataWriter* w = publisher_->create_datawriter(topic_of<PubSubType>(topic), writer_qos(c, cfg_));
+    fdds::DataWriter* w = publisher_->create_datawriter(topic_of<PubSubType>(topic), writer_qos_here(c));
     check(w, "writer", topic);
     return Writer<typename PubSubType::type>(w, self_, expected_readers, period_ns_);
   }
@@ -84,6 +93,8 @@ class DdsContext {
     return t;
   }
   void check(const void* entity, const char* what, const std::string& topic) const;
+  // writer_qos(c, cfg_), with quicker loss recovery on a test host.
+  fdds::DataWriterQos writer_qos_here(QosClass c) const;
 
   int domain_id_;
   DdsConfig cfg_;
@@ -91,6 +102,7 @@ class DdsContext {
   std::int64_t period_ns_;
   std::optional<RunToken> run_token_;
   bool secure_ = false;
+  bool on_test_host_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -24,6 +24,8 @@ struct NodeArgs {
   int participant_id = -1;        // -1: Wiring::participant_index of the process
   std::string run_token;          // 12 hex digits from the launcher (writer_owner.h); "" none
   std::string security_dir;       // a secure run's security folder (participant_security.h); "" plain
+  std::string host_address;       // on a test host: its address (HostNetwork); "" this host's loopback
+  std::vector<std::string> peers;  // on a test host: the run's discovery locators
 };
 
 // The participant of a node process of this run.

@@ -72,6 +72,16 @@ struct DdsConfig {
   std::string profiles_xml;              // optional Fast DDS XML profiles file
 };
 
+// Where a DDS run's processes live (docs/deployment.md): all on this host,
+// or each in a network namespace of its own ("test host"), talking UDPv4
+// over a bridge with the addresses the launcher assigns.
+enum class HostsMode { Single, Netns };
+struct HostsConfig {
+  HostsMode mode = HostsMode::Single;
+  // The run on domain d takes the subnet <prefix16>.d.0/24.
+  std::string prefix16 = "10.213";
+};
+
 // DDS-Security (docs/security.md): the launcher makes a fresh CA, one
 // identity and one permissions document per process, and a governance
 // document at the start of each secure run.
@@ -116,6 +126,16 @@ struct LinkFaultConfig {
   bool cut = false;             // nothing sent inside the window gets through
 };
 
+// Loss or a cut on the wire between test hosts (docs/deployment.md): nftables
+// in the host of `from` drops its packets, to the host of `to` only when set
+// (else every packet in or out), inside the window. Not in the link model.
+struct WireFaultConfig {
+  ProcessId from;
+  std::optional<ProcessId> to;
+  OutageWindow window;
+  double loss = 1.0;  // a cut drops everything
+};
+
 // An agent's commands reach the plant delay_ns late when sent inside the window.
 struct CommandDelayConfig {
   std::uint16_t ibr_id = 0;
@@ -146,6 +166,7 @@ std::string parse_phases(const std::string& text, ShortCircuitConfig& c);
 struct FaultsConfig {
   FaultSchedule processes;
   std::vector<LinkFaultConfig> links;
+  std::vector<WireFaultConfig> wire;
   std::vector<CommandDelayConfig> command_delays;
   std::vector<ShortCircuitConfig> shorts;
   // Buses that can take an on-demand short (`fault_points`, lower case): their fault paths
@@ -192,6 +213,7 @@ struct Scenario {
   CommunicationConfig communication;
   DdsConfig dds;
   SecurityConfig security;
+  HostsConfig hosts;
   std::vector<MicrogridConfig> microgrids;
   std::vector<IbrConfig> ibrs;
   std::vector<BreakerConfig> breakers;

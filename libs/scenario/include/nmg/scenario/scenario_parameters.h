@@ -1,5 +1,5 @@
 #pragma once
-// The declarations of the scenario's own parameters (time, communication, dds, security,
+// The declarations of the scenario's own parameters (time, communication, dds, security, hosts,
 // plant.standin, plant.command_limits, output): one place each for the key,
 // unit, range, meaning and (through the struct) default. The model sections'
 // tables live with the models (libs/models, model_parameters.h).
@@ -12,6 +12,7 @@ const params::Table<TimeConfig>& time_parameters();
 const params::Table<CommunicationConfig>& communication_parameters();
 const params::Table<DdsConfig>& dds_parameters();
 const params::Table<SecurityConfig>& security_parameters();
+const params::Table<HostsConfig>& hosts_parameters();
 const params::Table<StandinConfig>& standin_parameters();
 const params::Table<CommandLimits>& command_limit_parameters();
 const params::Table<Scenario>& output_parameters();

@@ -1,0 +1,202 @@
+#include "test_hosts.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "domain_lock.h"
+
+namespace nmg::launcher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kNetnsDir = "/run/netns";
+constexpr const char* kLinksDir = "/sys/class/net";
+constexpr int kCapNetAdmin = 12;
+constexpr int kCapSysAdmin = 21;
+
+struct ToolResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs argv (found on the PATH) with `input` on its stdin and waits for it.
+ToolResult run_tool(const std::vector<std::string>& argv, const std::string& input) {
+  // Built before fork: the launcher has DDS threads, so the child may only exec.
+  std::vector<char*> cargv;
+  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  int in[2], out[2];
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    // dup2 clears close-on-exec on the copies.
+    dup2(in[0], STDIN_FILENO);
+    dup2(out[1], STDOUT_FILENO);
+    dup2(out[1], STDERR_FILENO);
+    execvp(cargv[0], cargv.data());
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  // Small inputs (a few kB): the pipe takes them whole before the tool reads.
+  for (std::size_t sent = 0; sent < input.size();) {
+    const ssize_t n = write(in[1], input.data() + sent, input.size() - sent);
+    if (n <= 0) break;
+    sent += static_cast<std::size_t>(n);
+  }
+  close(in[1]);
+  ToolResult r;
+  char buf[4096];
+  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) r.output.append(buf, static_cast<std::size_t>(n));
+  close(out[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+void run_or_throw(const std::vector<std::string>& argv, const std::string& input, const std::string& what) {
+  const ToolResult r = run_tool(argv, input);
+  if (r.exit_code != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+}
+
+bool has_capability(int cap) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("CapEff:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> cap) & 1U;
+  }
+  return false;
+}
+
+std::string record_path(int domain_id) { return std::string(kRecordDir) + "/nmg" + std::to_string(domain_id) + ".txt"; }
+
+// Names in `dir` that belong to a run's test hosts, with their domain.
+std::vector<std::pair<std::string, int>> names_in(const std::string& dir) {
+  std::vector<std::pair<std::string, int>> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (auto d = domain_of_name(name)) out.emplace_back(name, *d);
+  }
+  return out;
+}
+
+// Everything of the domains in `domains`: the links first (deleting a veth
+// end deletes the pair), then the namespaces. Errors are ignored: whatever
+// is gone already is fine.
+std::vector<std::string> remove_domains(const std::set<int>& domains) {
+  std::string batch;
+  std::vector<std::string> removed;
+  const auto delete_all = [&](const std::string& dir, const std::string& command) {
+    for (const auto& [name, d] : names_in(dir)) {
+      if (!domains.count(d)) continue;
+      batch += command + " " + name + "\n";
+      removed.push_back(name);
+    }
+  };
+  delete_all(kLinksDir, "link del");
+  delete_all(kNetnsDir, "netns del");
+  if (!batch.empty()) run_tool({"ip", "-force", "-batch", "-"}, batch);
+  for (int d : domains) fs::remove(record_path(d));
+  return removed;
+}
+
+}  // namespace
+
+std::string missing_privileges(bool wire_faults) {
+  if (!has_capability(kCapNetAdmin) || !has_capability(kCapSysAdmin)) {
+    return "test hosts need root (CAP_NET_ADMIN to make the bridge and veth pairs, CAP_SYS_ADMIN to make and enter "
+           "network namespaces); this process lacks them";
+  }
+  if (run_tool({"ip", "-V"}, "").exit_code != 0) return "test hosts need `ip` (iproute2) on the PATH";
+  if (wire_faults && run_tool({"nft", "--version"}, "").exit_code != 0) {
+    return "wire faults need `nft` (nftables; scripts/install_deps.sh installs it)";
+  }
+  return "";
+}
+
+TestHosts::TestHosts(HostPlan plan) : plan_(std::move(plan)) {
+  remove_domains({plan_.domain_id});
+  fs::create_directories(kRecordDir);
+  {
+    std::ofstream record(record_path(plan_.domain_id));
+    record << "# test hosts of the nmg run on DDS domain " << plan_.domain_id << " (launcher pid " << getpid()
+           << "); `nmg clean` removes them\nlink " << plan_.bridge << "\n";
+    for (const auto& h : plan_.hosts) record << "link " << h.veth << "\nnetns " << h.netns << "\n";
+  }
+  const std::string prefix_len = "/" + std::to_string(kHostPrefixLength);
+  std::string root = "link add " + plan_.bridge + " type bridge\naddr add " + plan_.bridge_address + prefix_len +
+                     " dev " + plan_.bridge + "\nlink set " + plan_.bridge + " up\n";
+  for (const auto& h : plan_.hosts) {
+    root += "netns add " + h.netns + "\nlink add " + h.veth + " type veth peer name eth0 netns " + h.netns +
+            "\nlink set " + h.veth + " master " + plan_.bridge + "\nlink set " + h.veth + " up\n";
+  }
+  try {
+    run_or_throw({"ip", "-batch", "-"}, root, "making the test hosts' bridge and namespaces");
+    for (const auto& h : plan_.hosts) {
+      // Multicast needs a route in a fresh namespace (Fast DDS joins its metatraffic group).
+      run_or_throw({"ip", "-n", h.netns, "-batch", "-"},
+                   "link set lo up\naddr add " + h.address + prefix_len + " dev eth0\nlink set eth0 up\n"
+                   "route add 224.0.0.0/4 dev eth0\n",
+                   "addressing test host " + h.netns);
+    }
+  } catch (...) {
+    remove_domains({plan_.domain_id});
+    throw;
+  }
+}
+
+TestHosts::~TestHosts() { remove_domains({plan_.domain_id}); }
+
+std::string TestHosts::netns_path(ProcessId who) const {
+  const TestHost* h = plan_.find(who);
+  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  return std::string(kNetnsDir) + "/" + h->netns;
+}
+
+void TestHosts::apply_wire(ProcessId who, const std::string& ruleset) {
+  const TestHost* h = plan_.find(who);
+  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  run_or_throw({"ip", "netns", "exec", h->netns, "nft", "-f", "-"}, ruleset, "nft on test host " + h->netns);
+}
+
+std::vector<std::string> remove_left_behind(std::optional<int> domain_id) {
+  if (domain_id) return remove_domains({*domain_id});
+  std::set<int> seen, gone;
+  for (const auto& [name, d] : names_in(kLinksDir)) seen.insert(d);
+  for (const auto& [name, d] : names_in(kNetnsDir)) seen.insert(d);
+  for (int d : seen) {
+    try {
+      DomainLock lock = DomainLock::acquire(d);  // taken: no run holds the domain any more
+      gone.insert(d);
+    } catch (const std::runtime_error&) {
+      // a live run's
+    }
+  }
+  return remove_domains(gone);
+}
+
+std::vector<std::string> existing_objects(int domain_id) {
+  std::vector<std::string> out;
+  for (const auto& [name, d] : names_in(kLinksDir)) {
+    if (d == domain_id) out.push_back(name);
+  }
+  for (const auto& [name, d] : names_in(kNetnsDir)) {
+    if (d == domain_id) out.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace nmg::launcher

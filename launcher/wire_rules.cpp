@@ -1,0 +1,55 @@
+#include "wire_rules.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace nmg::launcher {
+
+namespace {
+
+// "drop" for a cut, else the random share of packets.
+std::string verdict(double loss) {
+  const long n = std::lround(loss * kLossResolution);
+  if (n >= kLossResolution) return "drop";
+  return "numgen random mod " + std::to_string(kLossResolution) + " < " + std::to_string(n) + " drop";
+}
+
+const std::string& address_of(const HostPlan& p, ProcessId who) {
+  const TestHost* h = p.find(who);
+  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  return h->address;
+}
+
+}  // namespace
+
+std::string wire_table(const HostPlan& p) { return p.prefix + "_wire"; }
+
+std::vector<WireFaultConfig> wire_faults_at(const std::vector<WireFaultConfig>& all, ProcessId who, SimTimeNs t) {
+  std::vector<WireFaultConfig> out;
+  for (const auto& f : all) {
+    if (f.from == who && f.window.contains(t)) out.push_back(f);
+  }
+  return out;
+}
+
+std::string wire_ruleset(const HostPlan& p, const std::vector<WireFaultConfig>& active) {
+  const std::string table = "table inet " + wire_table(p);
+  // Declaring the table first makes the delete valid whether it exists or not.
+  std::string text = table + "\ndelete " + table + "\n";
+  if (active.empty()) return text;
+  std::string out, in;
+  for (const auto& f : active) {
+    if (f.to) {
+      out += "    ip daddr " + address_of(p, *f.to) + " " + verdict(f.loss) + "\n";
+    } else {
+      out += "    " + verdict(f.loss) + "\n";
+      in += "    " + verdict(f.loss) + "\n";
+    }
+  }
+  text += table + " {\n";
+  text += "  chain out {\n    type filter hook output priority 0; policy accept;\n" + out + "  }\n";
+  text += "  chain in {\n    type filter hook input priority 0; policy accept;\n" + in + "  }\n";
+  return text + "}\n";
+}
+
+}  // namespace nmg::launcher

@@ -1,0 +1,154 @@
+// Test hosts on one machine (docs/deployment.md): the stand-in run with every
+// process in a network namespace of its own, UDPv4 only over a bridge. Needs
+// root; skipped with a message where network namespaces cannot be made.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "nmg_process.h"
+#include "test_hosts.h"
+
+namespace nmg::test {
+namespace {
+
+const std::string kStandin = source_path("configs/standin_7mg.yaml");
+const std::vector<std::string> kRecorded = {"plant",  "agent1", "agent2", "agent3", "agent4", "agent5", "agent6",
+                                            "agent7", "relay1", "relay2", "relay3", "relay4", "relay5", "relay6"};
+
+// "" when namespaces can be made here, else why not.
+std::string netns_impossible() {
+  if (const std::string missing = launcher::missing_privileges(true); !missing.empty()) return missing;
+  const std::string probe = "nmgprobe" + std::to_string(getpid());  // no run's name (host_plan.h)
+  if (std::system(("ip netns add " + probe + " 2>/dev/null").c_str()) != 0) return "`ip netns add` fails here";
+  std::system(("ip netns del " + probe).c_str());
+  return "";
+}
+
+#define SKIP_WITHOUT_NETNS()                                                   \
+  if (const std::string why = netns_impossible(); !why.empty()) {             \
+    GTEST_SKIP() << "test hosts impossible here: " << why;                    \
+  }
+
+// Whatever the test's outcome, the run's test hosts go with it.
+class HostsGuard {
+ public:
+  explicit HostsGuard(std::string out) : out_(std::move(out)) {}
+  ~HostsGuard() {
+    if (int d = domain(); d >= 0) launcher::remove_left_behind(d);
+  }
+  int domain() const {
+    std::ifstream in(out_ + "/processes.json");
+    if (!in) return -1;
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    return j.is_object() && j.contains("domain_id") ? j["domain_id"].get<int>() : -1;
+  }
+
+ private:
+  std::string out_;
+};
+
+void expect_same_outputs(const std::string& a, const std::string& b) {
+  for (const auto& f : kRecorded) {
+    EXPECT_EQ(first_difference(a + "/" + f + ".csv", b + "/" + f + ".csv"), "") << f << ".csv differs";
+  }
+}
+
+// The run's seconds per tick while ticking (summary.json's run_wall_s).
+double seconds_per_tick(const std::string& out) {
+  const auto summary = read_json(out + "/summary.json");
+  return summary["run_wall_s"]["ticks"].get<double>() / summary["last_tick"].get<double>();
+}
+
+// Runs `scenario` across test hosts to the end; checks that it left no test host and used no shared memory.
+void run_on_test_hosts(const std::string& scenario, const std::string& out) {
+  HostsGuard guard(out);
+  NmgProcess nmg({"run", scenario, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
+  ASSERT_TRUE(wait_for_tick(out, 50, std::chrono::seconds(90)));
+  const int domain = guard.domain();
+  EXPECT_EQ(launcher::existing_objects(domain).size(), 2 * kRecorded.size() + 1) << "a namespace and veth per host, a bridge";
+  // SHM across namespaces would bypass the wire: no process may hold any.
+  EXPECT_EQ(shm_files_of(child_pids(out)), std::set<std::string>{});
+  const Finished f = nmg.wait(std::chrono::seconds(180));
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
+  const auto plan = read_json(out + "/processes.json")["plan"];
+  for (const auto& e : plan) {
+    const auto args = e["arguments"].get<std::vector<std::string>>();
+    EXPECT_NE(std::find(args.begin(), args.end(), "--host-address"), args.end()) << e["name"];
+  }
+}
+
+TEST(TestHosts, RunAcrossTestHostsGivesTheSameSeriesAsOneHost) {
+  SKIP_WITHOUT_NETNS();
+  const std::string hosts = fresh_dir("netns_hosts"), ref = fresh_dir("netns_ref");
+  run_on_test_hosts(kStandin, hosts);
+  // The in-process run has no network at all; lockstep runs over DDS equal it byte for byte (lockstep_run_test).
+  ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
+  expect_same_outputs(hosts, ref);
+  std::printf("[ measured ] test hosts, no loss: %.3f ms per tick\n", 1e3 * seconds_per_tick(hosts));
+}
+
+TEST(TestHosts, TenPercentWireLossOnOneAgentsHostLeavesTheSeriesIdentical) {
+  SKIP_WITHOUT_NETNS();
+  const std::string lossy = scenario_extending(
+      kStandin, "wire_loss.yaml", "faults:\n  - {link: {host: agent3}, wire: true, loss: 0.1, at_s: 0.0, until_s: 6.0}");
+  const std::string hosts = fresh_dir("netns_loss"), ref = fresh_dir("netns_loss_ref");
+  run_on_test_hosts(lossy, hosts);
+  ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
+  expect_same_outputs(hosts, ref);
+  // The loss was in force: its table was set at the start and removed at 6 s (the run's end is never reached: 540 ticks).
+  EXPECT_LT(first_event(event_rows(hosts), "launcher", "wire_fault", "agent3: 1 drop rule", 0.0), 0.1);
+  std::printf("[ measured ] test hosts, 10 %% loss on agent3's host: %.3f ms per tick\n", 1e3 * seconds_per_tick(hosts));
+}
+
+TEST(TestHosts, SigkilledLauncherLeavesNothingAfterClean) {
+  SKIP_WITHOUT_NETNS();
+  const std::string out = fresh_dir("netns_killed");
+  HostsGuard guard(out);
+  NmgProcess nmg({"run", kStandin, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
+  ASSERT_TRUE(wait_for_tick(out, 20, std::chrono::seconds(90)));
+  const int domain = guard.domain();
+  const auto children = child_pids(out);
+  ASSERT_EQ(kill(nmg.pid(), SIGKILL), 0);
+  nmg.wait(std::chrono::seconds(10));
+  // The children die with the launcher (PR_SET_PDEATHSIG), and with them the lock on the domain.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::any_of(children.begin(), children.end(), alive) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_FALSE(launcher::existing_objects(domain).empty()) << "a killed launcher cannot clean up: nothing to test";
+  const Finished clean = run_nmg({"clean"});
+  EXPECT_EQ(clean.exit_code, 0) << clean.stderr_text;
+  EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
+  EXPECT_FALSE(std::filesystem::exists(std::string(launcher::kRecordDir) + "/nmg" + std::to_string(domain) + ".txt"));
+}
+
+TEST(TestHosts, WithoutNetworkAdminTheRunFailsCleanlyAndStartsNothing) {
+  SKIP_WITHOUT_NETNS();  // root here; the run itself drops the capabilities
+  const std::string out = fresh_dir("netns_unprivileged");
+  HostsGuard guard(out);
+  const std::string cmd = "setpriv --bounding-set=-net_admin,-sys_admin --inh-caps=-net_admin,-sys_admin " +
+                          std::string(NMG_BIN_DIR) + "/nmg run " + kStandin + " --out " + out +
+                          " --hosts netns --quiet 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string text;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) text += buf;
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status)) << text;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << text;
+  EXPECT_NE(text.find("CAP_NET_ADMIN"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(out + "/processes.json")) << "processes were started";
+  EXPECT_FALSE(std::filesystem::exists(out + "/plant.log"));
+}
+
+}  // namespace
+}  // namespace nmg::test
