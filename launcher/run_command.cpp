@@ -283,6 +283,7 @@ struct DdsRun {
     for (const auto& e : sup.terminate_all(std::chrono::milliseconds(1500))) {
       if (plant_exit && (e.signaled || e.exit_code != 0)) note_lost(e);
     }
+    if (wire) wire->finish(current_tick());
     const auto end = SteadyClock::now();
     outcome.wall_time_s = std::chrono::duration<double>(end - t0).count();
     outcome.wall_breakdown = wall_breakdown(t0, first_tick_at, plant_exit_at, end);

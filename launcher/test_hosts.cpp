@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "domain_lock.h"
+#include "wire_rules.h"
 
 namespace nmg::launcher {
 
@@ -170,6 +171,13 @@ void TestHosts::apply_wire(ProcessId who, const std::string& ruleset) {
   const TestHost* h = plan_.find(who);
   if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
   run_or_throw({"ip", "netns", "exec", h->netns, "nft", "-f", "-"}, ruleset, "nft on test host " + h->netns);
+}
+
+long TestHosts::wire_drops(ProcessId who) const {
+  const TestHost* h = plan_.find(who);
+  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  const ToolResult r = run_tool({"ip", "netns", "exec", h->netns, "nft", "list", "table", "inet", wire_table(plan_)}, "");
+  return r.exit_code == 0 ? dropped_packets(r.output) : 0;
 }
 
 std::vector<std::string> remove_left_behind(std::optional<int> domain_id) {

@@ -32,6 +32,8 @@ class TestHosts {
   std::string netns_path(ProcessId who) const;
   // Replaces the host's wire table (wire_rules.h); throws if nft refuses.
   void apply_wire(ProcessId who, const std::string& ruleset);
+  // Packets the host's wire table has dropped so far (0 without a table).
+  long wire_drops(ProcessId who) const;
 
  private:
   HostPlan plan_;

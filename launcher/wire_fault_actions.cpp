@@ -19,9 +19,17 @@ void WireFaultActions::on_progress(Tick k) {
     auto it = applied_.find(who);
     const bool unchanged = it == applied_.end() ? active.empty() : it->second == rules;
     if (unchanged) continue;
+    dropped_[who] += hosts_.wire_drops(who);  // the table's counters go with it
     hosts_.apply_wire(who, rules);
     applied_[who] = rules;
     events_.log(k, "wire_fault", to_string(who) + ": " + std::to_string(active.size()) + " drop rule(s) in force");
+  }
+}
+
+void WireFaultActions::finish(Tick k) {
+  for (const auto& [who, rules] : applied_) {
+    const long total = dropped_[who] + hosts_.wire_drops(who);
+    events_.log(k, "wire_drops", to_string(who) + ": " + std::to_string(total) + " packets dropped on the wire");
   }
 }
 

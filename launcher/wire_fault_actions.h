@@ -18,6 +18,8 @@ class WireFaultActions {
                    recording::EventLog& events);
   // The plant is at tick k: bring every host's table to the faults in force at k.
   void on_progress(Tick k);
+  // The run ends at tick k: log what each faulted host's rules dropped in all.
+  void finish(Tick k);
 
  private:
   const std::vector<WireFaultConfig>& faults_;
@@ -25,6 +27,7 @@ class WireFaultActions {
   TestHosts& hosts_;
   recording::EventLog& events_;
   std::map<ProcessId, std::string> applied_;  // each faulted host's current ruleset
+  std::map<ProcessId, long> dropped_;         // by its earlier, replaced tables
 };
 
 }  // namespace nmg::launcher

@@ -7,11 +7,11 @@ namespace nmg::launcher {
 
 namespace {
 
-// "drop" for a cut, else the random share of packets.
+// "counter drop" for a cut, else for the random share of packets.
 std::string verdict(double loss) {
   const long n = std::lround(loss * kLossResolution);
-  if (n >= kLossResolution) return "drop";
-  return "numgen random mod " + std::to_string(kLossResolution) + " < " + std::to_string(n) + " drop";
+  if (n >= kLossResolution) return "counter drop";
+  return "numgen random mod " + std::to_string(kLossResolution) + " < " + std::to_string(n) + " counter drop";
 }
 
 const std::string& address_of(const HostPlan& p, ProcessId who) {
@@ -21,6 +21,15 @@ const std::string& address_of(const HostPlan& p, ProcessId who) {
 }
 
 }  // namespace
+
+long dropped_packets(const std::string& nft_list_text) {
+  const std::string key = "counter packets ";
+  long total = 0;
+  for (std::size_t at = nft_list_text.find(key); at != std::string::npos; at = nft_list_text.find(key, at + 1)) {
+    total += std::stol(nft_list_text.substr(at + key.size()));
+  }
+  return total;
+}
 
 std::string wire_table(const HostPlan& p) { return p.prefix + "_wire"; }
 

@@ -18,6 +18,10 @@ std::string wire_table(const HostPlan& p);
 // The wire faults of `all` whose host is `who` and whose window holds t.
 std::vector<WireFaultConfig> wire_faults_at(const std::vector<WireFaultConfig>& all, ProcessId who, SimTimeNs t);
 
+// Packets dropped so far by the rules of `nft list table` output (each rule
+// counts what it drops).
+long dropped_packets(const std::string& nft_list_text);
+
 // `nft -f` input that replaces the host's table by one with a drop rule per
 // fault in `active` (all of one host), or removes it when there is none.
 std::string wire_ruleset(const HostPlan& p, const std::vector<WireFaultConfig>& active);

@@ -104,8 +104,38 @@ TEST(TestHosts, TenPercentWireLossOnOneAgentsHostLeavesTheSeriesIdentical) {
   ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
   expect_same_outputs(hosts, ref);
   // The loss was in force: its table was set at the start and removed at 6 s (the run's end is never reached: 540 ticks).
-  EXPECT_LT(first_event(event_rows(hosts), "launcher", "wire_fault", "agent3: 1 drop rule", 0.0), 0.1);
+  const auto events = event_rows(hosts);
+  EXPECT_LT(first_event(events, "launcher", "wire_fault", "agent3: 1 drop rule", 0.0), 0.1);
+  // ...and dropped packets: about a tenth of agent3's, so surely more than a few.
+  const auto drops = std::find_if(events.begin(), events.end(), [](const EventRow& r) { return r.kind == "wire_drops"; });
+  ASSERT_NE(drops, events.end());
+  const long dropped = std::stol(drops->detail.substr(drops->detail.find(": ") + 2));
+  EXPECT_GT(dropped, 50) << drops->detail;
+  std::printf("[ measured ] %s\n", drops->detail.c_str());
   std::printf("[ measured ] test hosts, 10 %% loss on agent3's host: %.3f ms per tick\n", 1e3 * seconds_per_tick(hosts));
+}
+
+TEST(TestHosts, AnAgentsHostCutFromTheBridgeIsDroppedAndRejoins) {
+  SKIP_WITHOUT_NETNS();
+  // 12 s: after the cut ends at 3 s the rejoin must come before the end (it took about 1 s of run here).
+  const std::string cut = scenario_extending(kStandin, "wire_cut.yaml",
+                                             "time: {duration_s: 12.0}\n"
+                                             "faults:\n  - {cut: {host: agent3}, wire: true, at_s: 1.0, until_s: 3.0}");
+  const std::string out = fresh_dir("netns_cut");
+  HostsGuard guard(out);
+  const Finished f = run_nmg({"run", cut, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"}, std::chrono::seconds(180));
+  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
+  const auto events = event_rows(out);
+  // Nothing gets through, so its liveliness lapses (dds.lease_ms) and the plant goes on without it...
+  // The launcher sees the tick through the progress file, so the cut lands some ticks after 1.0 s.
+  const double dropped = first_event(events, "plant", "process_dropped", "agent3: DDS liveliness lost", 1.0);
+  EXPECT_LT(dropped, 3.0);
+  // ...and once the cut is lifted at 3 s it is back in the run.
+  const double joined = first_event(events, "plant", "process_joined", "agent3: rejoined", 3.0);
+  EXPECT_LT(joined, 12.0);
+  std::printf("[ measured ] cut 1.0-3.0 s: agent3 dropped at %.3f s, rejoined at %.3f s (simulated)\n", dropped, joined);
+  const auto plant = csv_rows(out + "/plant.csv");
+  EXPECT_NE(plant.back().find(",127,63"), std::string::npos) << plant.back();  // live agents 1-7, relays 1-6
 }
 
 TEST(TestHosts, SigkilledLauncherLeavesNothingAfterClean) {
@@ -128,6 +158,19 @@ TEST(TestHosts, SigkilledLauncherLeavesNothingAfterClean) {
   EXPECT_EQ(clean.exit_code, 0) << clean.stderr_text;
   EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
   EXPECT_FALSE(std::filesystem::exists(std::string(launcher::kRecordDir) + "/nmg" + std::to_string(domain) + ".txt"));
+}
+
+TEST(TestHosts, InterruptedRunRemovesItsTestHosts) {
+  SKIP_WITHOUT_NETNS();
+  const std::string out = fresh_dir("netns_interrupted");
+  HostsGuard guard(out);
+  NmgProcess nmg({"run", kStandin, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
+  ASSERT_TRUE(wait_for_tick(out, 20, std::chrono::seconds(90)));
+  const int domain = guard.domain();
+  ASSERT_FALSE(launcher::existing_objects(domain).empty());
+  ASSERT_EQ(kill(nmg.pid(), SIGINT), 0);  // Ctrl-C
+  EXPECT_EQ(nmg.wait(std::chrono::seconds(30)).exit_code, 1);  // interrupted
+  EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
 }
 
 TEST(TestHosts, WithoutNetworkAdminTheRunFailsCleanlyAndStartsNothing) {

@@ -109,7 +109,7 @@ TEST(WireRules, LossOnAHostDropsBothWaysAndALinkOnlyToward) {
   EXPECT_TRUE(wire_faults_at(s.faults.wire, a3, 2'000'000'000).empty());  // the window's end is exclusive
   const std::string lossy = wire_ruleset(p, host);
   EXPECT_NE(lossy.find("table inet nmg17_wire {"), std::string::npos) << lossy;
-  const std::string drop10 = "numgen random mod 1000 < 100 drop";
+  const std::string drop10 = "numgen random mod 1000 < 100 counter drop";
   const std::size_t in = lossy.find("chain in"), out = lossy.find("chain out");
   ASSERT_NE(in, std::string::npos);
   ASSERT_NE(out, std::string::npos);
@@ -119,10 +119,21 @@ TEST(WireRules, LossOnAHostDropsBothWaysAndALinkOnlyToward) {
   const auto cut = wire_faults_at(s.faults.wire, a5, 1'000'000'000);
   ASSERT_EQ(cut.size(), 1u);
   const std::string to6 = wire_ruleset(p, cut);
-  EXPECT_NE(to6.find("ip daddr " + p.find({Role::Agent, 6})->address + " drop\n"), std::string::npos) << to6;
+  EXPECT_NE(to6.find("ip daddr " + p.find({Role::Agent, 6})->address + " counter drop\n"), std::string::npos) << to6;
   EXPECT_EQ(to6.find("numgen"), std::string::npos) << to6;
   // Nothing in force: the table is removed (declared first, so the delete never fails).
   EXPECT_EQ(wire_ruleset(p, {}), "table inet nmg17_wire\ndelete table inet nmg17_wire\n");
+}
+
+TEST(WireRules, DroppedPacketsAddUpOverEveryRule) {
+  // As `nft list table` prints a table of wire_ruleset (nftables 1.0.6).
+  const std::string listed =
+      "table inet nmg17_wire {\n\tchain out {\n\t\ttype filter hook output priority filter; policy accept;\n"
+      "\t\tnumgen random mod 1000 < 100 counter packets 12 bytes 3400 drop\n\t}\n\tchain in {\n"
+      "\t\ttype filter hook input priority filter; policy accept;\n"
+      "\t\tnumgen random mod 1000 < 100 counter packets 7 bytes 900 drop\n\t}\n}\n";
+  EXPECT_EQ(dropped_packets(listed), 19);
+  EXPECT_EQ(dropped_packets(""), 0);
 }
 
 TEST(WireRules, LatencyOnTheWireIsRefusedForLackOfNetem) {
