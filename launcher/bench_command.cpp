@@ -98,8 +98,8 @@ int bench_in(const BenchOptions& opt) {
   }
   if (hosts) {
     std::printf("  %-22s median %9.1f us   p99 %9.1f us\n", "test hosts (UDP)", hosts->median_us, hosts->p99_us);
-    std::printf("  ratio test hosts / one host: median %.2fx, p99 %.2fx\n", hosts->median_us / std::max(dds_median, 1e-3),
-                hosts->p99_us / std::max(dds_p99, 1e-3));
+    std::printf("  ratio test hosts / one host: median %.2fx, p99 %.2fx\n",
+                hosts->median_us / std::max(dds_median, 1e-3), hosts->p99_us / std::max(dds_p99, 1e-3));
   }
   return 0;
 }

@@ -70,7 +70,9 @@ ToolResult run_tool(const std::vector<std::string>& argv, const std::string& inp
 
 void run_or_throw(const std::vector<std::string>& argv, const std::string& input, const std::string& what) {
   const ToolResult r = run_tool(argv, input);
-  if (r.exit_code != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  if (r.exit_code != 0) {
+    throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  }
 }
 
 bool has_capability(int cap) {
@@ -129,7 +131,8 @@ std::string missing_privileges(bool wire_faults) {
 }
 
 TestHosts::TestHosts(HostPlan plan) : plan_(std::move(plan)) {
-  remove_domains({plan_.domain_id});
+  remove_left_behind(std::nullopt);  // of killed runs on other domains
+  remove_domains({plan_.domain_id});  // ours is locked by this run: whatever has its names is stale
   fs::create_directories(kRecordDir);
   {
     std::ofstream record(record_path(plan_.domain_id));
@@ -176,7 +179,8 @@ void TestHosts::apply_wire(ProcessId who, const std::string& ruleset) {
 long TestHosts::wire_drops(ProcessId who) const {
   const TestHost* h = plan_.find(who);
   if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
-  const ToolResult r = run_tool({"ip", "netns", "exec", h->netns, "nft", "list", "table", "inet", wire_table(plan_)}, "");
+  const ToolResult r =
+      run_tool({"ip", "netns", "exec", h->netns, "nft", "list", "table", "inet", wire_table(plan_)}, "");
   return r.exit_code == 0 ? dropped_packets(r.output) : 0;
 }
 

@@ -21,7 +21,8 @@ std::string missing_privileges(bool wire_faults);
 
 class TestHosts {
  public:
-  // Removes what an earlier run on the same domain left, then creates the plan's objects.
+  // Removes what killed runs left (on this domain, and on any domain no run
+  // holds), then creates the plan's objects.
   explicit TestHosts(HostPlan plan);
   ~TestHosts();
   TestHosts(const TestHosts&) = delete;

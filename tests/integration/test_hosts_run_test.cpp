@@ -54,6 +54,23 @@ class HostsGuard {
   std::string out_;
 };
 
+// A run across test hosts, started and past its first ticks. Members go in
+// reverse: the launcher first, then whatever of its test hosts is left.
+struct StartedRun {
+  StartedRun(const std::string& scenario, const std::string& name)
+      : out(fresh_dir(name)),
+        guard(out),
+        nmg({"run", scenario, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"}) {
+    ticking = wait_for_tick(out, 50, std::chrono::seconds(90));
+    domain = guard.domain();
+  }
+  std::string out;
+  HostsGuard guard;
+  NmgProcess nmg;
+  bool ticking = false;
+  int domain = -1;
+};
+
 void expect_same_outputs(const std::string& a, const std::string& b) {
   for (const auto& f : kRecorded) {
     EXPECT_EQ(first_difference(a + "/" + f + ".csv", b + "/" + f + ".csv"), "") << f << ".csv differs";
@@ -67,28 +84,28 @@ double seconds_per_tick(const std::string& out) {
 }
 
 // Runs `scenario` across test hosts to the end; checks that it left no test host and used no shared memory.
-void run_on_test_hosts(const std::string& scenario, const std::string& out) {
-  HostsGuard guard(out);
-  NmgProcess nmg({"run", scenario, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
-  ASSERT_TRUE(wait_for_tick(out, 50, std::chrono::seconds(90)));
-  const int domain = guard.domain();
-  EXPECT_EQ(launcher::existing_objects(domain).size(), 2 * kRecorded.size() + 1) << "a namespace and veth per host, a bridge";
+// Returns its output folder.
+std::string run_on_test_hosts(const std::string& scenario, const std::string& name) {
+  StartedRun run(scenario, name);
+  EXPECT_TRUE(run.ticking);
+  EXPECT_EQ(launcher::existing_objects(run.domain).size(), 2 * kRecorded.size() + 1)
+      << "a namespace and veth per host, a bridge";
   // SHM across namespaces would bypass the wire: no process may hold any.
-  EXPECT_EQ(shm_files_of(child_pids(out)), std::set<std::string>{});
-  const Finished f = nmg.wait(std::chrono::seconds(180));
-  ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
-  EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
-  const auto plan = read_json(out + "/processes.json")["plan"];
+  EXPECT_EQ(shm_files_of(child_pids(run.out)), std::set<std::string>{});
+  const Finished f = run.nmg.wait(std::chrono::seconds(180));
+  EXPECT_EQ(f.exit_code, 0) << f.stderr_text;
+  EXPECT_EQ(launcher::existing_objects(run.domain), std::vector<std::string>{});
+  const auto plan = read_json(run.out + "/processes.json")["plan"];
   for (const auto& e : plan) {
     const auto args = e["arguments"].get<std::vector<std::string>>();
     EXPECT_NE(std::find(args.begin(), args.end(), "--host-address"), args.end()) << e["name"];
   }
+  return run.out;
 }
 
 TEST(TestHosts, RunAcrossTestHostsGivesTheSameSeriesAsOneHost) {
   SKIP_WITHOUT_NETNS();
-  const std::string hosts = fresh_dir("netns_hosts"), ref = fresh_dir("netns_ref");
-  run_on_test_hosts(kStandin, hosts);
+  const std::string hosts = run_on_test_hosts(kStandin, "netns_hosts"), ref = fresh_dir("netns_ref");
   // The in-process run has no network at all; lockstep runs over DDS equal it byte for byte (lockstep_run_test).
   ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
   expect_same_outputs(hosts, ref);
@@ -98,21 +115,23 @@ TEST(TestHosts, RunAcrossTestHostsGivesTheSameSeriesAsOneHost) {
 TEST(TestHosts, TenPercentWireLossOnOneAgentsHostLeavesTheSeriesIdentical) {
   SKIP_WITHOUT_NETNS();
   const std::string lossy = scenario_extending(
-      kStandin, "wire_loss.yaml", "faults:\n  - {link: {host: agent3}, wire: true, loss: 0.1, at_s: 0.0, until_s: 6.0}");
-  const std::string hosts = fresh_dir("netns_loss"), ref = fresh_dir("netns_loss_ref");
-  run_on_test_hosts(lossy, hosts);
+      kStandin, "wire_loss.yaml",
+      "faults:\n  - {link: {host: agent3}, wire: true, loss: 0.1, at_s: 0.0, until_s: 6.0}");
+  const std::string hosts = run_on_test_hosts(lossy, "netns_loss"), ref = fresh_dir("netns_loss_ref");
   ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
   expect_same_outputs(hosts, ref);
-  // The loss was in force: its table was set at the start and removed at 6 s (the run's end is never reached: 540 ticks).
+  // The loss was in force from the start (its window outlasts the run's 540 ticks)...
   const auto events = event_rows(hosts);
   EXPECT_LT(first_event(events, "launcher", "wire_fault", "agent3: 1 drop rule", 0.0), 0.1);
   // ...and dropped packets: about a tenth of agent3's, so surely more than a few.
-  const auto drops = std::find_if(events.begin(), events.end(), [](const EventRow& r) { return r.kind == "wire_drops"; });
+  const auto drops =
+      std::find_if(events.begin(), events.end(), [](const EventRow& r) { return r.kind == "wire_drops"; });
   ASSERT_NE(drops, events.end());
   const long dropped = std::stol(drops->detail.substr(drops->detail.find(": ") + 2));
   EXPECT_GT(dropped, 50) << drops->detail;
   std::printf("[ measured ] %s\n", drops->detail.c_str());
-  std::printf("[ measured ] test hosts, 10 %% loss on agent3's host: %.3f ms per tick\n", 1e3 * seconds_per_tick(hosts));
+  std::printf("[ measured ] test hosts, 10 %% loss on agent3's host: %.3f ms per tick\n",
+              1e3 * seconds_per_tick(hosts));
 }
 
 TEST(TestHosts, AnAgentsHostCutFromTheBridgeIsDroppedAndRejoins) {
@@ -123,7 +142,8 @@ TEST(TestHosts, AnAgentsHostCutFromTheBridgeIsDroppedAndRejoins) {
                                              "faults:\n  - {cut: {host: agent3}, wire: true, at_s: 1.0, until_s: 3.0}");
   const std::string out = fresh_dir("netns_cut");
   HostsGuard guard(out);
-  const Finished f = run_nmg({"run", cut, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"}, std::chrono::seconds(180));
+  const Finished f =
+      run_nmg({"run", cut, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"}, std::chrono::seconds(180));
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   const auto events = event_rows(out);
   // Nothing gets through, so its liveliness lapses (dds.lease_ms) and the plant goes on without it...
@@ -133,21 +153,20 @@ TEST(TestHosts, AnAgentsHostCutFromTheBridgeIsDroppedAndRejoins) {
   // ...and once the cut is lifted at 3 s it is back in the run.
   const double joined = first_event(events, "plant", "process_joined", "agent3: rejoined", 3.0);
   EXPECT_LT(joined, 12.0);
-  std::printf("[ measured ] cut 1.0-3.0 s: agent3 dropped at %.3f s, rejoined at %.3f s (simulated)\n", dropped, joined);
+  std::printf("[ measured ] cut 1.0-3.0 s: agent3 dropped at %.3f s, rejoined at %.3f s (simulated)\n", dropped,
+              joined);
   const auto plant = csv_rows(out + "/plant.csv");
   EXPECT_NE(plant.back().find(",127,63"), std::string::npos) << plant.back();  // live agents 1-7, relays 1-6
 }
 
 TEST(TestHosts, SigkilledLauncherLeavesNothingAfterClean) {
   SKIP_WITHOUT_NETNS();
-  const std::string out = fresh_dir("netns_killed");
-  HostsGuard guard(out);
-  NmgProcess nmg({"run", kStandin, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
-  ASSERT_TRUE(wait_for_tick(out, 20, std::chrono::seconds(90)));
-  const int domain = guard.domain();
-  const auto children = child_pids(out);
-  ASSERT_EQ(kill(nmg.pid(), SIGKILL), 0);
-  nmg.wait(std::chrono::seconds(10));
+  StartedRun run(kStandin, "netns_killed");
+  ASSERT_TRUE(run.ticking);
+  const int domain = run.domain;
+  const auto children = child_pids(run.out);
+  ASSERT_EQ(kill(run.nmg.pid(), SIGKILL), 0);
+  run.nmg.wait(std::chrono::seconds(10));
   // The children die with the launcher (PR_SET_PDEATHSIG), and with them the lock on the domain.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (std::any_of(children.begin(), children.end(), alive) && std::chrono::steady_clock::now() < deadline) {
@@ -162,19 +181,17 @@ TEST(TestHosts, SigkilledLauncherLeavesNothingAfterClean) {
 
 TEST(TestHosts, InterruptedRunRemovesItsTestHosts) {
   SKIP_WITHOUT_NETNS();
-  const std::string out = fresh_dir("netns_interrupted");
-  HostsGuard guard(out);
-  NmgProcess nmg({"run", kStandin, "--out", out, "--hosts", "netns", "--quiet", "--no-plots"});
-  ASSERT_TRUE(wait_for_tick(out, 20, std::chrono::seconds(90)));
-  const int domain = guard.domain();
-  ASSERT_FALSE(launcher::existing_objects(domain).empty());
-  ASSERT_EQ(kill(nmg.pid(), SIGINT), 0);  // Ctrl-C
-  EXPECT_EQ(nmg.wait(std::chrono::seconds(30)).exit_code, 1);  // interrupted
-  EXPECT_EQ(launcher::existing_objects(domain), std::vector<std::string>{});
+  StartedRun run(kStandin, "netns_interrupted");
+  ASSERT_TRUE(run.ticking);
+  ASSERT_FALSE(launcher::existing_objects(run.domain).empty());
+  ASSERT_EQ(kill(run.nmg.pid(), SIGINT), 0);  // Ctrl-C
+  EXPECT_EQ(run.nmg.wait(std::chrono::seconds(30)).exit_code, 1);  // interrupted
+  EXPECT_EQ(launcher::existing_objects(run.domain), std::vector<std::string>{});
 }
 
 TEST(TestHosts, WithoutNetworkAdminTheRunFailsCleanlyAndStartsNothing) {
   SKIP_WITHOUT_NETNS();  // root here; the run itself drops the capabilities
+  if (std::system("command -v setpriv >/dev/null") != 0) GTEST_SKIP() << "no setpriv (util-linux) to drop capabilities";
   const std::string out = fresh_dir("netns_unprivileged");
   HostsGuard guard(out);
   const std::string cmd = "setpriv --bounding-set=-net_admin,-sys_admin --inh-caps=-net_admin,-sys_admin " +

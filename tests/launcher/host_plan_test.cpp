@@ -69,7 +69,8 @@ TEST(HostPlan, RunsOnTwoDomainsShareNoNameAndNoAddress) {
 }
 
 TEST(HostPlan, OnlyTestHostNamesAreRecognized) {
-  for (const char* other : {"eth0", "lo", "nmg", "nmgbr", "nmg12", "nmg12x", "nmg12h", "nmg1234br", "docker0", "nmg7hx"}) {
+  for (const char* other :
+       {"eth0", "lo", "nmg", "nmgbr", "nmg12", "nmg12x", "nmg12h", "nmg1234br", "docker0", "nmg7hx"}) {
     EXPECT_FALSE(domain_of_name(other).has_value()) << other;
   }
 }

@@ -61,8 +61,8 @@ void clean_up_after_a_dead_launcher(int domain_id) {
 ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, ProcessId self) {
   const Wiring w = make_wiring(s);
   const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
-  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns, std::nullopt, std::nullopt,
-                       std::nullopt};
+  ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns,
+                       std::nullopt, std::nullopt, std::nullopt};
   if (!args.host_address.empty()) spec.host = HostNetwork{args.host_address, args.peers};
   if (!args.run_token.empty()) spec.run_token = parse_run_token(args.run_token);
   if (!args.security_dir.empty()) {
