@@ -161,7 +161,8 @@ struct DdsRun {
     if (s.hosts.mode == HostsMode::Netns) {
       test_hosts.emplace(make_host_plan(plan, s, lock.id()));
       hosts = &*test_hosts;
-      launcher_host = dds::HostNetwork{hosts->plan().bridge_address, peer_locators(hosts->plan())};
+      launcher_host =
+          dds::HostNetwork{hosts->plan().bridge_address, peer_locators(hosts->plan()), !s.faults.wire.empty()};
       events.log(0, "test_hosts_ready",
                  std::to_string(plan.size()) + " network namespaces on bridge " + hosts->plan().bridge + ", subnet " +
                      hosts->plan().subnet);

@@ -17,14 +17,16 @@ namespace {
 namespace rtps = eprosima::fastdds::rtps;
 
 
-// On a test host packets are really lost (wire faults, docs/deployment.md).
-// A reliable reader learns of a lost sample from the writer's next heartbeat:
-// the one sent along with the sample is lost with it, and in lockstep no next
-// sample comes before the answer to this one, so Fast DDS's periodic 3 s
-// would stall the run 3 s per loss. 20 ms is about two ticks of 11.1 ms, and
-// periodic heartbeats go out only while a sample is unacknowledged. The NACK
-// suppression of TickStream (qos.cpp) would hold the resend back as well.
-constexpr std::int64_t kTestHostHeartbeatNs = 20'000'000;
+// With wire faults packets are really lost (docs/deployment.md). A reliable
+// reader learns of a lost sample from the writer's next heartbeat: the one
+// sent along with the sample is lost with it, and in lockstep no next sample
+// comes before the answer to this one, so Fast DDS's periodic 3 s stalled the
+// run (measured, 10 % loss on one host: 88 ticks in 150 s). 20 ms is about
+// two ticks of 11.1 ms. The NACK suppression of TickStream (qos.cpp) would
+// hold each resend back 200 ms, so it goes too. Both cost time without loss
+// (measured: exchange median 4.4-5.1 ms without, 5.9-6.5 ms with, on a loaded
+// machine), hence only in runs with wire faults.
+constexpr std::int64_t kLossyHostHeartbeatNs = 20'000'000;
 
 void set_discovery_timing(fdds::DomainParticipantQos& q, const DdsConfig& cfg) {
   q.wire_protocol().builtin.avoid_builtin_multicast = true;
@@ -97,7 +99,7 @@ DdsContext::DdsContext(const ParticipantSpec& spec, const DdsConfig& cfg)
     cfg_.transport = "udp";
   }
   if (spec.host) {
-    on_test_host_ = true;
+    quick_recovery_ = spec.host->lossy;
     if (!cfg.profiles_xml.empty()) throw std::runtime_error("a test host's participant takes no dds.profiles_xml");
     cfg_.data_sharing = false;
     cfg_.transport = "udp";
@@ -143,8 +145,8 @@ DdsContext::~DdsContext() {
 
 fdds::DataWriterQos DdsContext::writer_qos_here(QosClass c) const {
   fdds::DataWriterQos q = writer_qos(c, cfg_);
-  if (on_test_host_) {
-    q.reliable_writer_qos().times.heartbeatPeriod = duration_of(kTestHostHeartbeatNs);
+  if (quick_recovery_) {
+    q.reliable_writer_qos().times.heartbeatPeriod = duration_of(kLossyHostHeartbeatNs);
     q.reliable_writer_qos().times.nackSupressionDuration = duration_of(0);
   }
   return q;

@@ -63,7 +63,7 @@ ParticipantSpec participant_spec(const NodeArgs& args, const Scenario& s, Proces
   const int id = args.participant_id >= 0 ? args.participant_id : w.participant_index(self);
   ParticipantSpec spec{args.domain_id, self, id, w.discovery_range(), s.time.control_period_ns,
                        std::nullopt, std::nullopt, std::nullopt};
-  if (!args.host_address.empty()) spec.host = HostNetwork{args.host_address, args.peers};
+  if (!args.host_address.empty()) spec.host = HostNetwork{args.host_address, args.peers, !s.faults.wire.empty()};
   if (!args.run_token.empty()) spec.run_token = parse_run_token(args.run_token);
   if (!args.security_dir.empty()) {
     spec.security = security_files(args.security_dir, self);

@@ -22,10 +22,12 @@ namespace nmg::dds {
 
 // A participant on a test host (docs/deployment.md): UDPv4 on `address`
 // alone, discovery by unicast to `peers` ("a.b.c.d:port", every participant
-// port of the run's hosts).
+// port of the run's hosts). `lossy`: the run drops packets on the wire
+// (wire faults), so reliable writers recover lost samples quickly.
 struct HostNetwork {
   std::string address;
   std::vector<std::string> peers;
+  bool lossy = false;
 };
 
 // Who a participant is within its run.
@@ -93,7 +95,7 @@ class DdsContext {
     return t;
   }
   void check(const void* entity, const char* what, const std::string& topic) const;
-  // writer_qos(c, cfg_), with quicker loss recovery on a test host.
+  // writer_qos(c, cfg_), with quick loss recovery on a lossy test host.
   fdds::DataWriterQos writer_qos_here(QosClass c) const;
 
   int domain_id_;
@@ -102,7 +104,7 @@ class DdsContext {
   std::int64_t period_ns_;
   std::optional<RunToken> run_token_;
   bool secure_ = false;
-  bool on_test_host_ = false;
+  bool quick_recovery_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
