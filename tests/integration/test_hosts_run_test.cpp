@@ -27,7 +27,7 @@ std::string netns_impossible() {
   if (const std::string missing = launcher::missing_privileges(true); !missing.empty()) return missing;
   const std::string probe = "nmgprobe" + std::to_string(getpid());  // no run's name (host_plan.h)
   if (std::system(("ip netns add " + probe + " 2>/dev/null").c_str()) != 0) return "`ip netns add` fails here";
-  std::system(("ip netns del " + probe).c_str());
+  [[maybe_unused]] const int deleted = std::system(("ip netns del " + probe).c_str());
   return "";
 }
 
