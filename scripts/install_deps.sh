@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   openssl libssl-dev  # DDS-Security: the run's CA, identities and signed documents (docs/security.md)
+  slurm-wlm munge     # the Slurm backend's test starts a single-node Slurm (tests/slurm, docs/sweeps.md)
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-dev)  # the runtimes are only a recommendation of clang
