@@ -1,6 +1,6 @@
 # Study (docs/studies.md): packet loss on the agent-to-agent links from 0 to 50 %, with the
 # agent-to-relay links lossless or at 50 %, over 4 seeds (the seed draws which samples are lost;
-# the issue asks for 10: 120 runs, 2 hours on the shared 2-core machine; `seeds: 10` for that).
+# the issue asks for 10: 120 runs, about 50 minutes on the shared 2-core machine; `seeds: 10`).
 #   nice -n 10 nmg sweep configs/sweep_study_link_loss.yaml --out study_link_loss --jobs 2
 name: link loss
 base: ieee123_nmg7_averaged_study.yaml
