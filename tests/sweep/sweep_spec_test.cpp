@@ -89,6 +89,19 @@ TEST(SweepSpec, DefaultsToOneSeedInProcess) {
   EXPECT_EQ(s.name, "s");
 }
 
+// The studies docs/studies.md reports: each file valid with its base, and as many runs as the
+// document says were run (a file edited without rerunning the study would differ).
+TEST(SweepSpec, TheShippedStudiesAreValidAndAsLargeAsTheirReport) {
+  const std::pair<const char*, std::size_t> studies[] = {
+      {"configs/sweep_study_control_step.yaml", 12},
+      {"configs/sweep_study_tcom_latency.yaml", 20},
+      {"configs/sweep_study_link_loss.yaml", 48}};
+  for (const auto& [file, runs] : studies) {
+    const SweepSpec s = load_sweep(test::source_path(file));
+    EXPECT_EQ(expand_runs(s).runs.size(), runs) << file;
+  }
+}
+
 TEST(SweepSpec, RefusesUnknownFieldsAndWrongTypesNamingThem) {
   TempFolder dir;
   EXPECT_NE(refusal(dir, sweep_text("vary:\n  communication.t_com: [500]\n")).find("vary.communication.t_com"),
