@@ -7,7 +7,7 @@
 # is killed and its folder removed on every exit path.
 #   slurm_sweep_test.sh NMG SOURCE_DIR       exit 0 pass, 1 fail, 77 skipped (not root, no Slurm)
 set -u
-nmg=$1
+nmg=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # the test works in its own folder
 source_dir=$2
 # Bounds of the waits, far above what they take on an idle machine (registration about 1 s,
 # the three runs about 3 s), so that a loaded 2-core CI machine still passes; the whole test
@@ -73,11 +73,14 @@ env "$mark" munged --foreground --force --socket="$work/munge/socket" --key-file
   > "$work/munge/out" 2>&1 &
 
 host=$(uname -n); host=${host%%.*}
+ctld_port=$(free_port)
+slurmd_port=$(free_port)
+while [[ $slurmd_port == "$ctld_port" ]]; do slurmd_port=$(free_port); done
 cat > "$work/slurm.conf" <<CONF
 ClusterName=nmgtest
 SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
