@@ -13,6 +13,7 @@ packages=(
   gnuplot-nox
   openssl libssl-dev  # DDS-Security: the run's CA, identities and signed documents (docs/security.md)
   iproute2 nftables  # test hosts: network namespaces and wire faults (docs/deployment.md)
+  slurm-wlm munge     # the Slurm backend's test starts a single-node Slurm (tests/slurm, docs/sweeps.md)
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-dev)  # the runtimes are only a recommendation of clang
