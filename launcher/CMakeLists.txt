@@ -18,6 +18,7 @@ add_library(nmg_launcher STATIC
   fault_actions.cpp
   fault_command.cpp
   test_hosts.cpp
+  tool_process.cpp
   wire_fault_actions.cpp
   clean_command.cpp
   served_load_command.cpp

@@ -16,7 +16,10 @@ constexpr int kLastDomain = 232;
 
 int try_lock(const std::string& dir, int id) {
   const std::string path = dir + "/domain_" + std::to_string(id) + ".lock";
-  const int fd = open(path.c_str(), O_RDWR | O_CREAT, 0666);
+  // Read-only is enough for flock, and opens a lock file another user (root,
+  // under its umask) made 0644: runs of different users share the domains.
+  // No O_CLOEXEC: the children inherit the lock (domain_lock.h).
+  const int fd = open(path.c_str(), O_RDONLY | O_CREAT, 0666);
   if (fd < 0) return -1;
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
     close(fd);

@@ -79,9 +79,16 @@ std::optional<int> domain_of_name(const std::string& name) {
   while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end]))) ++end;
   if (end == 3 || end - 3 > 3) return std::nullopt;
   const std::string rest = name.substr(end);
-  const bool veth = rest.size() > 1 && rest[0] == 'h' &&
-                    std::all_of(rest.begin() + 1, rest.end(), [](unsigned char c) { return std::isdigit(c); });
-  if (rest != "br" && !veth && !(rest.size() > 1 && rest[0] == '-')) return std::nullopt;
+  const auto digits_after = [&](std::size_t from) {
+    return rest.size() > from &&
+           std::all_of(rest.begin() + static_cast<std::ptrdiff_t>(from), rest.end(),
+                       [](unsigned char c) { return std::isdigit(c); });
+  };
+  // Only the forms make_host_plan makes: another program's nmg3-vpn is not ours to delete.
+  const bool veth = !rest.empty() && rest[0] == 'h' && digits_after(1);
+  const bool netns = rest == "-plant" || (rest.rfind("-agent", 0) == 0 && digits_after(6)) ||
+                     (rest.rfind("-relay", 0) == 0 && digits_after(6));
+  if (rest != "br" && !veth && !netns) return std::nullopt;
   return std::stoi(name.substr(3, end - 3));
 }
 

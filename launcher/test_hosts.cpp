@@ -1,16 +1,14 @@
 #include "test_hosts.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fcntl.h>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <stdexcept>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "domain_lock.h"
+#include "tool_process.h"
 #include "wire_rules.h"
 
 namespace nmg::launcher {
@@ -24,48 +22,10 @@ constexpr const char* kLinksDir = "/sys/class/net";
 constexpr int kCapNetAdmin = 12;
 constexpr int kCapSysAdmin = 21;
 
-struct ToolResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// Runs argv (found on the PATH) with `input` on its stdin and waits for it.
-ToolResult run_tool(const std::vector<std::string>& argv, const std::string& input) {
-  // Built before fork: the launcher has DDS threads, so the child may only exec.
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  int in[2], out[2];
-  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  }
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    // dup2 clears close-on-exec on the copies.
-    dup2(in[0], STDIN_FILENO);
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    execvp(cargv[0], cargv.data());
-    _exit(127);
-  }
-  close(in[0]);
-  close(out[1]);
-  // Small inputs (a few kB): the pipe takes them whole before the tool reads.
-  for (std::size_t sent = 0; sent < input.size();) {
-    const ssize_t n = write(in[1], input.data() + sent, input.size() - sent);
-    if (n <= 0) break;
-    sent += static_cast<std::size_t>(n);
-  }
-  close(in[1]);
-  ToolResult r;
-  char buf[4096];
-  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) r.output.append(buf, static_cast<std::size_t>(n));
-  close(out[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+// Debian's (iproute2, nftables), not whatever a PATH puts first: these run as root.
+std::string system_tool(const char* name) {
+  const std::string sbin = std::string("/usr/sbin/") + name;
+  return fs::exists(sbin) ? sbin : name;
 }
 
 void run_or_throw(const std::vector<std::string>& argv, const std::string& input, const std::string& what) {
@@ -111,8 +71,9 @@ std::vector<std::string> remove_domains(const std::set<int>& domains) {
   };
   delete_all(kLinksDir, "link del");
   delete_all(kNetnsDir, "netns del");
-  if (!batch.empty()) run_tool({"ip", "-force", "-batch", "-"}, batch);
-  for (int d : domains) fs::remove(record_path(d));
+  if (!batch.empty()) run_tool({system_tool("ip"), "-force", "-batch", "-"}, batch);
+  std::error_code ignored;
+  for (int d : domains) fs::remove(record_path(d), ignored);
   return removed;
 }
 
@@ -123,8 +84,8 @@ std::string missing_privileges(bool wire_faults) {
     return "test hosts need root (CAP_NET_ADMIN to make the bridge and veth pairs, CAP_SYS_ADMIN to make and enter "
            "network namespaces); this process lacks them";
   }
-  if (run_tool({"ip", "-V"}, "").exit_code != 0) return "test hosts need `ip` (iproute2) on the PATH";
-  if (wire_faults && run_tool({"nft", "--version"}, "").exit_code != 0) {
+  if (run_tool({system_tool("ip"), "-V"}, "").exit_code != 0) return "test hosts need `ip` (iproute2) on the PATH";
+  if (wire_faults && run_tool({system_tool("nft"), "--version"}, "").exit_code != 0) {
     return "wire faults need `nft` (nftables; scripts/install_deps.sh installs it)";
   }
   return "";
@@ -148,10 +109,10 @@ TestHosts::TestHosts(HostPlan plan) : plan_(std::move(plan)) {
             "\nlink set " + h.veth + " master " + plan_.bridge + "\nlink set " + h.veth + " up\n";
   }
   try {
-    run_or_throw({"ip", "-batch", "-"}, root, "making the test hosts' bridge and namespaces");
+    run_or_throw({system_tool("ip"), "-batch", "-"}, root, "making the test hosts' bridge and namespaces");
     for (const auto& h : plan_.hosts) {
       // Multicast needs a route in a fresh namespace (Fast DDS joins its metatraffic group).
-      run_or_throw({"ip", "-n", h.netns, "-batch", "-"},
+      run_or_throw({system_tool("ip"), "-n", h.netns, "-batch", "-"},
                    "link set lo up\naddr add " + h.address + prefix_len + " dev eth0\nlink set eth0 up\n"
                    "route add 224.0.0.0/4 dev eth0\n",
                    "addressing test host " + h.netns);
@@ -162,7 +123,14 @@ TestHosts::TestHosts(HostPlan plan) : plan_(std::move(plan)) {
   }
 }
 
-TestHosts::~TestHosts() { remove_domains({plan_.domain_id}); }
+TestHosts::~TestHosts() {
+  try {
+    remove_domains({plan_.domain_id});
+  } catch (const std::exception& e) {
+    // Not from a destructor: the next run or `nmg clean` removes what is left.
+    std::fprintf(stderr, "nmg: warning: removing the test hosts: %s\n", e.what());
+  }
+}
 
 std::string TestHosts::netns_path(ProcessId who) const {
   const TestHost* h = plan_.find(who);
@@ -173,14 +141,17 @@ std::string TestHosts::netns_path(ProcessId who) const {
 void TestHosts::apply_wire(ProcessId who, const std::string& ruleset) {
   const TestHost* h = plan_.find(who);
   if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
-  run_or_throw({"ip", "netns", "exec", h->netns, "nft", "-f", "-"}, ruleset, "nft on test host " + h->netns);
+  run_or_throw({system_tool("ip"), "netns", "exec", h->netns, system_tool("nft"), "-f", "-"}, ruleset,
+               "nft on test host " + h->netns);
 }
 
 long TestHosts::wire_drops(ProcessId who) const {
   const TestHost* h = plan_.find(who);
   if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
   const ToolResult r =
-      run_tool({"ip", "netns", "exec", h->netns, "nft", "list", "table", "inet", wire_table(plan_)}, "");
+      run_tool({system_tool("ip"), "netns", "exec", h->netns, system_tool("nft"), "list", "table", "inet",
+                wire_table(plan_)},
+               "");
   return r.exit_code == 0 ? dropped_packets(r.output) : 0;
 }
 

@@ -40,6 +40,7 @@ TEST(ConsensusPlausibility, AWorkingIbrsSamplePassesAndEachBoundRefusesItsOwnVal
   EXPECT_NE(refused([](auto& c) { c.p_star_islanded_w = 1.1e6; }).find("|P*|"), std::string::npos);
   EXPECT_NE(refused([](auto& c) { c.q_star_islanded_var = -1.1e6; }).find("|Q*|"), std::string::npos);
   EXPECT_NE(refused([](auto& c) { c.s_rated_va = 0.0; }).find("rating"), std::string::npos);
+  EXPECT_NE(refused([](auto& c) { c.s_rated_va = 1.01e6; }).find("rating"), std::string::npos);  // a scaled rating
   EXPECT_NE(refused([](auto& c) { c.q_ratio = std::nan(""); }).find("non-finite"), std::string::npos);
 }
 

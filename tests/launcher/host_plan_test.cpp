@@ -70,7 +70,8 @@ TEST(HostPlan, RunsOnTwoDomainsShareNoNameAndNoAddress) {
 
 TEST(HostPlan, OnlyTestHostNamesAreRecognized) {
   for (const char* other :
-       {"eth0", "lo", "nmg", "nmgbr", "nmg12", "nmg12x", "nmg12h", "nmg1234br", "docker0", "nmg7hx"}) {
+       {"eth0", "lo", "nmg", "nmgbr", "nmg12", "nmg12x", "nmg12h", "nmg1234br", "docker0", "nmg7hx", "nmg3-vpn",
+        "nmg3-agent", "nmg3-relayx", "nmg3-plant2"}) {
     EXPECT_FALSE(domain_of_name(other).has_value()) << other;
   }
 }

@@ -147,6 +147,7 @@ TEST(FaultLoader, BadFaultsNameTheFaultTheFieldAndTheProblem) {
                "at_s: 1.5, until_s: 3}]",
                "faults[1].at_s", "overlaps the short at bus 1 of faults[0]");
   expect_error("e17.yaml", "faults: [{short: {phases: ag}, at_s: 1}]", "faults[0].short.bus", "required");
+  expect_error("e17w.yaml", "faults: [{kill: agent1, at_s: 1, wire: false}]", "faults[0].wire", "link or cut");
   expect_error("e18.yaml", "faults: [{short: {bus: '1', phases: ag}, at_s: 1, loss: 0.5}]", "faults[0].loss",
                "not used");
 }

@@ -112,9 +112,12 @@ for ((i = 0; i < 50; ++i)); do [[ -S $work/munge/socket ]] && break; sleep 0.1; 
 [[ -S $work/munge/socket ]] || fail "munged did not start: $(cat "$work/munge/out" "$work/munge/munged.log" 2> /dev/null)"
 env "$mark" slurmctld -D -c -f "$SLURM_CONF" > "$work/slurmctld.out" 2>&1 &
 env "$mark" slurmd -D -N nmgnode -f "$SLURM_CONF" > "$work/slurmd.out" 2>&1 &
+# Every Slurm call and loop is bounded (`timeout`, SECONDS deadlines): ctest's TIMEOUT would
+# SIGKILL the script, and then the EXIT trap could not stop the daemons.
 state=""
-for ((i = 0; i < node_wait_s * 2; ++i)); do
-  state=$(sinfo -h -n nmgnode -o %T 2> /dev/null)
+deadline=$((SECONDS + node_wait_s))
+while ((SECONDS < deadline)); do
+  state=$(timeout 5 sinfo -h -n nmgnode -o %T 2> /dev/null)
   [[ $state == idle ]] && break
   sleep 0.5
 done
@@ -136,23 +139,25 @@ vary:
 YAML
 
 cd "$work" || fail "no $work"
-submitted=$(env "$mark" "$nmg" sweep sweep.yaml --out slurm_out --backend slurm --slurm-mem 100M 2>&1) \
+submitted=$(env "$mark" timeout 30 "$nmg" sweep sweep.yaml --out slurm_out --backend slurm --slurm-mem 100M 2>&1) \
   || fail "nmg sweep --backend slurm: $submitted"
 job=$(sed -n 's/.*Submitted batch job \([0-9]*\).*/\1/p' <<< "$submitted")
 [[ -n $job ]] || fail "no job id in: $submitted"
-for ((i = 0; i < array_wait_s * 2; ++i)); do
-  [[ -z $(squeue -h -j "$job" 2> /dev/null) ]] && break
+queued() { timeout 5 squeue -h -j "$job" 2> /dev/null || echo "(squeue did not answer)"; }
+deadline=$((SECONDS + array_wait_s))
+while ((SECONDS < deadline)); do
+  [[ -z $(queued) ]] && break
   sleep 0.5
 done
-if [[ -n $(squeue -h -j "$job" 2> /dev/null) ]]; then
-  scancel "$job"
-  fail "job array $job not done after ${array_wait_s} s: $(squeue -j "$job")"
+if [[ -n $(queued) ]]; then
+  timeout 5 scancel "$job"
+  fail "job array $job not done after ${array_wait_s} s: $(queued)"
 fi
 logs=$(ls slurm_out/slurm/logs | wc -l)
 (( logs == 3 )) || fail "expected 3 task logs from Slurm in slurm_out/slurm/logs, found $logs"
 
-collected=$("$nmg" sweep --collect slurm_out 2>&1) || fail "nmg sweep --collect: $collected"
-local_run=$("$nmg" sweep sweep.yaml --out local_out --jobs 2 2>&1) || fail "nmg sweep --backend local: $local_run"
+collected=$(timeout 30 "$nmg" sweep --collect slurm_out 2>&1) || fail "nmg sweep --collect: $collected"
+local_run=$(timeout 120 "$nmg" sweep sweep.yaml --out local_out --jobs 2 2>&1) || fail "nmg sweep --backend local: $local_run"
 
 # sweep.csv without the columns of wall-clock figures, the only ones that may differ between the
 # two (`real_time_factor`, `results_wall_s.*`, `run_wall_s.*` and `wall_time_s`), and with the

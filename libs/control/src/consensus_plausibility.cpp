@@ -25,8 +25,10 @@ std::optional<std::string> implausible(const ConsensusData& c, const ConsensusBo
   if (std::abs(c.q_ratio) > b.max_abs_q_ratio) return over("|Q/Q*|", std::abs(c.q_ratio), b.max_abs_q_ratio, "");
   // The PCC angle is sent wrapped to [-pi, pi] (the PLL's offset, inverter/pcc_meter.cpp).
   if (std::abs(c.theta_rad) > std::numbers::pi) return over("|theta|", std::abs(c.theta_rad), std::numbers::pi, "rad");
-  if (!(c.s_rated_va > 0.0)) {
-    std::snprintf(why, sizeof why, "rating %g VA is not positive", c.s_rated_va);
+  // The rating is the sender's nameplate, which never changes; it weighs the power sharing
+  // (participation.cpp), so any other value is a lie.
+  if (c.s_rated_va != b.s_rated_va) {
+    std::snprintf(why, sizeof why, "rating %g VA is not the sender's %g VA", c.s_rated_va, b.s_rated_va);
     return std::string(why);
   }
   if (std::abs(c.p_star_islanded_w) > b.s_rated_va)

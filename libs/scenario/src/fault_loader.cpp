@@ -239,7 +239,7 @@ void read_fault(const YamlField& f, std::size_t index, Scenario& s, std::vector<
   }
   only({"field", "offset", "scale", "replay_from_s", "freeze"});
 
-  if (f["wire"].present() && f["wire"].as_bool() && !f["link"].present() && !f["cut"].present()) {
+  if (f["wire"].present() && !f["link"].present() && !f["cut"].present()) {
     f["wire"].fail("only a link or cut fault can be on the wire");
   }
   if (f["kill"].present() || f["restart"].present() || f["pause"].present()) {

@@ -100,8 +100,8 @@ const Table<HostsConfig>& hosts_parameters() {
                           std::vector<std::pair<std::string, HostsMode>>{{"single", HostsMode::Single},
                                                                          {"netns", HostsMode::Netns}},
                           "single: every process on this host (shared memory and loopback); netns: each in a network "
-                          "namespace of its own, UDPv4 only over a bridge, as on separate machines; needs root or "
-                          "CAP_NET_ADMIN (docs/deployment.md); `nmg run --hosts netns` sets it too"),
+                          "namespace of its own, UDPv4 only over a bridge, as on separate machines; needs root "
+                          "(CAP_NET_ADMIN and CAP_SYS_ADMIN, docs/deployment.md); `nmg run --hosts netns` sets it too"),
       {"prefix16", "", "two octets `a.b`", "netns: the run on DDS domain d takes the subnet a.b.d.0/24 (host n of the "
        "launch plan at .n+2, the bridge and launcher at .1), so runs on other domains never collide; pick one no "
        "network of the machine uses",

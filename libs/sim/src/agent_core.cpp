@@ -58,12 +58,17 @@ void AgentCore::falsify(Tick tick, ConsensusData& sample) {
   const control::Nanoseconds before = last_consensus_tick_ < 0 ? -1 : clock_.time_of(last_consensus_tick_);
   last_consensus_tick_ = tick;
   for (control::ConsensusAttack& a : attacks_) a.observe(t, sample);
+  bool any_now = false, one_ended = false;
   for (const control::ConsensusAttack& a : attacks_) {
     a.falsify(t, sample);
-    if (!events_) continue;
     const bool was = before >= 0 && a.active_at(before), is = a.active_at(t);
-    if (is && !was) events_(tick, "attack_began", "IBR " + std::to_string(id_) + " sends " + a.describe());
-    if (was && !is) events_(tick, "attack_ended", "IBR " + std::to_string(id_) + " sends genuine samples again");
+    any_now |= is;
+    one_ended |= was && !is;
+    if (events_ && is && !was) events_(tick, "attack_began", "IBR " + std::to_string(id_) + " sends " + a.describe());
+  }
+  // Back-to-back windows: the next attack began, the samples are not genuine again.
+  if (events_ && one_ended && !any_now) {
+    events_(tick, "attack_ended", "IBR " + std::to_string(id_) + " sends genuine samples again");
   }
 }
 

@@ -17,7 +17,7 @@ struct ConsensusBounds {
   double max_frequency_deviation = 0.0;  // |omega / omega* - 1|, as a fraction
   double max_abs_omega_secondary_rad_s = 0.0;
   double max_abs_q_ratio = 0.0;
-  double s_rated_va = 0.0;  // the sender's rating: |P*|, |Q*| at most this
+  double s_rated_va = 0.0;  // the sender's rating: the only value it may send; |P*|, |Q*| at most this
 };
 
 // Why the sample cannot come from a working IBR, or nothing if it may be used.
