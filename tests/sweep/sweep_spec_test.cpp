@@ -95,7 +95,7 @@ TEST(SweepSpec, TheShippedStudiesAreValidAndAsLargeAsTheirReport) {
   const std::pair<const char*, std::size_t> studies[] = {
       {"configs/sweep_study_control_step.yaml", 12},
       {"configs/sweep_study_tcom_latency.yaml", 20},
-      {"configs/sweep_study_link_loss.yaml", 48}};
+      {"configs/sweep_study_link_loss.yaml", 120}};
   for (const auto& [file, runs] : studies) {
     const SweepSpec s = load_sweep(test::source_path(file));
     EXPECT_EQ(expand_runs(s).runs.size(), runs) << file;
