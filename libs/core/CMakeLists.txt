@@ -9,6 +9,7 @@ add_library(nmg_core STATIC
   src/input_error.cpp
   src/input_file.cpp
   src/stall_blame.cpp
-  src/test_hooks.cpp)
+  src/test_hooks.cpp
+  src/exchange_stats.cpp)
 target_include_directories(nmg_core PUBLIC include)
 nmg_set_warnings(nmg_core)

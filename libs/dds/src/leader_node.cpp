@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "nmg/core/percentile.h"
 #include "nmg/dds/conversions.h"
 #include "nmg/dds/duration.h"
 #include "nmg/dds/every.h"
@@ -23,6 +22,13 @@ using dds::QosClass;
 using SteadyClock = std::chrono::steady_clock;
 
 namespace {
+
+// A window per simulated minute, and room for every minute's median: add() never allocates.
+ExchangeStats exchange_stats_for(const Scenario& s) {
+  const auto ticks_per_minute =
+      static_cast<std::size_t>(std::max<std::int64_t>(1, 60 * kNsPerSecond / s.clock().period_ns));
+  return ExchangeStats(ticks_per_minute, static_cast<std::size_t>(s.last_tick()) / ticks_per_minute + 2);
+}
 
 std::vector<ProcessId> watched_processes(const Scenario& s) {
   std::vector<ProcessId> w;
@@ -77,7 +83,7 @@ LeaderNode::LeaderNode(const NodeArgs& args, const Scenario& s, std::unique_ptr<
   }
   // Run control and heartbeats are polled every kHousekeepingPeriod rather
   // than waking the plant.
-  exchange_ns_.reserve(static_cast<std::size_t>(s.last_tick()) + 1);
+  exchange_ = exchange_stats_for(s);
 }
 
 bool LeaderNode::start() {
@@ -248,17 +254,12 @@ void LeaderNode::report_progress(bool force) {
 
 void LeaderNode::write_timing() const {
   nlohmann::json j;
-  j["ticks"] = exchange_ns_.size();
-  j["exchange_median_us"] = static_cast<double>(percentile(exchange_ns_, 0.5)) * 1e-3;
-  j["exchange_p99_us"] = static_cast<double>(percentile(exchange_ns_, 0.99)) * 1e-3;
+  j["ticks"] = exchange_.count();
+  j["exchange_median_us"] = static_cast<double>(exchange_.quantile(0.5)) * 1e-3;
+  j["exchange_p99_us"] = static_cast<double>(exchange_.quantile(0.99)) * 1e-3;
   // Per simulated minute, so a long (soak) run shows whether the exchange drifts.
-  const auto ticks_per_minute = static_cast<std::size_t>(
-      std::max<std::int64_t>(1, 60 * kNsPerSecond / scenario_.clock().period_ns));
   nlohmann::json per_minute = nlohmann::json::array();
-  for (std::size_t first = 0; first < exchange_ns_.size(); first += ticks_per_minute) {
-    const auto end = exchange_ns_.begin() + static_cast<std::ptrdiff_t>(std::min(first + ticks_per_minute, exchange_ns_.size()));
-    per_minute.push_back(static_cast<double>(percentile({exchange_ns_.begin() + static_cast<std::ptrdiff_t>(first), end}, 0.5)) * 1e-3);
-  }
+  for (std::int64_t m : exchange_.window_medians()) per_minute.push_back(static_cast<double>(m) * 1e-3);
   j["exchange_median_us_per_minute"] = per_minute;
   std::ofstream(args_.out_dir + "/plant_timing.json") << j.dump(2) << "\n";
 }
@@ -286,7 +287,7 @@ int LeaderNode::run() {
       code = 1;
       break;
     }
-    exchange_ns_.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
+    exchange_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now() - t0).count());
     recorder_.record(core_.tick());  // outside the timed exchange
     if (!scenario_.faults.fault_points.empty())  // `nmg fault DIR short` (recording/short_requests.h)
       for (const OnDemandShort& r : recording::take_short_requests(args_.out_dir)) core_.request_short(r);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "nmg/core/exchange_stats.h"
 #include "nmg/dds/arrival_signal.h"
 #include "nmg/dds/every.h"
 #include "nmg/dds/liveness.h"
@@ -80,7 +81,7 @@ class LeaderNode {
   recording::ClosingsFile closings_;
   IdMask ready_agents_ = 0, ready_relays_ = 0;
   bool stop_ = false;
-  std::vector<std::int64_t> exchange_ns_;
+  ExchangeStats exchange_{1, 0};  // sized for the scenario in the constructor
   std::chrono::steady_clock::time_point run_start_, last_progress_;
   msg::Clock clock_msg_;
   msg::Measurement measurement_msg_;
