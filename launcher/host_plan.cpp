@@ -65,12 +65,17 @@ std::vector<std::string> peer_locators(const HostPlan& p) {
   return out;
 }
 
-std::vector<std::string> host_arguments(const HostPlan& p, ProcessId who) {
-  const TestHost* h = p.find(who);
+const TestHost& HostPlan::at(ProcessId who) const {
+  const TestHost* h = find(who);
   if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  return *h;
+}
+
+std::vector<std::string> host_arguments(const HostPlan& p, ProcessId who) {
+  const TestHost& h = p.at(who);
   std::string peers;
   for (const auto& l : peer_locators(p)) peers += (peers.empty() ? "" : ",") + l;
-  return {"--host-address", h->address, "--peers", peers};
+  return {"--host-address", h.address, "--peers", peers};
 }
 
 std::optional<int> domain_of_name(const std::string& name) {

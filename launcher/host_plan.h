@@ -30,6 +30,8 @@ struct HostPlan {
   std::vector<TestHost> hosts;  // launch plan order
 
   const TestHost* find(ProcessId who) const;
+  // The host of `who`; std::invalid_argument if it has none.
+  const TestHost& at(ProcessId who) const;
 };
 
 // Subnet prefix length and the first host's last octet (.1 is the bridge).

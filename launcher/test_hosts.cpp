@@ -133,23 +133,20 @@ TestHosts::~TestHosts() {
 }
 
 std::string TestHosts::netns_path(ProcessId who) const {
-  const TestHost* h = plan_.find(who);
-  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
-  return std::string(kNetnsDir) + "/" + h->netns;
+  const TestHost& h = plan_.at(who);
+  return std::string(kNetnsDir) + "/" + h.netns;
 }
 
 void TestHosts::apply_wire(ProcessId who, const std::string& ruleset) {
-  const TestHost* h = plan_.find(who);
-  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
-  run_or_throw({system_tool("ip"), "netns", "exec", h->netns, system_tool("nft"), "-f", "-"}, ruleset,
-               "nft on test host " + h->netns);
+  const TestHost& h = plan_.at(who);
+  run_or_throw({system_tool("ip"), "netns", "exec", h.netns, system_tool("nft"), "-f", "-"}, ruleset,
+               "nft on test host " + h.netns);
 }
 
 long TestHosts::wire_drops(ProcessId who) const {
-  const TestHost* h = plan_.find(who);
-  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
+  const TestHost& h = plan_.at(who);
   const ToolResult r =
-      run_tool({system_tool("ip"), "netns", "exec", h->netns, system_tool("nft"), "list", "table", "inet",
+      run_tool({system_tool("ip"), "netns", "exec", h.netns, system_tool("nft"), "list", "table", "inet",
                 wire_table(plan_)},
                "");
   return r.exit_code == 0 ? dropped_packets(r.output) : 0;

@@ -15,9 +15,7 @@ std::string verdict(double loss) {
 }
 
 const std::string& address_of(const HostPlan& p, ProcessId who) {
-  const TestHost* h = p.find(who);
-  if (!h) throw std::invalid_argument(to_string(who) + " has no test host");
-  return h->address;
+  return p.at(who).address;
 }
 
 }  // namespace
