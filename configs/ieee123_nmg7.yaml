@@ -11,40 +11,26 @@ time:
   emt_step_us: 5            # switching bridge: 20 steps per 10 kHz carrier period (docs/inverter.md)
   duration_s: 10.0          # paper Fig. 6
 communication:
-  t_com_ms: 1000            # paper Table II
-  graph: mg_adjacency       # neighbours = MGs that share a breaker (assumption: the paper shows no graph)
+  t_com_ms: 1000            # paper Table II (the graph is the layout's: the MG adjacency)
   agent_link: {latency_ms: 0, jitter_ms: 0, loss: 0.0}
   relay_link: {latency_ms: 0, jitter_ms: 0, loss: 0.0}
-# BRIEF.md section 3: the partition is an assumption (the paper's ref. [17] is not available).
-microgrids:
-  - {id: 1, name: MG1}
-  - {id: 2, name: MG2}
-  - {id: 3, name: MG3}
-  - {id: 4, name: MG4}
-  - {id: 5, name: MG5}
-  - {id: 6, name: MG6}
-  - {id: 7, name: MG7}
-# One inverter per MG at its load centre (docs/feeder.md, "PCC buses"). p_star/q_star:
-# "the respective islanded MG served load" (paper Sec. IV), as the operator's tertiary
-# level determines it beforehand: `nmg served-load` of this file (phasor power flow of
+# The seven microgrids, their inverters (bus, rating, transformer), the breakers between them
+# and the agents' graph: BRIEF.md section 3, an assumption (the paper's ref. [17] is not
+# available). Relative to this file; ids are the layout's order (docs/scenario.md, "layout").
+layout: ieee123/nmg7_layout.yaml
+# p_star/q_star: "the respective islanded MG served load" (paper Sec. IV), as the operator's
+# tertiary level determines it beforehand: `nmg served-load` of this file (phasor power flow of
 # this plant's circuit, each MG islanded at V*, f*; docs/control.md, "Setpoints"). The
 # nominal spot-load sums of BRIEF section 3 differ by up to 9 % (voltage-dependent loads,
 # losses, capacitors) and leave Omega disagreeing at connection. tests/models checks both.
 ibrs:
-  - {id: 1, mg: 1, bus: "8",   rating_kva: 1000, p_star_kw: 380.4, q_star_kvar: 210.4}
-  - {id: 2, mg: 2, bus: "25",  rating_kva: 1000, p_star_kw: 344.1, q_star_kvar: 188.8}
-  - {id: 3, mg: 3, bus: "47",  rating_kva: 1000, p_star_kw: 689.0, q_star_kvar: 492.1}
-  - {id: 4, mg: 4, bus: "64",  rating_kva: 1000, p_star_kw: 517.4, q_star_kvar: 314.3}
-  - {id: 5, mg: 5, bus: "67",  rating_kva: 1000, p_star_kw: 344.7, q_star_kvar: 188.5}
-  - {id: 6, mg: 6, bus: "76",  rating_kva: 1000, p_star_kw: 783.6, q_star_kvar: -272.5}
-  - {id: 7, mg: 7, bus: "105", rating_kva: 1000, p_star_kw: 308.3, q_star_kvar: 166.0}
-breakers:
-  - {id: 1, name: "13-18",  mg_a: 1, mg_b: 2}
-  - {id: 2, name: "13-152", mg_a: 1, mg_b: 4}
-  - {id: 3, name: "18-135", mg_a: 2, mg_b: 3}
-  - {id: 4, name: "60-160", mg_a: 4, mg_b: 5}
-  - {id: 5, name: "72-76",  mg_a: 5, mg_b: 6}
-  - {id: 6, name: "97-197", mg_a: 5, mg_b: 7}
+  - {id: 1, p_star_kw: 380.4, q_star_kvar: 210.4}
+  - {id: 2, p_star_kw: 344.1, q_star_kvar: 188.8}
+  - {id: 3, p_star_kw: 689.0, q_star_kvar: 492.1}
+  - {id: 4, p_star_kw: 517.4, q_star_kvar: 314.3}
+  - {id: 5, p_star_kw: 344.7, q_star_kvar: 188.5}
+  - {id: 6, p_star_kw: 783.6, q_star_kvar: -272.5}
+  - {id: 7, p_star_kw: 308.3, q_star_kvar: 166.0}
 plant:
   model: emt
   emt:

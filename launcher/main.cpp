@@ -77,7 +77,11 @@ int main(int argc, char** argv) {
 
   std::string validate_path;
   auto* validate_cmd = app.add_subcommand("validate", "Check a scenario file without running it");
-  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file (with --feeder: an NMG layout file)")->required();
+  std::string validate_feeder;
+  validate_cmd->add_option("--feeder", validate_feeder, "check the file as an NMG layout laid over this OpenDSS feeder "
+                                                        "(docs/feeder.md, \"The NMG layout\")")
+      ->check(CLI::ExistingFile);
   bool validate_plan = false;
   validate_cmd->add_flag("--plan", validate_plan,
                          "also print the launch plan: each process `nmg run` starts, its restart policy and its "
@@ -133,7 +137,9 @@ int main(int argc, char** argv) {
                                                       "switch states; sources; loads) as JSON (docs/network_json.md)");
   ex_cmd->add_option("feeder", ex.feeder, "OpenDSS master file")->required()->check(CLI::ExistingFile);
   ex_cmd->add_option("--taps", ex.taps, "fixed regulator taps (default: the file's)");
-  ex_cmd->add_flag("--nmg", ex.nmg, "the islanded 7-MG layout with its breakers and inverter slots");
+  ex_cmd->add_option("--layout", ex.layout, "the islanded NMG of this layout file (configs/ieee123/nmg7_layout.yaml, "
+                                            "docs/feeder.md) with its breakers and inverter slots")
+      ->check(CLI::ExistingFile);
   ex_cmd->add_option("--out", ex.out, "JSON file to write")->required();
 
   nmg::launcher::FaultCommandOptions fault;
@@ -208,6 +214,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return nmg::launcher::run_scenario(run);
+    if (*validate_cmd && !validate_feeder.empty()) {
+      return nmg::launcher::validate_layout_command(validate_path, validate_feeder);
+    }
     if (*validate_cmd) return validate(validate_path, validate_plan);
     if (*bench_cmd) return nmg::launcher::bench_lockstep(bench);
     if (*pf_cmd) return nmg::launcher::powerflow_command(pf);

@@ -8,10 +8,10 @@
 #include <functional>
 #include <stdexcept>
 
+#include "nmg/core/input_error.h"
 #include "nmg/feeder/describe_network.hpp"
 #include "nmg/feeder/layout_check.hpp"
 #include "nmg/feeder/network_json.hpp"
-#include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/feeder/nmg_network.hpp"
 #include "nmg/network/dss_error.hpp"
 #include "nmg/network/opendss_reader.hpp"
@@ -20,6 +20,7 @@
 #include "nmg/powerflow/powerflow.hpp"
 #include "nmg/powerflow/short_circuit.hpp"
 #include "nmg/powerflow/voltage_csv.hpp"
+#include "nmg/scenario/layout_loader.h"
 
 namespace nmg::launcher {
 
@@ -39,6 +40,8 @@ int guarded(const char* command, const std::function<void()>& body) {
   } catch (const network::DssError& e) {
     std::fprintf(stderr, "nmg %s: bad input: %s\n", command, e.what());
   } catch (const feeder::LayoutError& e) {
+    std::fprintf(stderr, "nmg %s: bad input: %s\n", command, e.what());
+  } catch (const InputError& e) {
     std::fprintf(stderr, "nmg %s: bad input: %s\n", command, e.what());
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "nmg %s: bad input: --taps: %s\n", command, e.what());
@@ -102,9 +105,20 @@ int faultstudy_command(const FeederOptions& opt) {
 int export_network_command(const FeederOptions& opt) {
   return guarded("export-network", [&] {
     network::Network net = read_feeder(opt);
-    if (opt.nmg) net = feeder::build_nmg_network(std::move(net), feeder::default_nmg_layout()).network;
+    if (!opt.layout.empty()) net = feeder::build_nmg_network(std::move(net), load_nmg_layout(opt.layout)).network;
     feeder::write_network_json(feeder::describe_network(net), opt.out);
     std::fprintf(stderr, "nmg export-network: written to %s (format: docs/network_json.md)\n", opt.out.c_str());
+  });
+}
+
+int validate_layout_command(const std::string& layout_file, const std::string& feeder_file) {
+  return guarded("validate", [&] {
+    const feeder::NmgLayout layout = load_nmg_layout(layout_file);
+    const std::vector<feeder::LayoutProblem> problems = feeder::layout_problems(network::read_opendss(feeder_file), layout);
+    if (!problems.empty()) throw feeder::LayoutError(layout, problems);
+    std::printf("%s: valid on %s: %zu microgrids, %zu breakers, %zu communication edges\n", layout_file.c_str(),
+                feeder_file.c_str(), layout.microgrids.size(), layout.breakers.size(),
+                layout.communication_graph().size());
   });
 }
 

@@ -10,7 +10,7 @@ struct FeederOptions {
   std::string out;           // output file
   bool constant_impedance = false;  // powerflow: every load as constant Z (what the EMT solves)
   bool line_to_line = false;        // powerflow: V_12, V_23, V_31 per bus instead of each phase to ground
-  bool nmg = false;                 // export: the islanded 7-MG layout with its inverter slots
+  std::string layout;               // export: the islanded NMG of this layout file, with its inverter slots
   double r_fault_ohm = 0.0;         // faultstudy: from each faulted phase to the fault point
 };
 
@@ -18,5 +18,8 @@ struct FeederOptions {
 int powerflow_command(const FeederOptions& opt);
 int faultstudy_command(const FeederOptions& opt);
 int export_network_command(const FeederOptions& opt);
+// `nmg validate LAYOUT --feeder FEEDER`: the layout file against the feeder (docs/feeder.md,
+// "Checks"); every problem on its own line, at its field of the layout file.
+int validate_layout_command(const std::string& layout_file, const std::string& feeder_file);
 
 }  // namespace nmg::launcher

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "nmg/emt_plant/emt_plant_model.hpp"
+#include "nmg/scenario/layout_loader.h"
 #include "klu_bench_cases.h"
 
 namespace nmg::emt_plant::bench {
@@ -34,6 +35,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 EmtPlantConfig config(inverter::BridgeModel bridge, std::int64_t step_ns) {
   EmtPlantConfig c;
   c.feeder_master_file = std::filesystem::path(NMG_SOURCE_DIR) / "configs/ieee123/IEEE123Master.dss";
+  c.use_layout(load_nmg_layout(std::string(NMG_SOURCE_DIR) + "/configs/ieee123/nmg7_layout.yaml"));
   c.bridge = bridge;
   c.emt_step_ns = step_ns;
   return c;

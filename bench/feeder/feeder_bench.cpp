@@ -16,6 +16,7 @@
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
 #include "nmg/powerflow/powerflow.hpp"
+#include "nmg/scenario/layout_loader.h"
 #include "bench_times.h"
 #include "klu_bench_cases.h"
 
@@ -35,7 +36,8 @@ NmgRun islanded_nmg() {
   network::Network feeder =
       network::read_opendss(std::filesystem::path(NMG_SOURCE_DIR) / "configs/ieee123/IEEE123Master_IEEElengths.dss");
   network::set_regulator_taps(feeder, network::ieee123_published_taps());
-  const NmgNetwork nmg = build_nmg_network(std::move(feeder), default_nmg_layout());
+  const NmgNetwork nmg = build_nmg_network(
+      std::move(feeder), load_nmg_layout(std::string(NMG_SOURCE_DIR) + "/configs/ieee123/nmg7_layout.yaml"));
   NmgRun run{build_emt_circuit(nmg.network), nullptr};
   const powerflow::PowerFlowResult pf =
       powerflow::solve(phasor_equivalent_network(nmg.network), {.constant_impedance_loads = true});

@@ -8,10 +8,11 @@ add_library(nmg_scenario STATIC
   src/yaml_extends.cpp
   src/fault_loader.cpp
   src/on_demand_short.cpp
+  src/layout_loader.cpp
   src/scenario_loader.cpp
   src/scenario_checks.cpp
   src/wiring.cpp)
 target_include_directories(nmg_scenario PUBLIC include)
 # yaml-cpp is private: the other libraries see scenarios as typed structs.
-target_link_libraries(nmg_scenario PUBLIC nmg_core nmg_control PRIVATE yaml-cpp)
+target_link_libraries(nmg_scenario PUBLIC nmg_core nmg_control nmg_layout PRIVATE yaml-cpp)
 nmg_set_warnings(nmg_scenario)

@@ -71,8 +71,6 @@ cases:
      expect: ["communication.relay_link.outages_s[0] (line 4)", "end must be after start"]}
   - {name: RegulatorTapOutOfRange, file: scenarios/regulator_tap_out_of_range.yaml,
      expect: ["plant.emt.regulator_taps", "creg1a", "step 40 is outside"]}
-  - {name: UnequalInverterRatings, file: scenarios/unequal_ratings.yaml,
-     expect: ["ibrs[2].rating_kva", "all ratings must be equal"]}
 
   # Topology: ids, microgrids, breakers, the communication graph
   - {name: DuplicateIbrId, file: scenarios/duplicate_ibr_id.yaml, expect: ["ibrs[3].id", "duplicate id 3"]}
@@ -88,12 +86,6 @@ cases:
      expect: ["communication", "not connected", "IBR 4 cannot reach IBR 1"]}
   - {name: LinkOverrideBetweenNonNeighbours, file: scenarios/link_between_strangers.yaml,
      expect: ["communication.links[0]", "IBRs 1 and 7 are not communication neighbours"]}
-  - {name: BreakerNotInThePlantLayout, file: scenarios/breaker_not_in_layout.yaml,
-     expect: ["breakers[4].name", "'72-77' is not a breaker of the EMT plant's NMG layout"]}
-  - {name: BreakerSidesDisagreeWithThePlant, file: scenarios/breaker_sides_disagree.yaml,
-     expect: ["breakers[0]", "'13-18' joins mg1 and mg2 in the EMT plant's NMG layout, not mg1 and mg3"]}
-  - {name: TwoIbrsInOneMicrogridWithPaperAgents, file: scenarios/two_ibrs_in_one_mg.yaml,
-     expect: ["ibrs[7].mg", "microgrid 1 already has IBR 1"]}
   - {name: PaperAgentWithoutSetpoints, file: scenarios/paper_agent_without_setpoint.yaml,
      expect: ["ibrs[3]", "needs p_star_kw and q_star_kvar"]}
 
@@ -108,12 +100,6 @@ cases:
      expect: ["agents.paper.dapi.q_ratio_base", "must be connected_share or rated, not 'islanded'"]}
 
   # Inverter buses
-  - {name: IbrOnUnknownBus, file: scenarios/ibr_unknown_bus.yaml,
-     expect: ["ibrs[6].bus", "PCC bus 1055 is not a bus of the feeder"]}
-  - {name: IbrOnBusWithoutThreePhases, file: scenarios/ibr_single_phase_bus.yaml,
-     expect: ["ibrs[0].bus", "PCC bus 12 has no phase 1", "an inverter needs all three"]}
-  - {name: IbrOnBusOfAnotherMicrogrid, file: scenarios/ibr_bus_in_other_mg.yaml,
-     expect: ["ibrs[1].bus", "microgrid mg2: PCC bus 8 is not one of its buses"]}
   - {name: WaveformOfUnknownBus, file: scenarios/waveform_unknown_bus.yaml,
      expect: ["plant.emt.waveforms.nodes[1]", "no bus '1300' in the plant's circuit"]}
   - {name: WaveformOfPhaseFour, file: scenarios/waveform_bad_phase.yaml,
@@ -154,3 +140,41 @@ cases:
      expect: ["plant.emt.feeder", "feeders/load_kva.dss:4", "property 'kva'", "not supported"]}
   - {name: FeederWithUndefinedLineCode, file: scenarios/feeder_undefined_linecode.yaml,
      expect: ["plant.emt.feeder", "feeders/undefined_linecode.dss:3", "LineCode '1x' is not defined"]}
+
+  # The NMG layout file (docs/feeder.md, "The NMG layout"): each problem at the layout's field,
+  # the file named with the scenario it is the layout of
+  - {name: MissingLayoutFile, file: scenarios/layout_missing.yaml,
+     expect: ["layout (line 3)", "layouts/no_such_layout.yaml' does not exist"]}
+  - {name: ScenarioRestatesAnIbrsBus, file: scenarios/ibr_restates_layout.yaml,
+     expect: ["ibrs[0].bus (line 4)", "is the layout's"]}
+  - {name: ScenarioRestatesTheBreakers, file: scenarios/breakers_restate_layout.yaml,
+     expect: ["breakers (line 4)", "is the layout's"]}
+  - {name: IbrBeyondTheLayout, file: scenarios/ibr_beyond_layout.yaml,
+     expect: ["ibrs[0].id (line 4)", "the layout has IBRs 1..7"]}
+  - {name: LayoutMisspeltInverterField, file: scenarios/layout_misspelt_inverter_field.yaml,
+     expect: ["layouts/misspelt_inverter_field.yaml (extends", "(the layout of", "microgrids[0].inverter.buss (line 6)", "unknown field"]}
+  - {name: LayoutInverterOnUnknownBus, file: scenarios/layout_inverter_unknown_bus.yaml,
+     expect: ["layouts/inverter_unknown_bus.yaml", "microgrids[6].inverter.bus (line 24)",
+              "PCC bus 1055 is not a bus of the feeder"]}
+  - {name: LayoutInverterOnBusWithoutThreePhases, file: scenarios/layout_inverter_single_phase_bus.yaml,
+     expect: ["microgrids[0].inverter.bus (line 6)", "PCC bus 12 has no phase 1", "an inverter needs all three"]}
+  - {name: LayoutInverterInAnotherMicrogrid, file: scenarios/layout_inverter_in_other_mg.yaml,
+     expect: ["microgrids[1].inverter.bus (line 9)", "microgrid mg2: PCC bus 8 is not one of its buses"]}
+  - {name: LayoutUnequalInverterRatings, file: scenarios/layout_unequal_ratings.yaml,
+     expect: ["microgrids[2].inverter.rating_kva (line 12)", "all ratings must be equal"]}
+  - {name: LayoutBusInTwoMicrogrids, file: scenarios/layout_bus_in_two_mgs.yaml,
+     expect: ["microgrids[1].buses[18] (line 8)", "bus 7: in both microgrid mg1 and microgrid mg2"]}
+  - {name: LayoutBusInNoMicrogrid, file: scenarios/layout_bus_in_no_mg.yaml,
+     expect: ["microgrids (line 4)", "bus 34: in no microgrid"]}
+  - {name: LayoutBreakerOnTheWrongSwitch, file: scenarios/layout_breaker_on_wrong_switch.yaml,
+     expect: ["breakers[1].switch_line (line 5)", "breaker 13-152: line.sw4 joins 60 and 160, not 13 and 152"]}
+  - {name: LayoutBreakerWithinOneMicrogrid, file: scenarios/layout_breaker_within_one_mg.yaml,
+     expect: ["breakers[0].mg_b (line 4)", "a breaker joins two different microgrids, not mg1 to itself"]}
+  - {name: LayoutBreakerToAnUnknownMicrogrid, file: scenarios/layout_breaker_unknown_mg.yaml,
+     expect: ["breakers[0].mg_b (line 4)", "'mg8' is not one of the layout's microgrids"]}
+  - {name: LayoutBreakerOnAnUnknownLine, file: scenarios/layout_breaker_on_unknown_line.yaml,
+     expect: ["breakers[0].series_on_line (line 4)", "line 'l999' to put it in series with is not in the feeder"]}
+  - {name: LayoutBreakerSideInAnotherMicrogrid, file: scenarios/layout_breaker_side_in_other_mg.yaml,
+     expect: ["breakers[0].bus_b (line 4)", "breaker 13-18: bus 18 is in microgrid mg2, not in mg3"]}
+  - {name: LayoutDisconnectedCommunicationGraph, file: scenarios/layout_disconnected_graph.yaml,
+     expect: ["communication.edges (line 5)", "not connected", "mg7 cannot reach mg1"]}

@@ -10,7 +10,7 @@ nmg_add_test(nmg_emt_plant_tests
     plant_test_support.cpp
     short_circuit_test.cpp
     waveform_test.cpp
-  LIBS nmg_emt_plant nmg_powerflow
+  LIBS nmg_emt_plant nmg_scenario nmg_powerflow
   LABELS unit
   TIMEOUT 300)
 
@@ -22,5 +22,5 @@ nmg_add_test(nmg_emt_plant_no_allocation_tests
     allocation_counter.cpp
     no_allocation_test.cpp
     plant_test_support.cpp
-  LIBS nmg_emt_plant nmg_powerflow
+  LIBS nmg_emt_plant nmg_scenario nmg_powerflow
   LABELS unit)

@@ -8,12 +8,14 @@
 #include "nmg/emt/phasor.hpp"
 #include "nmg/feeder/describe_network.hpp"
 #include "nmg/network/opendss_reader.hpp"
+#include "nmg/scenario/layout_loader.h"
 
 namespace nmg::emt_plant::test {
 
 EmtPlantConfig test_config() {
   EmtPlantConfig c;
   c.feeder_master_file = kFeederFile;
+  c.use_layout(load_nmg_layout(std::string(NMG_SOURCE_DIR) + "/configs/ieee123/nmg7_layout.yaml"));
   return c;
 }
 

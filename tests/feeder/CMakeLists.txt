@@ -10,5 +10,5 @@ nmg_add_test(nmg_feeder_tests
     nmg_layout_test.cpp
     network_json_test.cpp
     network_json_phasor_test.cpp
-  LIBS nmg_feeder nmg_emt_plant nmg_powerflow nlohmann_json::nlohmann_json
+  LIBS nmg_feeder nmg_emt_plant nmg_scenario nmg_powerflow nlohmann_json::nlohmann_json
   LABELS unit)

@@ -5,6 +5,7 @@
 #include "nmg/emt/phasor.hpp"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/network/regulators.hpp"
+#include "nmg/scenario/layout_loader.h"
 
 namespace nmg::feeder::test {
 
@@ -12,6 +13,10 @@ network::Network ieee123_at_published_taps() {
   network::Network net = network::read_opendss(kFeederFile);
   network::set_regulator_taps(net, network::ieee123_published_taps());
   return net;
+}
+
+NmgLayout ieee123_nmg7_layout() {
+  return load_nmg_layout((std::filesystem::path(NMG_SOURCE_DIR) / "configs" / "ieee123" / "nmg7_layout.yaml").string());
 }
 
 std::vector<std::complex<double>> run_and_take_phasors(emt::Simulation& sim, int steps) {

@@ -9,6 +9,7 @@
 
 #include "nmg/emt/simulation.hpp"
 #include "nmg/feeder/circuit_description.hpp"
+#include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/network/network.hpp"
 
 namespace nmg::feeder::test {
@@ -22,6 +23,9 @@ inline constexpr int kThreeCycles = 2500;
 
 // IEEE 123 (IEEE line lengths) with the regulators at the taps the IEEE document publishes.
 network::Network ieee123_at_published_taps();
+
+// The project's partition, configs/ieee123/nmg7_layout.yaml, as its reader loads it.
+NmgLayout ieee123_nmg7_layout();
 
 // Runs `steps` steps (whole cycles) and returns the fundamental phasor of every node (peak).
 std::vector<std::complex<double>> run_and_take_phasors(emt::Simulation& sim, int steps);

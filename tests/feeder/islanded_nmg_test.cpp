@@ -22,7 +22,7 @@ constexpr double kPhasorTolerance = 5e-3;  // the issue's band, as for the grid-
 constexpr double kEnergizedBand_pu = 0.10;
 
 NmgLayout layout_with_breakers(bool closed) {
-  NmgLayout l = default_nmg_layout();
+  NmgLayout l = ieee123_nmg7_layout();
   for (InterMgBreaker& b : l.breakers) b.closed = closed;
   return l;
 }

@@ -27,7 +27,7 @@ CircuitDescription from_json(const std::string& text) {
 }
 
 TEST(NetworkJson, RebuiltCircuitGivesTheSameSolution) {
-  const NmgNetwork nmg = build_nmg_network(ieee123_at_published_taps(), default_nmg_layout());
+  const NmgNetwork nmg = build_nmg_network(ieee123_at_published_taps(), ieee123_nmg7_layout());
   AssembledCircuit original = build_emt_circuit(nmg.network);
   AssembledCircuit rebuilt = build_emt_circuit(from_json(to_json(original.description)));
   ASSERT_EQ(rebuilt.description.nodes().size(), original.description.nodes().size());

@@ -84,7 +84,8 @@ TEST(PowerflowCommand, WritesVoltagesThatMatchThePublishedIeee123Table) {
 TEST(ExportNetworkCommand, WritesTheIslandedNmgWithItsBreakersAndSlots) {
   const std::string out = fresh_dir("export") + "/nmg.json";
   const Finished f =
-      run_nmg({"export-network", source_path("configs/ieee123/IEEE123Master.dss"), "--nmg", "--out", out});
+      run_nmg({"export-network", source_path("configs/ieee123/IEEE123Master.dss"), "--layout",
+               source_path("configs/ieee123/nmg7_layout.yaml"), "--out", out});
   ASSERT_EQ(f.exit_code, 0) << f.stderr_text;
   const auto j = read_json(out);
   EXPECT_GE(j["switches"].size(), 8u);     // Sw1..Sw8 of the feeder plus 13-18 and 72-76

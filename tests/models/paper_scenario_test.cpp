@@ -71,7 +71,13 @@ TEST(PaperScenario, ServedLoadIsTheFeedersNominalLoadWithinTenPercent) {
 TEST(PaperScenario, PassesTheModelChecksWithTheBriefsBreakersInOrder) {
   const Scenario s = load_scenario(kScenario);
   EXPECT_NO_THROW(check_models(s));
-  EXPECT_EQ(emt_plant_config(s).breaker_ids, emt_plant::brief_breaker_order());
+  // BRIEF section 3's order: the breaker topic's ids 1-6, from the layout file's order.
+  const std::vector<std::string> brief{"13-18", "13-152", "18-135", "60-160", "72-76", "97-197"};
+  EXPECT_EQ(emt_plant_config(s).breaker_ids, brief);
+  for (std::size_t k = 0; k < brief.size(); ++k) {
+    EXPECT_EQ(s.breakers[k].id, k + 1);
+    EXPECT_EQ(s.breakers[k].name, brief[k]);
+  }
 }
 
 // A variant in another folder that extends the shipped scenario finds the feeder the base
@@ -100,59 +106,82 @@ TEST(PaperScenario, ARelativeFeederIsTakenFromTheFolderOfTheFileThatNamesIt) {
   std::filesystem::remove_all(dir);
 }
 
-// A copy of the shipped scenario with one text replaced, next to it (relative paths hold).
-std::string variant(const std::string& from, const std::string& to) {
-  std::ifstream in(kScenario);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-  const std::string path = std::string(NMG_SOURCE_DIR) + "/configs/.test_variant_" +
-                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".yaml";
-  std::ofstream(path) << text;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string test_suffix() { return std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".yaml"; }
+const std::string kLayoutVariant = "ieee123/.test_layout_";
+
+// A copy of the shipped scenario with one text replaced, next to it (relative paths hold).
+std::string variant(const std::string& from, const std::string& to) {
+  const std::string path = std::string(NMG_SOURCE_DIR) + "/configs/.test_variant_" + test_suffix();
+  std::ofstream(path) << replaced(read_text(kScenario), from, to);
   return path;
 }
 
-void expect_input_error(const std::string& path, const std::string& field, const std::string& problem) {
+// The shipped scenario on a copy of its layout file with one text replaced.
+std::string layout_variant(const std::string& from, const std::string& to) {
+  const std::string configs = std::string(NMG_SOURCE_DIR) + "/configs/";
+  std::ofstream(configs + kLayoutVariant + test_suffix())
+      << replaced(read_text(configs + "ieee123/nmg7_layout.yaml"), from, to);
+  return variant("layout: ieee123/nmg7_layout.yaml", "layout: " + kLayoutVariant + test_suffix());
+}
+
+// The error names `file` (the scenario's or its layout's), the field and the problem.
+void expect_input_error(const std::string& path, const std::string& field, const std::string& problem,
+                        const std::string& file = ".yaml") {
   try {
     check_models(load_scenario(path));
     ADD_FAILURE() << "no error for " << field;
   } catch (const InputError& e) {
+    EXPECT_NE(e.file().find(file), std::string::npos) << e.what();
     EXPECT_NE(e.field().find(field), std::string::npos) << e.what();
     EXPECT_NE(e.problem().find(problem), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+  std::filesystem::remove(std::string(NMG_SOURCE_DIR) + "/configs/" + kLayoutVariant + test_suffix());
 }
 
 TEST(PaperScenario, BadModelSectionsNameTheFieldAndTheProblem) {
   expect_input_error(variant("bridge: switching", "bridge: swiching"), "plant.emt.bridge", "averaged or switching");
   expect_input_error(variant("ieee123/IEEE123Master.dss", "ieee123/missing.dss"), "plant.emt.feeder", "does not exist");
-  expect_input_error(variant("{id: 1, mg: 1, bus: \"8\",   rating_kva: 1000, p_star_kw: 380.4, q_star_kvar: 210.4}",
-                             "{id: 1, mg: 1, bus: \"8\",   rating_kva: 1000}"),
-                     "ibrs[0]", "p_star_kw");
+  expect_input_error(variant("{id: 1, p_star_kw: 380.4, q_star_kvar: 210.4}", "{id: 1}"), "ibrs[0]", "p_star_kw");
   expect_input_error(variant("kappa_s: 0.1", "kapa_s: 0.1"), "agents.paper.dapi.kapa_s", "unknown field");
-  expect_input_error(variant("name: \"72-76\"", "name: \"72-77\""), "breakers[4].name", "not a breaker");
-  expect_input_error(variant("bus: \"105\"", "bus: \"nowhere\""), "ibrs[6].bus",
-                     "PCC bus nowhere is not a bus of the feeder");
 }
 
-// What the layout check finds about an IBR's own bus is named at that IBR, and the feeder's and
-// the taps' problems at their own fields.
-TEST(PaperScenario, BusFeederAndTapProblemsNameTheirField) {
-  expect_input_error(variant("bus: \"8\"", "bus: \"12\""), "ibrs[0].bus", "PCC bus 12 has no phase 1");
-  expect_input_error(variant("bus: \"25\"", "bus: \"8\""), "ibrs[1].bus", "PCC bus 8 is not one of its buses");
+// What the layout check finds is named at the layout file's field, and the feeder's and the
+// taps' problems at the scenario's.
+TEST(PaperScenario, LayoutFeederAndTapProblemsNameTheirFileAndField) {
+  const std::string layout = ".test_layout_" + test_suffix();
+  expect_input_error(layout_variant("inverter: {bus: \"8\"}", "inverter: {bus: \"12\"}"),
+                     "microgrids[0].inverter.bus (line", "PCC bus 12 has no phase 1", layout);
+  expect_input_error(layout_variant("inverter: {bus: \"25\"}", "inverter: {bus: \"8\"}"), "microgrids[1].inverter.bus",
+                     "PCC bus 8 is not one of its buses", layout);
+  expect_input_error(layout_variant("inverter: {bus: \"105\"}", "inverter: {bus: \"nowhere\"}"),
+                     "microgrids[6].inverter.bus", "PCC bus nowhere is not a bus of the feeder", layout);
+  expect_input_error(layout_variant("mg_a: mg1, mg_b: mg2,", "mg_a: mg1, mg_b: mg3,"), "breakers[0].bus_b (line",
+                     "breaker 13-18: bus 18 is in microgrid mg2, not in mg3", layout);
   expect_input_error(variant("ieee123/IEEE123Master.dss", "ieee123/SOURCE.md"), "plant.emt.feeder", "SOURCE.md:");
   expect_input_error(variant("    # regulator_taps:", "    regulator_taps: \"creg1a=17\"\n    #"),
                      "plant.emt.regulator_taps", "step 17 is outside");
 }
 
-// The relays and agents take a breaker's sides from the scenario, the plant from its layout.
-TEST(PaperScenario, BreakerSidesMustBeTheLayouts) {
-  expect_input_error(variant("name: \"13-18\",  mg_a: 1, mg_b: 2", "name: \"13-18\",  mg_a: 1, mg_b: 3"),
-                     "breakers[0]", "joins mg1 and mg2 in the EMT plant's NMG layout, not mg1 and mg3");
-  const std::string swapped = variant("name: \"13-18\",  mg_a: 1, mg_b: 2", "name: \"13-18\",  mg_a: 2, mg_b: 1");
-  EXPECT_NO_THROW(check_models(load_scenario(swapped)));  // a breaker has no direction
-  std::filesystem::remove(swapped);
+// The layout is the one source of what it holds: the scenario may not restate it.
+TEST(PaperScenario, TheScenarioCannotRestateTheLayout) {
+  expect_input_error(variant("{id: 1, p_star_kw", "{id: 1, bus: \"8\", p_star_kw"), "ibrs[0].bus", "is the layout's");
+  expect_input_error(variant("ibrs:\n", "microgrids: [{id: 1, name: MG1}]\nibrs:\n"), "microgrids", "is the layout's");
+  expect_input_error(variant("t_com_ms: 1000", "t_com_ms: 1000\n  graph: mg_adjacency"), "communication.graph",
+                     "is the layout's");
+  expect_input_error(variant("{id: 7, p_star_kw", "{id: 8, p_star_kw"), "ibrs[6].id", "the layout has IBRs 1..7");
 }
 
 }  // namespace

@@ -7,12 +7,13 @@ namespace nmg::emt_plant {
 
 network::TapSteps published_regulator_taps() { return network::ieee123_published_taps(); }
 
-std::vector<std::string> brief_breaker_order() { return {"13-18", "13-152", "18-135", "60-160", "72-76", "97-197"}; }
-
-std::vector<IbrPlacement> default_ibr_placement() {
-  std::vector<IbrPlacement> out;
-  for (std::uint16_t i = 1; i <= 7; ++i) out.push_back({i, "mg" + std::to_string(i)});
-  return out;
+void EmtPlantConfig::use_layout(feeder::NmgLayout nmg_layout) {
+  layout = std::move(nmg_layout);
+  ibrs.clear();
+  for (std::size_t k = 0; k < layout.microgrids.size(); ++k)
+    ibrs.push_back({static_cast<std::uint16_t>(k + 1), layout.microgrids[k].name});
+  breaker_ids.clear();
+  for (const feeder::InterMgBreaker& b : layout.breakers) breaker_ids.push_back(b.name);
 }
 
 void EmtPlantConfig::validate() const {

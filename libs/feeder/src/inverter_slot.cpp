@@ -7,9 +7,10 @@ namespace nmg::feeder {
 
 std::string slot_name(const std::string& microgrid) { return "ibr_" + network::to_lower(microgrid); }
 
-void add_inverter_slot(network::Network& net, const std::string& microgrid, const std::string& pcc_bus,
-                       const SlotOptions& o) {
-  const std::string name = slot_name(microgrid), pcc = network::to_lower(pcc_bus);
+void add_inverter_slot(network::Network& net, const Microgrid& mg, const SlotOptions& o) {
+  const std::string& microgrid = mg.name;
+  const SlotTransformer& x = mg.transformer;
+  const std::string name = slot_name(microgrid), pcc = network::to_lower(mg.pcc_bus);
   const network::Bus* bus = net.find_bus(pcc);
   if (bus == nullptr) throw std::invalid_argument("microgrid " + microgrid + ": PCC bus " + pcc + " is not in the network");
   for (int phase : {1, 2, 3})
@@ -18,14 +19,14 @@ void add_inverter_slot(network::Network& net, const std::string& microgrid, cons
     }
   if (net.find_bus(name) != nullptr) throw std::invalid_argument("microgrid " + microgrid + ": bus " + name + " exists already");
 
-  net.buses.push_back({name, {1, 2, 3}, o.lv_kv});
+  net.buses.push_back({name, {1, 2, 3}, x.lv_kv});
   network::Transformer t;
   t.name = name;
   t.phases = 3;
-  // Delta on the 480 V side (winding 1), grounded wye on the 4.16 kV side (winding 2).
-  t.windings = {{{name, {1, 2, 3, 0}}, network::Connection::delta, o.lv_kv, o.rated_kva, o.r_percent / 2.0, 1.0},
-                {{pcc, {1, 2, 3, 0}}, network::Connection::wye, o.hv_kv, o.rated_kva, o.r_percent / 2.0, 1.0}};
-  t.xhl_percent = o.x_percent;
+  // Delta on the inverter's side (winding 1), grounded wye on the feeder's (winding 2).
+  t.windings = {{{name, {1, 2, 3, 0}}, network::Connection::delta, x.lv_kv, mg.rating_kva, x.r_percent / 2.0, 1.0},
+                {{pcc, {1, 2, 3, 0}}, network::Connection::wye, x.hv_kv, mg.rating_kva, x.r_percent / 2.0, 1.0}};
+  t.xhl_percent = x.x_percent;
   t.ppm_antifloat = o.ppm_antifloat;
   t.bank = name;
   net.transformers.push_back(std::move(t));
@@ -33,7 +34,7 @@ void add_inverter_slot(network::Network& net, const std::string& microgrid, cons
   network::VoltageSource s;
   s.name = name;
   s.terminal = {name, {1, 2, 3}};
-  s.base_kv_ll = o.lv_kv;
+  s.base_kv_ll = x.lv_kv;
   s.pu = o.stub_pu;
   s.angle_deg = o.stub_angle_deg;
   s.z_ohm = std::complex<double>(o.stub_r_ohm, o.stub_x_ohm) * Eigen::MatrixXcd::Identity(3, 3);

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 #include "nmg/feeder/describe_network.hpp"
 
@@ -35,7 +36,7 @@ class Checker {
     for (std::size_t b = 0; b < net.buses.size(); ++b) bus_index_[net.buses[b].name] = b;
   }
 
-  std::vector<std::string> run() {
+  std::vector<LayoutProblem> run() {
     assign_buses();
     check_breakers();
     check_ties_and_grid_switch();
@@ -46,7 +47,7 @@ class Checker {
   }
 
  private:
-  void problem(std::string text) { problems_.push_back(std::move(text)); }
+  void problem(std::string field, std::string text) { problems_.push_back({std::move(field), std::move(text)}); }
   bool bus_exists(const std::string& bus) const { return bus_index_.count(bus) > 0; }
   std::string owner(const std::string& bus) const {
     const auto it = owner_.find(bus);
@@ -61,13 +62,13 @@ class Checker {
   static bool joins(const network::Line& l, const std::string& a, const std::string& b) {
     return (l.from.bus == a && l.to.bus == b) || (l.from.bus == b && l.to.bus == a);
   }
-  // A switch line of the feeder, or a problem naming `who`.
-  const network::Line* switch_line(const std::string& who, const std::string& name) {
+  // A switch line of the feeder, or a problem naming `who` at `field`.
+  const network::Line* switch_line(const std::string& field, const std::string& who, const std::string& name) {
     const network::Line* l = line(name);
     if (l == nullptr) {
-      problem(who + ": switch line '" + name + "' is not in the feeder");
+      problem(field, who + ": switch line '" + name + "' is not in the feeder");
     } else if (!is_switch_line(*l)) {
-      problem(who + ": line." + l->name + " is not a switch line");
+      problem(field, who + ": line." + l->name + " is not a switch line");
       return nullptr;
     }
     return l;
@@ -75,22 +76,27 @@ class Checker {
 
   void assign_buses() {
     std::set<std::string> names;
-    for (const Microgrid& mg : layout_.microgrids) {
-      if (!names.insert(mg.name).second) problem("microgrid " + mg.name + ": defined twice");
-      for (const std::string& bus : mg.buses) claim(bus, mg.name);
+    for (std::size_t m = 0; m < layout_.microgrids.size(); ++m) {
+      const Microgrid& mg = layout_.microgrids[m];
+      const std::string field = "microgrids[" + std::to_string(m) + "]";
+      if (!names.insert(mg.name).second) problem(field + ".name", "microgrid " + mg.name + ": defined twice");
+      for (std::size_t k = 0; k < mg.buses.size(); ++k)
+        claim(mg.buses[k], mg.name, field + ".buses[" + std::to_string(k) + "]");
     }
-    for (const std::string& bus : layout_.substation_buses) claim(bus, kSubstation);
-    for (const TieSwitch& t : layout_.ties) {
+    for (std::size_t k = 0; k < layout_.substation_buses.size(); ++k)
+      claim(layout_.substation_buses[k], kSubstation, "substation_buses[" + std::to_string(k) + "]");
+    for (std::size_t k = 0; k < layout_.ties.size(); ++k) {
+      const TieSwitch& t = layout_.ties[k];
       for (const std::string& end : {t.bus_a, t.bus_b})
-        if (bus_exists(end + "_open")) claim(end + "_open", kDummy);
+        if (bus_exists(end + "_open")) claim(end + "_open", kDummy, "ties[" + std::to_string(k) + "]");
     }
     for (const network::Bus& b : net_.buses)
-      if (owner_.count(b.name) == 0) problem("bus " + b.name + ": in no microgrid");
+      if (owner_.count(b.name) == 0) problem("microgrids", "bus " + b.name + ": in no microgrid");
   }
-  void claim(const std::string& bus, const std::string& who) {
-    if (!bus_exists(bus)) problem(describe(who) + ": bus " + bus + " is not in the feeder");
+  void claim(const std::string& bus, const std::string& who, const std::string& field) {
+    if (!bus_exists(bus)) problem(field, describe(who) + ": bus " + bus + " is not in the feeder");
     const auto [it, fresh] = owner_.emplace(bus, who);
-    if (!fresh) problem("bus " + bus + ": in both " + describe(it->second) + " and " + describe(who));
+    if (!fresh) problem(field, "bus " + bus + ": in both " + describe(it->second) + " and " + describe(who));
   }
   static std::string describe(const std::string& owner) {
     if (owner == kSubstation) return "the substation list";
@@ -100,52 +106,66 @@ class Checker {
 
   void check_breakers() {
     std::set<std::string> names;
-    for (const InterMgBreaker& b : layout_.breakers) {
+    for (std::size_t k = 0; k < layout_.breakers.size(); ++k) {
+      const InterMgBreaker& b = layout_.breakers[k];
+      const std::string field = "breakers[" + std::to_string(k) + "]";
       const std::string who = "breaker " + b.name;
-      if (!names.insert(b.name).second) problem(who + ": defined twice");
-      for (const auto& [bus, mg] : {std::pair(b.bus_a, b.mg_a), std::pair(b.bus_b, b.mg_b)}) {
-        if (owner(bus) != mg) problem(who + ": bus " + bus + " is in " + describe(owner(bus)) + ", not in " + mg);
+      if (!names.insert(b.name).second) problem(field + ".name", who + ": defined twice");
+      for (const auto& [bus, mg, side] : {std::tuple(b.bus_a, b.mg_a, "a"), std::tuple(b.bus_b, b.mg_b, "b")}) {
+        if (owner(bus) != mg) {
+          problem(field + ".bus_" + side, who + ": bus " + bus + " is in " + describe(owner(bus)) + ", not in " + mg);
+        }
       }
-      if (b.mg_a == b.mg_b) problem(who + ": joins microgrid " + b.mg_a + " to itself");
+      if (b.mg_a == b.mg_b) problem(field + ".mg_b", who + ": joins microgrid " + b.mg_a + " to itself");
       if (b.series_on_line.empty()) {
-        const network::Line* l = switch_line(who, b.switch_line);
+        const network::Line* l = switch_line(field + ".switch_line", who, b.switch_line);
         if (l != nullptr && !joins(*l, b.bus_a, b.bus_b)) {
-          problem(who + ": line." + l->name + " joins " + l->from.bus + " and " + l->to.bus + ", not " + b.bus_a +
-                  " and " + b.bus_b);
+          problem(field + ".switch_line", who + ": line." + l->name + " joins " + l->from.bus + " and " + l->to.bus +
+                                              ", not " + b.bus_a + " and " + b.bus_b);
         }
         if (l != nullptr) cut_lines_.insert(l);
         continue;
       }
+      const std::string host_field = field + ".series_on_line";
       const network::Line* host = line(b.series_on_line);
       if (host == nullptr) {
-        problem(who + ": line '" + b.series_on_line + "' to put it in series with is not in the feeder");
+        problem(host_field, who + ": line '" + b.series_on_line + "' to put it in series with is not in the feeder");
       } else if (!joins(*host, b.bus_a, b.bus_b)) {
-        problem(who + ": line." + host->name + " joins " + host->from.bus + " and " + host->to.bus + ", not " +
-                b.bus_a + " and " + b.bus_b);
+        problem(host_field, who + ": line." + host->name + " joins " + host->from.bus + " and " + host->to.bus +
+                                ", not " + b.bus_a + " and " + b.bus_b);
       } else {
         cut_lines_.insert(host);
       }
-      if (line(b.switch_line) != nullptr) problem(who + ": new switch line '" + b.switch_line + "' exists already");
-      if (bus_exists(to_lower(b.switch_line))) problem(who + ": its new bus '" + b.switch_line + "' exists already");
+      if (line(b.switch_line) != nullptr) {
+        problem(field + ".switch_line", who + ": new switch line '" + b.switch_line + "' exists already");
+      }
+      if (bus_exists(to_lower(b.switch_line))) {
+        problem(field + ".switch_line", who + ": its new bus '" + b.switch_line + "' exists already");
+      }
     }
   }
 
   void check_ties_and_grid_switch() {
-    for (const TieSwitch& t : layout_.ties) {
+    for (std::size_t k = 0; k < layout_.ties.size(); ++k) {
+      const TieSwitch& t = layout_.ties[k];
+      const std::string field = "ties[" + std::to_string(k) + "].switch_line";
       const std::string who = "tie " + t.switch_line;
-      const network::Line* l = switch_line(who, t.switch_line);
+      const network::Line* l = switch_line(field, who, t.switch_line);
       if (l == nullptr) continue;
       cut_lines_.insert(l);
       const bool lands = joins(*l, t.bus_a, t.bus_b) || joins(*l, t.bus_a, t.bus_b + "_open") ||
                          joins(*l, t.bus_a + "_open", t.bus_b);
-      if (!lands) problem(who + ": joins " + l->from.bus + " and " + l->to.bus + ", not " + t.bus_a + " and " + t.bus_b);
+      if (!lands) {
+        problem(field, who + ": joins " + l->from.bus + " and " + l->to.bus + ", not " + t.bus_a + " and " + t.bus_b);
+      }
     }
+    const std::string field = "grid_switch.switch_line";
     const std::string who = "grid switch " + layout_.grid_switch;
-    const network::Line* g = switch_line(who, layout_.grid_switch);
+    const network::Line* g = switch_line(field, who, layout_.grid_switch);
     if (g == nullptr) return;
     cut_lines_.insert(g);
     const bool upstream = owner(g->from.bus) == kSubstation || owner(g->to.bus) == kSubstation;
-    if (!upstream) problem(who + ": touches no substation bus (" + g->from.bus + ", " + g->to.bus + ")");
+    if (!upstream) problem(field, who + ": touches no substation bus (" + g->from.bus + ", " + g->to.bus + ")");
   }
 
   void check_islands() {
@@ -154,7 +174,7 @@ class Checker {
       const std::string oa = owner(a), ob = owner(b);
       const bool unassigned = oa.empty() || ob.empty();  // reported by assign_buses already
       if (oa != ob && oa != kDummy && ob != kDummy && !unassigned) {
-        problem(element + ": joins bus " + a + " (" + describe(oa) + ") and bus " + b + " (" + describe(ob) +
+        problem(field_of(oa), element + ": joins bus " + a + " (" + describe(oa) + ") and bus " + b + " (" + describe(ob) +
                 ") with every breaker open");
         return;  // not a path inside either microgrid
       }
@@ -164,21 +184,22 @@ class Checker {
       if (cut_lines_.count(&l) == 0) link(l.from.bus, l.to.bus, "line." + l.name);
     for (const network::Transformer& t : net_.transformers)
       link(t.windings[0].terminal.bus, t.windings[1].terminal.bus, "transformer." + t.name);
-    for (const Microgrid& mg : layout_.microgrids) {
+    for (std::size_t m = 0; m < layout_.microgrids.size(); ++m) {
+      const Microgrid& mg = layout_.microgrids[m];
       std::map<std::size_t, std::vector<std::string>> pieces;
       for (const std::string& bus : mg.buses)
         if (bus_exists(bus)) pieces[islands.find(bus_index_.at(bus))].push_back(bus);
       if (pieces.size() <= 1) continue;
       std::vector<std::string> listed;
       for (const auto& [root, members] : pieces) listed.push_back("{" + joined(members, " ") + "}");
-      problem("microgrid " + mg.name + ": not one island with the breakers open, it falls apart into " +
+      problem("microgrids[" + std::to_string(m) + "].buses", "microgrid " + mg.name + ": not one island with the breakers open, it falls apart into " +
               joined(listed, " "));
     }
   }
 
   void check_breakers_connect_all() {
     if (layout_.microgrids.empty()) {
-      problem("the layout has no microgrids");
+      problem("microgrids", "the layout has no microgrids");
       return;
     }
     std::map<std::string, std::size_t> mg_index;
@@ -188,13 +209,24 @@ class Checker {
       if (mg_index.count(b.mg_a) > 0 && mg_index.count(b.mg_b) > 0) joined_mgs.join(mg_index[b.mg_a], mg_index[b.mg_b]);
     for (const auto& [name, k] : mg_index)
       if (joined_mgs.find(k) != joined_mgs.find(0)) {
-        problem("microgrid " + name + ": no chain of breakers reaches it from " + layout_.microgrids.front().name);
+        problem("breakers", "microgrid " + name + ": no chain of breakers reaches it from " + layout_.microgrids.front().name);
       }
   }
 
   void check_pcc_buses() {
-    for (const Microgrid& mg : layout_.microgrids)
-      for (const std::string& p : pcc_bus_problems(net_, mg)) problem("microgrid " + mg.name + ": " + p);
+    for (std::size_t m = 0; m < layout_.microgrids.size(); ++m) {
+      const Microgrid& mg = layout_.microgrids[m];
+      for (const std::string& p : pcc_bus_problems(net_, mg))
+        problem("microgrids[" + std::to_string(m) + "].inverter.bus", "microgrid " + mg.name + ": " + p);
+    }
+  }
+
+  // The bus list of a microgrid (by its owner name), for a problem about one of its buses.
+  std::string field_of(const std::string& owner) const {
+    if (owner == kSubstation) return "substation_buses";
+    for (std::size_t m = 0; m < layout_.microgrids.size(); ++m)
+      if (layout_.microgrids[m].name == owner) return "microgrids[" + std::to_string(m) + "].buses";
+    return "microgrids";
   }
 
   static constexpr const char* kSubstation = "\x01substation";
@@ -205,7 +237,7 @@ class Checker {
   std::map<std::string, std::size_t> bus_index_;
   std::map<std::string, std::string> owner_;  // bus -> microgrid name or kSubstation / kDummy
   std::set<const network::Line*> cut_lines_;  // breakers, ties, grid switch: open for the island check
-  std::vector<std::string> problems_;
+  std::vector<LayoutProblem> problems_;
 };
 
 }  // namespace
@@ -225,8 +257,17 @@ std::vector<std::string> pcc_bus_problems(const network::Network& feeder, const 
   return problems;
 }
 
-LayoutError::LayoutError(std::vector<std::string> problems)
-    : std::invalid_argument("the NMG layout does not fit the feeder:\n  " + joined(problems, "\n  ")),
+std::string LayoutProblem::where(const NmgLayout& layout) const { return layout.where(field) + ": " + text; }
+
+std::vector<std::string> problem_lines(const NmgLayout& layout, const std::vector<LayoutProblem>& problems) {
+  std::vector<std::string> out;
+  for (const LayoutProblem& p : problems) out.push_back(p.where(layout));
+  return out;
+}
+
+LayoutError::LayoutError(const NmgLayout& layout, std::vector<LayoutProblem> problems)
+    : std::invalid_argument("the NMG layout " + (layout.source_file.empty() ? std::string() : layout.source_file + " ") +
+                            "does not fit the feeder:\n  " + joined(problem_lines(layout, problems), "\n  ")),
       problems_(std::move(problems)) {}
 
 NmgLayout lower_cased(NmgLayout layout) {
@@ -246,14 +287,14 @@ NmgLayout lower_cased(NmgLayout layout) {
   return layout;
 }
 
-std::vector<std::string> layout_problems(const network::Network& feeder, const NmgLayout& layout) {
+std::vector<LayoutProblem> layout_problems(const network::Network& feeder, const NmgLayout& layout) {
   const NmgLayout normalized = lower_cased(layout);
   return Checker(feeder, normalized).run();
 }
 
 void check_nmg_layout(const network::Network& feeder, const NmgLayout& layout) {
-  std::vector<std::string> problems = layout_problems(feeder, layout);
-  if (!problems.empty()) throw LayoutError(std::move(problems));
+  std::vector<LayoutProblem> problems = layout_problems(feeder, layout);
+  if (!problems.empty()) throw LayoutError(layout, std::move(problems));
 }
 
 }  // namespace nmg::feeder

@@ -4,28 +4,8 @@
 #include <stdexcept>
 
 namespace nmg::feeder {
-namespace {
 
-// Buses "first" .. "last" of the IEEE numbering, plus extras.
-std::vector<std::string> buses(int first, int last, std::vector<std::string> extra = {}) {
-  std::vector<std::string> out;
-  for (int b = first; b <= last; ++b) out.push_back(std::to_string(b));
-  out.insert(out.end(), extra.begin(), extra.end());
-  return out;
-}
-
-std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-}  // namespace
-
-const Microgrid& NmgLayout::microgrid(const std::string& name) const {
-  for (const Microgrid& m : microgrids)
-    if (m.name == name) return m;
-  throw std::out_of_range("the layout has no microgrid '" + name + "'");
-}
+const Microgrid& NmgLayout::microgrid(const std::string& name) const { return microgrids.at(microgrid_index(name)); }
 
 const InterMgBreaker& NmgLayout::breaker(const std::string& name) const {
   for (const InterMgBreaker& b : breakers)
@@ -39,32 +19,32 @@ const Microgrid* NmgLayout::microgrid_of_bus(const std::string& bus) const {
   return nullptr;
 }
 
-NmgLayout default_nmg_layout() {
-  NmgLayout l;
-  // PCC: the three-phase bus of the microgrid with the smallest load-weighted mean line
-  // distance to the microgrid's loads (its load centre along the feeder; docs/feeder.md).
-  l.microgrids = {
-      {"mg1", buses(1, 17, {"149", "9r", "34"}), "8"},
-      {"mg2", buses(18, 33, {"25r", "250"}), "25"},
-      {"mg3", buses(35, 51, {"135", "151"}), "47"},
-      {"mg4", buses(52, 66, {"152", "61s", "610"}), "64"},
-      {"mg5", join(buses(67, 75, {"160", "160r", "450"}), buses(97, 100)), "67"},
-      {"mg6", buses(76, 96), "76"},
-      {"mg7", buses(101, 114, {"197", "300"}), "105"},
-  };
-  l.breakers = {
-      {"13-18", "mg1", "mg2", "13", "18", "br13-18", "l13", false},
-      {"13-152", "mg1", "mg4", "13", "152", "sw2", "", false},
-      {"18-135", "mg2", "mg3", "18", "135", "sw3", "", false},
-      {"60-160", "mg4", "mg5", "60", "160", "sw4", "", false},
-      {"72-76", "mg5", "mg6", "72", "76", "br72-76", "l73", false},
-      {"97-197", "mg5", "mg7", "97", "197", "sw5", "", false},
-  };
-  l.ties = {{"sw7", "151", "300", false}, {"sw8", "54", "94", false}};
-  l.grid_switch = "sw1";
-  l.grid_switch_closed = false;
-  l.substation_buses = {"150", "150r"};
-  return l;
+std::size_t NmgLayout::microgrid_index(const std::string& name) const {
+  for (std::size_t k = 0; k < microgrids.size(); ++k)
+    if (microgrids[k].name == name) return k;
+  throw std::out_of_range("the layout has no microgrid '" + name + "'");
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> NmgLayout::communication_graph() const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  if (communication_edges) {
+    for (const auto& [a, b] : *communication_edges) out.emplace_back(microgrid_index(a), microgrid_index(b));
+    return out;
+  }
+  for (std::size_t a = 0; a < microgrids.size(); ++a)
+    for (std::size_t b = a + 1; b < microgrids.size(); ++b) {
+      const std::string &ma = microgrids[a].name, &mb = microgrids[b].name;
+      const bool adjacent = std::any_of(breakers.begin(), breakers.end(), [&](const InterMgBreaker& br) {
+        return (br.mg_a == ma && br.mg_b == mb) || (br.mg_a == mb && br.mg_b == ma);
+      });
+      if (adjacent) out.emplace_back(a, b);
+    }
+  return out;
+}
+
+std::string NmgLayout::where(const std::string& field) const {
+  const auto it = field_lines.find(field);
+  return it == field_lines.end() ? field : it->second;
 }
 
 }  // namespace nmg::feeder

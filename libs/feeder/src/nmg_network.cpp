@@ -35,7 +35,7 @@ NmgNetwork build_nmg_network(network::Network feeder, const NmgLayout& requested
   }
   set_switch_closed(net, out.layout.grid_switch, out.layout.grid_switch_closed);
   for (Microgrid& mg : out.layout.microgrids) {
-    add_inverter_slot(net, mg.name, mg.pcc_bus, slots);
+    add_inverter_slot(net, mg, slots);
     mg.buses.push_back(slot_name(mg.name));
   }
   return out;

@@ -1,12 +1,10 @@
 #include "nmg/models/emt_plant_params.h"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "nmg/core/input_error.h"
 #include "nmg/models/model_parameters.h"
-#include "nmg/network/network.hpp"
 
 namespace nmg::models {
 
@@ -36,52 +34,32 @@ void read_waveform_nodes(const Scenario& s, const YamlField& f, emt_plant::Wavef
   }
 }
 
-void place_ibrs(const Scenario& s, emt_plant::EmtPlantConfig& c) {
-  c.ibrs.clear();
-  const double rating = s.ibrs.front().rating_va;
-  for (std::size_t k = 0; k < s.ibrs.size(); ++k) {
-    const IbrConfig& i = s.ibrs[k];
-    const std::string at = "ibrs[" + std::to_string(k) + "]";
-    const std::string mg = "mg" + std::to_string(i.mg);
-    auto slot = std::find_if(c.layout.microgrids.begin(), c.layout.microgrids.end(),
-                             [&](const feeder::Microgrid& m) { return m.name == mg; });
-    if (slot == c.layout.microgrids.end()) {
-      throw InputError(s.source_file, at + ".mg", "the EMT plant's NMG layout has no microgrid " + mg);
-    }
-    if (!i.bus.empty()) slot->pcc_bus = network::to_lower(i.bus);
-    if (i.rating_va != rating) {
-      throw InputError(s.source_file, at + ".rating_kva", "the EMT plant builds every inverter alike: all "
-                                                          "ratings must be equal");
-    }
-    c.ibrs.push_back({i.id, mg});
+// The layout's: IBR k + 1 in microgrid k, breaker k + 1 its breaker k (the scenario's ids
+// are derived so). The EMT plant builds every inverter alike, from one rating and voltage.
+void use_layout(const Scenario& s, emt_plant::EmtPlantConfig& c) {
+  if (!s.layout) {
+    throw InputError(s.source_file, "layout", "is required with plant.model: emt (the NMG layout file: the "
+                                              "microgrids, their inverters and breakers; docs/feeder.md)");
   }
-  c.inverter.rating.rated_va = rating;
-  c.slot.rated_kva = rating / 1.0e3;
-}
-
-// Breaker id k is entry k - 1 of breaker_ids, named as in the layout.
-void name_breakers(const Scenario& s, emt_plant::EmtPlantConfig& c) {
-  c.breaker_ids.assign(s.breakers.size(), "");
-  for (std::size_t k = 0; k < s.breakers.size(); ++k) {
-    const BreakerConfig& b = s.breakers[k];
-    const std::string at = "breakers[" + std::to_string(k) + "]";
-    if (b.id > s.breakers.size()) {
-      throw InputError(s.source_file, at + ".id", "the EMT plant needs breaker ids 1.." +
-                                                      std::to_string(s.breakers.size()));
+  c.use_layout(*s.layout);
+  const feeder::NmgLayout& l = c.layout;
+  const double rating_kva = l.microgrids.front().rating_kva;
+  for (std::size_t k = 0; k < l.microgrids.size(); ++k) {
+    const feeder::Microgrid& mg = l.microgrids[k];
+    const std::string at = "microgrids[" + std::to_string(k) + "].inverter";
+    if (mg.rating_kva != rating_kva) {
+      throw InputError(l.source_file, l.where(at + ".rating_kva"),
+                       "the EMT plant builds every inverter alike: all ratings must be equal (" + mg.name + " has " +
+                           std::to_string(mg.rating_kva) + " kVA, " + l.microgrids.front().name + " " +
+                           std::to_string(rating_kva) + " kVA)");
     }
-    const auto found = std::find_if(c.layout.breakers.begin(), c.layout.breakers.end(),
-                                    [&](const feeder::InterMgBreaker& l) { return l.name == b.name; });
-    if (found == c.layout.breakers.end()) {
-      throw InputError(s.source_file, at + ".name", "'" + b.name + "' is not a breaker of the EMT plant's NMG layout");
+    if (std::abs(mg.transformer.lv_kv * 1.0e3 - c.inverter.rating.v_ll_rms) > 1e-9 * c.inverter.rating.v_ll_rms) {
+      throw InputError(l.source_file, l.where(at + ".transformer.lv_kv"),
+                       "must be the inverters' rated voltage, " + std::to_string(c.inverter.rating.v_ll_rms) +
+                           " V line to line (plant.emt.inverter)");
     }
-    // The relays and agents take the scenario's sides, the plant the layout's: they must agree.
-    const std::string side_a = "mg" + std::to_string(b.mg_a), side_b = "mg" + std::to_string(b.mg_b);
-    if (!((found->mg_a == side_a && found->mg_b == side_b) || (found->mg_a == side_b && found->mg_b == side_a))) {
-      throw InputError(s.source_file, at, "breaker '" + b.name + "' joins " + found->mg_a + " and " + found->mg_b +
-                                              " in the EMT plant's NMG layout, not " + side_a + " and " + side_b);
-    }
-    c.breaker_ids[b.id - 1u] = b.name;
   }
+  c.inverter.rating.rated_va = rating_kva * 1.0e3;
 }
 
 }  // namespace
@@ -95,8 +73,7 @@ emt_plant::EmtPlantConfig emt_plant_config(const Scenario& s) {
   read_waveform_nodes(s, f["waveforms"], c.waveforms);
   c.emt_step_ns = s.time.emt_step_ns;
   c.control_period_ns = s.time.control_period_ns;
-  place_ibrs(s, c);
-  name_breakers(s, c);
+  use_layout(s, c);
   for (const ShortCircuitConfig& sc : s.faults.shorts)
     c.shorts.push_back({sc.bus, sc.phases, sc.grounded, sc.r_ohm, sc.r_ground_ohm, sc.window.start_ns, sc.window.end_ns});
   c.fault_points = s.faults.fault_points;

@@ -48,26 +48,22 @@ network::Network read_feeder(const Scenario& s, const emt_plant::EmtPlantConfig&
   return net;
 }
 
-// An IBR's own bus is named at ibrs[k].bus, not as one of the layout's problems.
-void check_ibr_buses(const Scenario& s, const emt_plant::EmtPlantConfig& config, const network::Network& net) {
-  for (std::size_t k = 0; k < s.ibrs.size(); ++k) {
-    if (s.ibrs[k].bus.empty()) continue;
-    const feeder::Microgrid& mg = config.layout.microgrid("mg" + std::to_string(s.ibrs[k].mg));
-    std::string problems;
-    for (const std::string& p : feeder::pcc_bus_problems(net, mg)) problems += (problems.empty() ? "" : "; ") + p;
-    if (!problems.empty()) {
-      throw InputError(s.source_file, "ibrs[" + std::to_string(k) + "].bus",
-                       "microgrid " + mg.name + ": " + problems + " (feeder " +
-                           config.feeder_master_file.string() + ")");
-    }
-  }
+// The layout against the feeder (nmg validate): each problem at its field of the layout file,
+// the first as the error's field and the others listed after it.
+void check_layout(const emt_plant::EmtPlantConfig& config, const network::Network& net) {
+  const feeder::NmgLayout& layout = config.layout;
+  const std::vector<feeder::LayoutProblem> problems = feeder::layout_problems(net, layout);
+  if (problems.empty()) return;
+  std::string text = problems.front().text + " (feeder " + config.feeder_master_file.string() + ")";
+  for (std::size_t k = 1; k < problems.size(); ++k) text += "\n  and " + problems[k].where(layout);
+  throw InputError(layout.source_file, layout.where(problems.front().field), text);
 }
 
 }  // namespace
 
 void check_emt_plant(const Scenario& s) {
   const emt_plant::EmtPlantConfig config = emt_plant_config(s);
-  check_ibr_buses(s, config, read_feeder(s, config));
+  check_layout(config, read_feeder(s, config));
   try {
     const emt_plant::PlantCircuit plant = emt_plant::build_plant_circuit(config);
     (void)emt_plant::resolve_waveform_channels(plant.circuit.description, config.waveforms.nodes);

@@ -1,8 +1,11 @@
 #include "nmg/scenario/scenario_loader.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <set>
 
 #include "nmg/scenario/fault_loader.h"
+#include "nmg/scenario/layout_loader.h"
 #include "nmg/scenario/scenario_checks.h"
 #include "nmg/scenario/scenario_parameters.h"
 #include "nmg/scenario/yaml_field.h"
@@ -39,10 +42,20 @@ void read_time(const YamlField& f, TimeConfig& t) {
   }
 }
 
+// IBR k + 1 is microgrid k's (layout.microgrids[k]).
+void read_layout_graph(const YamlField& f, const Scenario& s, CommunicationConfig& c) {
+  for (const char* key : {"graph", "edges"})
+    if (f[key].present()) f[key].fail("is the layout's (its communication graph)");
+  for (const auto& [a, b] : s.layout->communication_graph())
+    c.edges.emplace_back(static_cast<std::uint16_t>(a + 1), static_cast<std::uint16_t>(b + 1));
+}
+
 void read_communication(const YamlField& f, const Scenario& s, CommunicationConfig& c) {
   params::read_section(f, communication_parameters(), c, {"graph", "edges", "agent_link", "relay_link", "links"});
   const std::string graph = f["graph"].as_string_or("mg_adjacency");
-  if (graph == "explicit") {
+  if (s.layout) {
+    read_layout_graph(f, s, c);
+  } else if (graph == "explicit") {
     f.required("edges").for_each([&](const YamlField& e) {
       if (e.size() != 2) e.fail("must be a pair [ibr_a, ibr_b]");
       c.edges.emplace_back(as_id(e.at(0)), as_id(e.at(1)));
@@ -85,7 +98,72 @@ void read_dds(const YamlField& f, DdsConfig& d) {
   if (d.heartbeat_ns * 2 > d.lease_ns) f["heartbeat_ms"].fail("must be at most half of lease_ms");
 }
 
+void read_setpoints(const YamlField& i, IbrConfig& c) {
+  if (i["p_star_kw"].present()) c.p_star_w = 1.0e3 * i["p_star_kw"].as_double_in(-1.0e6, 1.0e6);
+  if (i["q_star_kvar"].present()) c.q_star_var = 1.0e3 * i["q_star_kvar"].as_double_in(-1.0e6, 1.0e6);
+}
+
+// A relative layout path is taken from the folder of the scenario file that writes it
+// (a base's is made absolute by the extends loader).
+std::string layout_path(const Scenario& s, const YamlField& f) {
+  const std::filesystem::path given = f.as_string();
+  const std::filesystem::path path =
+      given.is_absolute() ? given : std::filesystem::path(s.source_file).parent_path() / given;
+  if (!std::filesystem::is_regular_file(path)) f.fail("layout file '" + path.string() + "' does not exist");
+  return path.lexically_normal().string();
+}
+
+// With a layout, microgrid k, its IBR and breaker k have id k + 1, in the layout's order; the
+// scenario's `ibrs` only add each IBR's own setpoints and name.
+void read_layout_topology(const YamlField& root, Scenario& s) {
+  const std::string path = layout_path(s, root["layout"]);
+  const std::string chain = " (the layout of " + s.source_file + ")";  // errors name both files
+  try {
+    s.layout = load_nmg_layout(path);
+  } catch (const InputError& e) {
+    throw InputError(e.file() + chain, e.field(), e.problem());
+  }
+  s.layout->source_file = path + chain;
+  const feeder::NmgLayout& layout = *s.layout;
+  const std::string from_layout = "is the layout's (" + path + ")";
+  for (const char* key : {"microgrids", "breakers"})
+    if (root[key].present()) root[key].fail(from_layout);
+  for (std::size_t k = 0; k < layout.microgrids.size(); ++k) {
+    const feeder::Microgrid& mg = layout.microgrids[k];
+    const auto id = static_cast<std::uint16_t>(k + 1);
+    s.microgrids.push_back({id, mg.name});
+    IbrConfig c;
+    c.id = id;
+    c.name = "IBR" + std::to_string(id);
+    c.mg = id;
+    c.bus = mg.pcc_bus;
+    c.rating_va = 1.0e3 * mg.rating_kva;
+    s.ibrs.push_back(c);
+  }
+  std::set<std::uint16_t> given;
+  root["ibrs"].for_each([&](const YamlField& i) {
+    for (const char* key : {"mg", "bus", "rating_kva"})
+      if (i[key].present()) i[key].fail(from_layout);
+    i.allow_keys({"id", "name", "p_star_kw", "q_star_kvar"});
+    const std::uint16_t id = as_id(i.required("id"));
+    if (id > s.ibrs.size()) {
+      i["id"].fail("the layout has IBRs 1.." + std::to_string(s.ibrs.size()) + " (one per microgrid, in its order)");
+    }
+    if (!given.insert(id).second) i["id"].fail("duplicate id " + std::to_string(id));
+    IbrConfig& c = s.ibrs[id - 1u];
+    c.name = i["name"].as_string_or(c.name);
+    read_setpoints(i, c);
+  });
+  for (std::size_t k = 0; k < layout.breakers.size(); ++k) {
+    const feeder::InterMgBreaker& b = layout.breakers[k];
+    s.breakers.push_back({static_cast<std::uint16_t>(k + 1), b.name,
+                          static_cast<std::uint16_t>(layout.microgrid_index(b.mg_a) + 1),
+                          static_cast<std::uint16_t>(layout.microgrid_index(b.mg_b) + 1), b.closed});
+  }
+}
+
 void read_topology(const YamlField& root, Scenario& s) {
+  if (root["layout"].present()) return read_layout_topology(root, s);
   root.required("microgrids").for_each([&](const YamlField& m) {
     m.allow_keys({"id", "name"});
     s.microgrids.push_back({as_id(m.required("id")), m["name"].as_string_or("")});
@@ -98,8 +176,7 @@ void read_topology(const YamlField& root, Scenario& s) {
     c.mg = as_id(i.required("mg"));
     c.bus = i["bus"].as_string_or("");
     if (i["rating_kva"].present()) c.rating_va = 1.0e3 * i["rating_kva"].as_double_in(1.0e-3, 1.0e6);
-    if (i["p_star_kw"].present()) c.p_star_w = 1.0e3 * i["p_star_kw"].as_double_in(-1.0e6, 1.0e6);
-    if (i["q_star_kvar"].present()) c.q_star_var = 1.0e3 * i["q_star_kvar"].as_double_in(-1.0e6, 1.0e6);
+    read_setpoints(i, c);
     s.ibrs.push_back(c);
   });
   root["breakers"].for_each([&](const YamlField& b) {
@@ -143,8 +220,8 @@ void read_models(const YamlField& root, Scenario& s) {
 
 Scenario load_scenario(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
-  root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "hosts", "microgrids", "ibrs", "breakers",
-                   "plant", "agents", "relays", "output", "faults", "fault_points", "policies"});
+  root.allow_keys({"name", "seed", "time", "communication", "dds", "security", "hosts", "layout", "microgrids", "ibrs",
+                   "breakers", "plant", "agents", "relays", "output", "faults", "fault_points", "policies"});
   Scenario s;
   s.source_file = path;
   s.name = root.required("name").as_string();

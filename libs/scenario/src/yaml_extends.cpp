@@ -17,8 +17,8 @@ constexpr int kMaxDepth = 8;  // a longer chain is a mistake, not a design
 // Fields whose value is a file path taken from the folder of the scenario file that writes
 // it (docs/scenario.md). The top-level file's stay as written and are resolved where they
 // are read; a base file's are made absolute here, before its tree is merged into one whose
-// file may sit in another folder.
-const std::vector<std::vector<const char*>> kFilePathFields = {{"plant", "emt", "feeder"}};
+// file may sit in another folder, and so are all in the resolved copy a run folder keeps.
+const std::vector<std::vector<const char*>> kFilePathFields = {{"plant", "emt", "feeder"}, {"layout"}};
 
 void anchor_file_paths(YAML::Node root, const std::filesystem::path& folder) {
   for (const auto& keys : kFilePathFields) {
@@ -89,6 +89,8 @@ ExtendedYaml load(const std::string& file, std::vector<std::string>& seen) {
 
 std::string resolved_yaml_text(const std::string& file) {
   const ExtendedYaml loaded = load_yaml_with_extends(file);
+  // The copy lives in another folder (a run's): its file paths must not depend on it.
+  anchor_file_paths(loaded.root, std::filesystem::path(file).parent_path());
   YAML::Emitter out;
   out << loaded.root;
   return "# " + loaded.chain + ", resolved\n" + out.c_str() + "\n";

@@ -1,10 +1,9 @@
 # The paper's agents need each IBR's islanded setpoints; IBR 4 has none.
 extends: emt_base.yaml
 ibrs:
-  - {id: 1, mg: 1, bus: "8",   p_star_kw: 380.4, q_star_kvar: 210.4}
-  - {id: 2, mg: 2, bus: "25",  p_star_kw: 344.1, q_star_kvar: 188.8}
-  - {id: 3, mg: 3, bus: "47",  p_star_kw: 689.0, q_star_kvar: 492.1}
-  - {id: 4, mg: 4, bus: "64"}
-  - {id: 5, mg: 5, bus: "67",  p_star_kw: 344.7, q_star_kvar: 188.5}
-  - {id: 6, mg: 6, bus: "76",  p_star_kw: 783.6, q_star_kvar: -272.5}
-  - {id: 7, mg: 7, bus: "105", p_star_kw: 308.3, q_star_kvar: 166.0}
+  - {id: 1, p_star_kw: 380.4, q_star_kvar: 210.4}
+  - {id: 2, p_star_kw: 344.1, q_star_kvar: 188.8}
+  - {id: 3, p_star_kw: 689.0, q_star_kvar: 492.1}
+  - {id: 5, p_star_kw: 344.7, q_star_kvar: 188.5}
+  - {id: 6, p_star_kw: 783.6, q_star_kvar: -272.5}
+  - {id: 7, p_star_kw: 308.3, q_star_kvar: 166.0}

@@ -25,25 +25,21 @@ namespace nmg::emt_plant {
 // (a choice: the paper gives no taps; the scenario may override them).
 network::TapSteps published_regulator_taps();
 
-// Breaker ids of the breaker topic, 1..6, in the brief's order (BRIEF section 3):
-// 13-18, 13-152, 18-135, 60-160, 72-76, 97-197. Entry k - 1 is the layout name of breaker k.
-std::vector<std::string> brief_breaker_order();
-
 // Which microgrid's inverter slot an IBR occupies.
 struct IbrPlacement {
   std::uint16_t ibr_id = 0;  // the agent's id on the topics (1..)
   std::string microgrid;     // layout name, "mg1"
 };
-// IBR i in microgrid mg<i>, i = 1..7 (BRIEF: one inverter per MG).
-std::vector<IbrPlacement> default_ibr_placement();
 
 struct EmtPlantConfig {
   // OpenDSS master file of the feeder; a relative path is taken from the working directory.
   std::filesystem::path feeder_master_file = "configs/ieee123/IEEE123Master.dss";
   network::TapSteps regulator_taps = published_regulator_taps();
-  feeder::NmgLayout layout = feeder::default_nmg_layout();  // BRIEF section 3 (an assumption)
-  // Step-up transformer of each slot (docs/feeder.md). stub_sources is ignored: the plant
-  // always puts its inverters in the slots.
+  // The NMG layout (a layout file, nmg/scenario/layout_loader.h); use_layout fills ibrs and
+  // breaker_ids from it.
+  feeder::NmgLayout layout;
+  // The slots' other options (docs/feeder.md); their transformers are the layout's.
+  // stub_sources is ignored: the plant always puts its inverters in the slots.
   feeder::SlotOptions slot{};
   // EMT step, ns. Must divide control_period_ns. 20 us: the averaged bridge's default
   // (docs/inverter.md); use 5 us (5'000) for the switching bridge (20 steps per 10 kHz carrier).
@@ -53,8 +49,8 @@ struct EmtPlantConfig {
   std::int64_t control_period_ns = control::paper::kControlPeriodNs;
   inverter::BridgeModel bridge = inverter::BridgeModel::averaged;
   inverter::InverterParams inverter{};  // docs/inverter.md: every field with its source
-  std::vector<IbrPlacement> ibrs = default_ibr_placement();
-  std::vector<std::string> breaker_ids = brief_breaker_order();  // breaker id k -> entry k - 1
+  std::vector<IbrPlacement> ibrs;
+  std::vector<std::string> breaker_ids;  // breaker id k -> entry k - 1, a layout breaker's name
   // Below this KLU reciprocal condition estimate the matrix counts as singular (nmg_emt default).
   double min_rcond = 1e-10;
   // The step across a breaker operation (nmg_emt default: critical damping adjustment).
@@ -62,6 +58,10 @@ struct EmtPlantConfig {
   WaveformRequest waveforms{};  // raw node voltages on request; none by default
   std::vector<ShortCircuit> shorts;  // electrical faults, each in the matrix from the start
   std::vector<std::string> fault_points;  // buses that can take an on-demand short, lower case
+
+  // Takes the layout, with IBR k + 1 in microgrid k (every slot taken) and breaker id k + 1
+  // the layout's breaker k: the layout's order is the topics' ids.
+  void use_layout(feeder::NmgLayout nmg_layout);
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;

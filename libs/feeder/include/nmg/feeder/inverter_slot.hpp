@@ -1,5 +1,6 @@
-// Where each microgrid's grid-forming inverter connects: a 0.48/4.16 kV delta/grounded-wye
-// transformer from a new 480 V bus to the microgrid's PCC bus, and (for now) a stub ideal
+// Where each microgrid's grid-forming inverter connects: a delta/grounded-wye transformer
+// (the layout's, per microgrid: 0.48/4.16 kV on IEEE 123) from a new 480 V bus to the
+// microgrid's PCC bus, and (for now) a stub ideal
 // three-phase voltage source on the 480 V side that the inverter model replaces.
 //
 // The 4.16 kV winding is grounded wye so that the feeder's single-phase line-to-neutral loads
@@ -18,17 +19,13 @@
 
 namespace nmg::feeder {
 
-// Every value is a documented, configurable choice (docs/feeder.md).
+// Every value is a documented, configurable choice (docs/feeder.md). The transformer's rating,
+// voltages and impedance are each microgrid's own (Microgrid::rating_kva, ::transformer).
 struct SlotOptions {
-  double rated_kva = 1000.0;    // BRIEF: inverter rating 1 MVA, 480 V
-  double lv_kv = 0.48;
-  double hv_kv = 4.16;
-  double x_percent = 5.0;       // leakage reactance on the rating: a typical 1 MVA pad-mount unit
-  double r_percent = 0.5;       // total winding resistance, half on each winding
   double ppm_antifloat = 1.0;   // OpenDSS default: keeps the 480 V delta referenced to ground
                                 // when no source is connected to it
   bool stub_sources = true;     // false: the 480 V side is left for the inverter model
-  double stub_pu = 1.0;         // stub EMF, on lv_kv
+  double stub_pu = 1.0;         // stub EMF, on the transformer's lv_kv
   double stub_angle_deg = 0.0;  // of phase a on the 480 V side (the 4.16 kV side leads by 30 deg)
   double stub_x_ohm = 1e-4;     // a nearly ideal source, like the feeder's own Vsource
   double stub_r_ohm = 0.0;      // its series resistance (served_load: the inverter's grid-side L_g, R_g)
@@ -37,10 +34,10 @@ struct SlotOptions {
 // Names of a slot's elements in the network: bus, transformer and source all "ibr_<mg>".
 std::string slot_name(const std::string& microgrid);
 
-// Adds the slot of `microgrid` at `pcc_bus` (three-phase) to the network. Throws
-// std::invalid_argument naming the microgrid if the bus is missing or not three-phase.
-void add_inverter_slot(network::Network& network, const std::string& microgrid, const std::string& pcc_bus,
-                       const SlotOptions& options);
+// Adds the slot of microgrid `mg` at its PCC bus (three-phase) to the network, with its
+// rating and transformer. Throws std::invalid_argument naming the microgrid if the bus is
+// missing or not three-phase.
+void add_inverter_slot(network::Network& network, const Microgrid& mg, const SlotOptions& options);
 
 // A slot in an assembled circuit: what the inverter model connects to.
 struct InverterSlot {

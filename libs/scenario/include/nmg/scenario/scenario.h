@@ -13,6 +13,7 @@
 #include "nmg/core/sim_time.h"
 #include "nmg/control/consensus_attack.h"
 #include "nmg/control/paper_parameters.h"
+#include "nmg/feeder/nmg_layout.hpp"
 #include "nmg/scenario/yaml_field.h"
 
 namespace nmg {
@@ -217,6 +218,9 @@ struct Scenario {
   DdsConfig dds;
   SecurityConfig security;
   HostsConfig hosts;
+  // The NMG layout file (`layout`, docs/feeder.md): with one, the microgrids, the IBRs' buses
+  // and ratings, the breakers and the communication graph below are derived from it.
+  std::optional<feeder::NmgLayout> layout;
   std::vector<MicrogridConfig> microgrids;
   std::vector<IbrConfig> ibrs;
   std::vector<BreakerConfig> breakers;

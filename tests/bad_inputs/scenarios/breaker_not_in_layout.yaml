@@ -1,9 +1,0 @@
-# A breaker name the EMT plant's NMG layout does not have (72-76 mistyped).
-extends: emt_base.yaml
-breakers:
-  - {id: 1, name: "13-18",  mg_a: 1, mg_b: 2}
-  - {id: 2, name: "13-152", mg_a: 1, mg_b: 4}
-  - {id: 3, name: "18-135", mg_a: 2, mg_b: 3}
-  - {id: 4, name: "60-160", mg_a: 4, mg_b: 5}
-  - {id: 5, name: "72-77",  mg_a: 5, mg_b: 6}
-  - {id: 6, name: "97-197", mg_a: 5, mg_b: 7}

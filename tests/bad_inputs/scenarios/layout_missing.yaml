@@ -1,0 +1,3 @@
+# A layout file that is not there.
+extends: emt_base.yaml
+layout: ../layouts/no_such_layout.yaml
