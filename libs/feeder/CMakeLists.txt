@@ -3,8 +3,8 @@ add_library(nmg_layout STATIC src/nmg_layout.cpp)
 target_include_directories(nmg_layout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 nmg_set_warnings(nmg_layout)
 
-# nmg_feeder: the EMT circuit of the IEEE 123 feeder and its 7-microgrid layout, built from the
-# network model; export of the assembled circuit as JSON (docs/feeder.md, docs/network_json.md).
+# nmg_feeder: the EMT circuit of a feeder with an NMG layout laid over it, built from the network
+# model; export of the assembled circuit as JSON (docs/feeder.md, docs/network_json.md).
 add_library(nmg_feeder STATIC
   src/assembled_circuit.cpp
   src/circuit_description.cpp

@@ -216,5 +216,28 @@ TEST(NmgNetwork, EditsAddTheNewBreakersLandTheTiesAndAddOneSlotPerMicrogrid) {
   EXPECT_EQ(assigned, net.buses.size());
 }
 
+// Each slot is built with its own microgrid's transformer and rating (a second NMG on a
+// 24.9 kV feeder sets hv_kv per slot), not one set for all.
+TEST(NmgNetwork, EachSlotTakesItsMicrogridsTransformerAndRating) {
+  NmgLayout l = ieee123_nmg7_layout();
+  Microgrid& mg3 = const_cast<Microgrid&>(l.microgrid("mg3"));
+  mg3.transformer = {.lv_kv = 0.6, .hv_kv = 4.8, .x_percent = 6.0, .r_percent = 1.0};
+  mg3.rating_kva = 1500.0;
+  const NmgNetwork nmg = build_nmg_network(ieee123_at_published_taps(), l);
+  int seen = 0;
+  for (const network::Transformer& t : nmg.network.transformers) {
+    if (t.name != slot_name("mg3") && t.name != slot_name("mg4")) continue;
+    ++seen;
+    const bool changed = t.name == slot_name("mg3");
+    EXPECT_EQ(t.windings[0].kv_rated, changed ? 0.6 : 0.48) << t.name;
+    EXPECT_EQ(t.windings[1].kv_rated, changed ? 4.8 : 4.16) << t.name;
+    EXPECT_EQ(t.windings[1].kva_rated, changed ? 1500.0 : 1000.0) << t.name;
+    EXPECT_EQ(t.xhl_percent, changed ? 6.0 : 5.0) << t.name;
+    EXPECT_EQ(t.windings[0].r_percent + t.windings[1].r_percent, changed ? 1.0 : 0.5) << t.name;
+  }
+  EXPECT_EQ(seen, 2);
+  EXPECT_EQ(nmg.network.find_bus(slot_name("mg3"))->base_kv_ll, 0.6);
+}
+
 }  // namespace
 }  // namespace nmg::feeder::test
