@@ -93,6 +93,23 @@ TEST(ExportNetworkCommand, WritesTheIslandedNmgWithItsBreakersAndSlots) {
   EXPECT_GT(j["nodes"].size(), 300u);      // every phase node explicit
 }
 
+// A layout file alone against its feeder: the shipped one is valid, a broken one is bad input
+// listing every problem at its field and line of the layout file.
+TEST(ValidateLayoutCommand, ChecksALayoutFileAgainstItsFeeder) {
+  const std::string feeder = source_path("configs/ieee123/IEEE123Master.dss");
+  const Finished good = run_nmg({"validate", source_path("configs/ieee123/nmg7_layout.yaml"), "--feeder", feeder});
+  EXPECT_EQ(good.exit_code, 0) << good.stderr_text;
+
+  const std::string bad = source_path("tests/bad_inputs/layouts/bus_in_two_mgs.yaml");
+  const Finished f = run_nmg({"validate", bad, "--feeder", feeder});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find(bad), std::string::npos) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("microgrids[1].buses[18] (line 8): bus 7: in both microgrid mg1 and microgrid mg2"),
+            std::string::npos)
+      << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("microgrid mg2: not one island"), std::string::npos) << f.stderr_text;
+}
+
 TEST(PowerflowCommand, ATruncatedFeederFileIsBadInputNamingTheFile) {
   const std::string dir = fresh_dir("truncated_feeder");
   std::filesystem::copy(source_path("configs/ieee123"), dir, std::filesystem::copy_options::recursive);
