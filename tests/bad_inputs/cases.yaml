@@ -178,3 +178,6 @@ cases:
      expect: ["breakers[0].bus_b (line 4)", "breaker 13-18: bus 18 is in microgrid mg2, not in mg3"]}
   - {name: LayoutDisconnectedCommunicationGraph, file: scenarios/layout_disconnected_graph.yaml,
      expect: ["communication.edges (line 5)", "not connected", "mg7 cannot reach mg1"]}
+  - {name: LayoutTransformerVoltageOffItsBus, file: scenarios/layout_transformer_voltage_off.yaml,
+     expect: ["microgrids[3].inverter.transformer.hv_kv (line 15)",
+              "microgrid mg4: transformer hv_kv 24.9 kV is not the 4.16 kV base of its PCC bus 64"]}

@@ -217,26 +217,39 @@ TEST(NmgNetwork, EditsAddTheNewBreakersLandTheTiesAndAddOneSlotPerMicrogrid) {
 }
 
 // Each slot is built with its own microgrid's transformer and rating (a second NMG on a
-// 24.9 kV feeder sets hv_kv per slot), not one set for all.
+// 24.9 kV feeder sets hv_kv per slot), not one set for all: MG4's inverter moved to bus 610,
+// the 0.48 kV side of XFM1, behind a 0.48/0.48 kV unit.
 TEST(NmgNetwork, EachSlotTakesItsMicrogridsTransformerAndRating) {
   NmgLayout l = ieee123_nmg7_layout();
-  Microgrid& mg3 = const_cast<Microgrid&>(l.microgrid("mg3"));
-  mg3.transformer = {.lv_kv = 0.6, .hv_kv = 4.8, .x_percent = 6.0, .r_percent = 1.0};
-  mg3.rating_kva = 1500.0;
+  Microgrid& mg4 = const_cast<Microgrid&>(l.microgrid("mg4"));
+  mg4.pcc_bus = "610";
+  mg4.transformer = {.lv_kv = 0.48, .hv_kv = 0.48, .x_percent = 6.0, .r_percent = 1.0};
+  mg4.rating_kva = 1500.0;
   const NmgNetwork nmg = build_nmg_network(ieee123_at_published_taps(), l);
   int seen = 0;
   for (const network::Transformer& t : nmg.network.transformers) {
     if (t.name != slot_name("mg3") && t.name != slot_name("mg4")) continue;
     ++seen;
-    const bool changed = t.name == slot_name("mg3");
-    EXPECT_EQ(t.windings[0].kv_rated, changed ? 0.6 : 0.48) << t.name;
-    EXPECT_EQ(t.windings[1].kv_rated, changed ? 4.8 : 4.16) << t.name;
+    const bool changed = t.name == slot_name("mg4");
+    EXPECT_EQ(t.windings[1].terminal.bus, changed ? "610" : "47") << t.name;
+    EXPECT_EQ(t.windings[0].kv_rated, 0.48) << t.name;
+    EXPECT_EQ(t.windings[1].kv_rated, changed ? 0.48 : 4.16) << t.name;
     EXPECT_EQ(t.windings[1].kva_rated, changed ? 1500.0 : 1000.0) << t.name;
     EXPECT_EQ(t.xhl_percent, changed ? 6.0 : 5.0) << t.name;
     EXPECT_EQ(t.windings[0].r_percent + t.windings[1].r_percent, changed ? 1.0 : 0.5) << t.name;
   }
   EXPECT_EQ(seen, 2);
-  EXPECT_EQ(nmg.network.find_bus(slot_name("mg3"))->base_kv_ll, 0.6);
+}
+
+// A slot's feeder winding at another voltage than its PCC bus's base is reported at its field.
+TEST(NmgLayout, ATransformerVoltageOtherThanItsBussIsReported) {
+  NmgLayout l = ieee123_nmg7_layout();
+  const_cast<Microgrid&>(l.microgrid("mg3")).transformer.hv_kv = 24.9;
+  const std::vector<LayoutProblem> problems = layout_problems(ieee123_at_published_taps(), l);
+  EXPECT_TRUE(mentions(problems, "microgrid mg3: transformer hv_kv 24.9 kV is not the 4.16 kV base of its PCC bus 47",
+                       "microgrids[2].inverter.transformer.hv_kv"))
+      << all(problems);
+  EXPECT_EQ(problems.size(), 1u) << all(problems);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #include "nmg/feeder/layout_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "nmg/feeder/describe_network.hpp"
@@ -218,8 +220,23 @@ class Checker {
       const Microgrid& mg = layout_.microgrids[m];
       for (const std::string& p : pcc_bus_problems(net_, mg))
         problem("microgrids[" + std::to_string(m) + "].inverter.bus", "microgrid " + mg.name + ": " + p);
+      check_transformer_voltage(mg, "microgrids[" + std::to_string(m) + "].inverter.transformer.hv_kv");
     }
   }
+
+  // The slot's feeder winding must be rated at its PCC bus's voltage, else the inverter
+  // forms its grid at the wrong level (a 4.16 kV default left on a 24.9 kV feeder).
+  void check_transformer_voltage(const Microgrid& mg, const std::string& field) {
+    const network::Bus* bus = net_.find_bus(mg.pcc_bus);
+    if (bus == nullptr || bus->base_kv_ll <= 0.0) return;  // an unknown bus is reported already
+    if (std::abs(mg.transformer.hv_kv / bus->base_kv_ll - 1.0) <= kVoltageMatch) return;
+    std::ostringstream text;
+    text << "microgrid " << mg.name << ": transformer hv_kv " << mg.transformer.hv_kv << " kV is not the "
+         << bus->base_kv_ll << " kV base of its PCC bus " << mg.pcc_bus;
+    problem(field, text.str());
+  }
+  // Within 0.1 %: the feeder's bases are the file's declared voltage bases, written as given.
+  static constexpr double kVoltageMatch = 1e-3;
 
   // The bus list of a microgrid (by its owner name), for a problem about one of its buses.
   std::string field_of(const std::string& owner) const {

@@ -25,10 +25,15 @@ class LayoutReader {
     if (!f.present()) return;
     f.allow_keys({"lv_kv", "hv_kv", "x_percent", "r_percent"});
     seen(f);
-    if (f["lv_kv"].present()) t.lv_kv = f["lv_kv"].as_double_in(1e-3, 1e3);
-    if (f["hv_kv"].present()) t.hv_kv = f["hv_kv"].as_double_in(1e-3, 1e3);
-    if (f["x_percent"].present()) t.x_percent = f["x_percent"].as_double_in(0.01, 50.0);
-    if (f["r_percent"].present()) t.r_percent = f["r_percent"].as_double_in(0.0, 50.0);
+    auto value = [&](const char* key, double lo, double hi, double& out) {
+      if (!f[key].present()) return;
+      out = f[key].as_double_in(lo, hi);
+      seen(f[key]);
+    };
+    value("lv_kv", 1e-3, 1e3, t.lv_kv);
+    value("hv_kv", 1e-3, 1e3, t.hv_kv);
+    value("x_percent", 0.01, 50.0, t.x_percent);
+    value("r_percent", 0.0, 50.0, t.r_percent);
   }
 
   // rating_kva and transformer, over what `mg` holds already (the defaults).

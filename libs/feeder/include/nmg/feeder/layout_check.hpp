@@ -9,7 +9,8 @@
 //  * with every breaker, tie and the grid switch open, each microgrid is one connected island
 //    (lines and transformers) and no element joins two microgrids;
 //  * the breakers connect all microgrids (else some could never be synchronized);
-//  * each PCC (inverter) bus is in its microgrid and has the three phases 1, 2, 3.
+//  * each PCC (inverter) bus is in its microgrid and has the three phases 1, 2, 3, and its
+//    slot transformer's hv_kv is the bus's base voltage.
 // (What the layout alone decides, such as a connected communication graph, the layout's reader
 // checks: nmg/scenario/layout_loader.h.)
 #pragma once
