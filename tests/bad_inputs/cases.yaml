@@ -6,7 +6,7 @@
 # OpenDSS files, each read through the EMT scenario (scenarios/feeder_*.yaml) that names it.
 
 # The bases of the cases: they must pass, so that each case fails for its own change only.
-valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml]
+valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml, ../../configs/ieee34_nmg4_averaged.yaml]
 
 cases:
   # Files
@@ -178,3 +178,7 @@ cases:
      expect: ["breakers[0].bus_b (line 4)", "breaker 13-18: bus 18 is in microgrid mg2, not in mg3"]}
   - {name: LayoutDisconnectedCommunicationGraph, file: scenarios/layout_disconnected_graph.yaml,
      expect: ["communication.edges (line 5)", "not connected", "mg7 cannot reach mg1"]}
+  - {name: LayoutNewGridSwitchAwayFromTheSubstation, file: scenarios/layout_grid_switch_not_at_substation.yaml,
+     expect: ["grid_switch.at_bus", "grid switch sw_grid: bus 802 is not a substation bus"]}
+  - {name: LayoutNewGridSwitchOnAnUnknownLine, file: scenarios/layout_grid_switch_on_unknown_line.yaml,
+     expect: ["grid_switch.series_on_line", "line 'l999' to put it in series with is not in the feeder"]}

@@ -6,6 +6,7 @@ nmg_add_test(nmg_emt_plant_tests
     closing_monitor_test.cpp
     closing_record_test.cpp
     config_test.cpp
+    ieee34_islands_test.cpp
     islanded_microgrid_test.cpp
     plant_test_support.cpp
     short_circuit_test.cpp

@@ -90,8 +90,7 @@ void replace_by_measured_sources(network::Network& net, const std::string& slot,
 }  // namespace
 
 PhasorAnswer phasor_answer(const EmtPlantModel& plant, const std::map<std::uint16_t, IbrAverages>& measured,
-                           const std::vector<std::string>& closed_breakers) {
-  const EmtPlantConfig config = test_config();
+                           const std::vector<std::string>& closed_breakers, const EmtPlantConfig& config) {
   network::Network feeder = network::read_opendss(config.feeder_master_file);
   network::set_regulator_taps(feeder, config.regulator_taps);
   feeder::NmgLayout layout = config.layout;

@@ -47,8 +47,10 @@ struct PhasorAnswer {
   std::map<std::uint16_t, double> p_w;
   powerflow::PowerFlowResult flow;
 };
+// `config`: the plant's own (test_config() unless the test built another).
 PhasorAnswer phasor_answer(const EmtPlantModel& plant, const std::map<std::uint16_t, IbrAverages>& measured,
-                           const std::vector<std::string>& closed_breakers = {});
+                           const std::vector<std::string>& closed_breakers = {},
+                           const EmtPlantConfig& config = test_config());
 
 // Symmetrical components of three phase phasors: {zero, positive, negative}.
 Phasors3 sequence_components(const Phasors3& abc);

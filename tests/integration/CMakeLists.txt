@@ -2,7 +2,7 @@
 # over Fast DDS, each run on its own DDS domain (two ctest jobs never collide).
 nmg_add_test(integration_tests
   SOURCES nmg_process.cpp lockstep_run_test.cpp failure_test.cpp bad_input_test.cpp bad_input_corpus_test.cpp
-          paper_run_test.cpp fault_run_test.cpp closing_record_run_test.cpp
+          paper_run_test.cpp fault_run_test.cpp closing_record_run_test.cpp ieee34_run_test.cpp
           writer_owner_run_test.cpp short_fault_run_test.cpp coordination_run_test.cpp validate_plan_test.cpp sweep_run_test.cpp
           intruder_process.cpp security_run_test.cpp security_files_test.cpp file_argument_test.cpp
           stuck_process_test.cpp reopened_tick_test.cpp attack_run_test.cpp

@@ -22,6 +22,9 @@ namespace {
 
 const std::string kScenario = std::string(NMG_SOURCE_DIR) + "/configs/ieee123_nmg7.yaml";
 const std::string kAveraged = std::string(NMG_SOURCE_DIR) + "/configs/ieee123_nmg7_averaged.yaml";
+// The second NMG: IEEE 34 as four microgrids (docs/ieee34_nmg.md).
+const std::string kIeee34 = std::string(NMG_SOURCE_DIR) + "/configs/ieee34_nmg4.yaml";
+const std::string kIeee34Averaged = std::string(NMG_SOURCE_DIR) + "/configs/ieee34_nmg4_averaged.yaml";
 
 struct MicrogridLoad {
   double p_w = 0.0, q_var = 0.0;
@@ -54,19 +57,25 @@ TEST_P(ShippedPaperScenario, IslandedSetpointsAreEachMicrogridsServedLoad) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BothCases, ShippedPaperScenario, ::testing::Values(kScenario, kAveraged));
+INSTANTIATE_TEST_SUITE_P(EveryCase, ShippedPaperScenario,
+                         ::testing::Values(kScenario, kAveraged, kIeee34, kIeee34Averaged));
 
-TEST(PaperScenario, ServedLoadIsTheFeedersNominalLoadWithinTenPercent) {
-  const emt_plant::EmtPlantConfig plant = emt_plant_config(load_scenario(kScenario));
+class ShippedFeederCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedFeederCase, ServedLoadIsTheFeedersNominalLoadWithinTenPercent) {
+  const emt_plant::EmtPlantConfig plant = emt_plant_config(load_scenario(GetParam()));
   const std::map<std::string, MicrogridLoad> nominal = nominal_loads(plant);
   for (const emt_plant::ServedLoad& load : emt_plant::islanded_served_load(plant)) {
     // Constant-impedance loads at a PCC held at 1 pu see 0.94-1.01 pu (MG6's capacitors
-    // raise it), and the lines add their losses: P within 10 % of the nominal sum.
+    // raise it; IEEE 34's mg2 1.02 pu), and the lines add their losses: P within 10 % of the
+    // nominal sum.
     EXPECT_NEAR(load.p_w / nominal.at(load.microgrid).p_w, 1.0, 0.10) << load.microgrid;
     EXPECT_GT(load.v_pcc_pu, 0.9) << load.microgrid;
     EXPECT_LT(load.v_pcc_pu, 1.05) << load.microgrid;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BothFeeders, ShippedFeederCase, ::testing::Values(kScenario, kIeee34));
 
 TEST(PaperScenario, PassesTheModelChecksWithTheBriefsBreakersInOrder) {
   const Scenario s = load_scenario(kScenario);

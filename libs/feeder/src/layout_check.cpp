@@ -159,13 +159,40 @@ class Checker {
         problem(field, who + ": joins " + l->from.bus + " and " + l->to.bus + ", not " + t.bus_a + " and " + t.bus_b);
       }
     }
-    const std::string field = "grid_switch.switch_line";
     const std::string who = "grid switch " + layout_.grid_switch;
+    if (!layout_.grid_switch_series_on_line.empty()) {
+      check_new_grid_switch(who);
+      return;
+    }
+    const std::string field = "grid_switch.switch_line";
     const network::Line* g = switch_line(field, who, layout_.grid_switch);
     if (g == nullptr) return;
     cut_lines_.insert(g);
     const bool upstream = owner(g->from.bus) == kSubstation || owner(g->to.bus) == kSubstation;
     if (!upstream) problem(field, who + ": touches no substation bus (" + g->from.bus + ", " + g->to.bus + ")");
+  }
+
+  // A new grid switch in series with a feeder line, at that line's substation end.
+  void check_new_grid_switch(const std::string& who) {
+    const std::string field = "grid_switch.series_on_line";
+    const network::Line* host = line(layout_.grid_switch_series_on_line);
+    if (host == nullptr) {
+      problem(field, who + ": line '" + layout_.grid_switch_series_on_line + "' to put it in series with is not in the feeder");
+      return;
+    }
+    cut_lines_.insert(host);
+    const std::string& at = layout_.grid_switch_at_bus;
+    if (host->from.bus != at && host->to.bus != at) {
+      problem("grid_switch.at_bus", who + ": line." + host->name + " joins " + host->from.bus + " and " + host->to.bus +
+                                        ", not bus " + at);
+    } else if (owner(at) != kSubstation) {
+      problem("grid_switch.at_bus", who + ": bus " + at + " is not a substation bus");
+    } else if (const std::string far = host->from.bus == at ? host->to.bus : host->from.bus;
+               owner(far).empty() || owner(far) == kSubstation || owner(far) == kDummy) {
+      problem(field, who + ": line." + host->name + "'s other end, bus " + far + ", is in no microgrid");
+    }
+    if (line(layout_.grid_switch) != nullptr || bus_exists(to_lower(layout_.grid_switch)))
+      problem("grid_switch.switch_line", who + ": the new switch's name is taken in the feeder");
   }
 
   void check_islands() {
@@ -283,6 +310,8 @@ NmgLayout lower_cased(NmgLayout layout) {
     for (std::string* s : {&t.bus_a, &t.bus_b, &t.switch_line}) lower(*s);
   }
   lower(layout.grid_switch);
+  lower(layout.grid_switch_series_on_line);
+  lower(layout.grid_switch_at_bus);
   std::for_each(layout.substation_buses.begin(), layout.substation_buses.end(), lower);
   return layout;
 }

@@ -33,7 +33,17 @@ NmgNetwork build_nmg_network(network::Network feeder, const NmgLayout& requested
     land_tie_on_bus(net, t.switch_line, t.bus_b);
     set_switch_closed(net, t.switch_line, t.closed);
   }
-  set_switch_closed(net, out.layout.grid_switch, out.layout.grid_switch_closed);
+  if (out.layout.grid_switch_series_on_line.empty()) {
+    set_switch_closed(net, out.layout.grid_switch, out.layout.grid_switch_closed);
+  } else {
+    // The new bus is on the line's side, energized from the microgrid at the line's far end.
+    const network::Line* host = net.find_line(out.layout.grid_switch_series_on_line);
+    const std::string& at = out.layout.grid_switch_at_bus;
+    const std::string far = host->from.bus == at ? host->to.bus : host->from.bus;
+    const std::string bus = insert_series_breaker(net, out.layout.grid_switch_series_on_line, out.layout.grid_switch,
+                                                  at, emt::BreakerParameters{}.closed_r_ohm, out.layout.grid_switch_closed);
+    microgrid(out.layout, out.layout.microgrid_of_bus(far)->name).buses.push_back(bus);
+  }
   for (Microgrid& mg : out.layout.microgrids) {
     add_inverter_slot(net, mg, slots);
     mg.buses.push_back(slot_name(mg.name));

@@ -155,8 +155,14 @@ feeder::NmgLayout load_nmg_layout(const std::string& file) {
   r.read_breakers(root["breakers"]);
   r.read_ties(root["ties"]);
   const YamlField grid = root.required("grid_switch");
-  grid.allow_keys({"switch_line", "closed"});
+  grid.allow_keys({"switch_line", "series_on_line", "at_bus", "closed"});
   layout.grid_switch = r.text(grid.required("switch_line"));
+  if (grid["series_on_line"].present()) {
+    layout.grid_switch_series_on_line = r.text(grid["series_on_line"]);
+    layout.grid_switch_at_bus = r.text(grid.required("at_bus"));
+  } else if (grid["at_bus"].present()) {
+    grid["at_bus"].fail("is the substation end of series_on_line, which is missing");
+  }
   layout.grid_switch_closed = grid["closed"].as_bool_or(false);
   root["substation_buses"].for_each([&](const YamlField& b) { layout.substation_buses.push_back(r.text(b)); });
   r.read_communication(root["communication"]);

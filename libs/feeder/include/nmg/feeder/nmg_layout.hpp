@@ -55,6 +55,11 @@ struct NmgLayout {
   std::vector<InterMgBreaker> breakers;       // breaker k has id k + 1 on the breaker topic
   std::vector<TieSwitch> ties;
   std::string grid_switch;                    // the switch to the substation ("sw1")
+  // A feeder with no switch there (IEEE 34): the grid switch is a new one, in series with this
+  // line at its substation end grid_switch_at_bus (like a breaker's series_on_line). Empty:
+  // grid_switch is a switch line of the feeder.
+  std::string grid_switch_series_on_line;
+  std::string grid_switch_at_bus;
   bool grid_switch_closed = false;            // false: the NMG is islanded
   std::vector<std::string> substation_buses;  // upstream of the grid switch, in no microgrid
   // The agents' communication graph as pairs of microgrid names; unset: the MG adjacency
