@@ -6,7 +6,7 @@
 # OpenDSS files, each read through the EMT scenario (scenarios/feeder_*.yaml) that names it.
 
 # The bases of the cases: they must pass, so that each case fails for its own change only.
-valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml]
+valid: [scenarios/emt_base.yaml, ../../configs/standin_7mg.yaml, ../../configs/ieee34_nmg4_averaged.yaml]
 
 cases:
   # Files
@@ -181,3 +181,7 @@ cases:
   - {name: LayoutTransformerVoltageOffItsBus, file: scenarios/layout_transformer_voltage_off.yaml,
      expect: ["microgrids[3].inverter.transformer.hv_kv (line 15)",
               "microgrid mg4: transformer hv_kv 24.9 kV is not the 4.16 kV base of its PCC bus 64"]}
+  - {name: LayoutNewGridSwitchAwayFromTheSubstation, file: scenarios/layout_grid_switch_not_at_substation.yaml,
+     expect: ["grid_switch.at_bus", "grid switch sw_grid: bus 802 is not a substation bus"]}
+  - {name: LayoutNewGridSwitchOnAnUnknownLine, file: scenarios/layout_grid_switch_on_unknown_line.yaml,
+     expect: ["grid_switch.series_on_line", "line 'l999' to put it in series with is not in the feeder"]}
