@@ -1,7 +1,8 @@
-# The launch plan and the test-host plan (pure: no I/O, no DDS), so their test links nothing else.
-add_library(nmg_launch_plan STATIC launch_plan.cpp host_plan.cpp wire_rules.cpp)
+# The launch plan, the test-host plan and the real machines' node plan (pure: no DDS; hosts.yaml is
+# the only file read), so their test links nothing else.
+add_library(nmg_launch_plan STATIC launch_plan.cpp host_plan.cpp wire_rules.cpp node_plan.cpp hosts_file.cpp)
 target_include_directories(nmg_launch_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nmg_launch_plan PUBLIC nmg_core nmg_scenario)
+target_link_libraries(nmg_launch_plan PUBLIC nmg_core nmg_scenario PRIVATE yaml-cpp)
 nmg_set_warnings(nmg_launch_plan)
 
 add_library(nmg_launcher STATIC
@@ -21,6 +22,8 @@ add_library(nmg_launcher STATIC
   tool_process.cpp
   wire_fault_actions.cpp
   clean_command.cpp
+  node_command.cpp
+  plan_command.cpp
   served_load_command.cpp
   params_command.cpp
   sweep_local.cpp

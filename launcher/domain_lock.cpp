@@ -14,24 +14,27 @@ namespace {
 constexpr int kFirstDomain = 1;
 constexpr int kLastDomain = 232;
 
-int try_lock(const std::string& dir, int id) {
+int try_lock(const std::string& dir, int id, int how = LOCK_EX) {
   const std::string path = dir + "/domain_" + std::to_string(id) + ".lock";
   // Read-only is enough for flock, and opens a lock file another user (root,
   // under its umask) made 0644: runs of different users share the domains.
   // No O_CLOEXEC: the children inherit the lock (domain_lock.h).
   const int fd = open(path.c_str(), O_RDONLY | O_CREAT, 0666);
   if (fd < 0) return -1;
-  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+  if (flock(fd, how | LOCK_NB) != 0) {
     close(fd);
     return -1;
   }
   return fd;
 }
+void make_lock_dir(const std::string& lock_dir) {
+  std::filesystem::create_directories(lock_dir);
+  std::filesystem::permissions(lock_dir, std::filesystem::perms::all, std::filesystem::perm_options::add);
+}
 }  // namespace
 
 DomainLock DomainLock::acquire(std::optional<int> wanted, const std::string& lock_dir) {
-  std::filesystem::create_directories(lock_dir);
-  std::filesystem::permissions(lock_dir, std::filesystem::perms::all, std::filesystem::perm_options::add);
+  make_lock_dir(lock_dir);
   if (wanted) {
     const int fd = try_lock(lock_dir, *wanted);
     if (fd < 0) throw std::runtime_error("DDS domain " + std::to_string(*wanted) + " is in use by another run");
@@ -45,6 +48,13 @@ DomainLock DomainLock::acquire(std::optional<int> wanted, const std::string& loc
     if (fd >= 0) return DomainLock(id, fd);
   }
   throw std::runtime_error("no free DDS domain id: " + std::to_string(span) + " runs are already going");
+}
+
+DomainLock DomainLock::share(int id, const std::string& lock_dir) {
+  make_lock_dir(lock_dir);
+  const int fd = try_lock(lock_dir, id, LOCK_SH);
+  if (fd < 0) throw std::runtime_error("DDS domain " + std::to_string(id) + " is in use by an `nmg run` on this machine");
+  return DomainLock(id, fd);
 }
 
 DomainLock::DomainLock(DomainLock&& o) noexcept : id_(o.id_), fd_(o.fd_) { o.fd_ = -1; }

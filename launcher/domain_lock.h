@@ -12,6 +12,10 @@ class DomainLock {
   // Takes `wanted` if given (fails if in use), else the first free id from a
   // start that depends on the process id, so parallel runs spread out.
   static DomainLock acquire(std::optional<int> wanted, const std::string& lock_dir = "/tmp/nmg-domains");
+  // `nmg node` (docs/deployment.md): a lock on `id` shared with the other
+  // nodes of the run on this machine, so that no `nmg run` takes the id
+  // while they live; fails while a `nmg run` holds it.
+  static DomainLock share(int id, const std::string& lock_dir = "/tmp/nmg-domains");
   ~DomainLock();
   DomainLock(DomainLock&& o) noexcept;
   DomainLock& operator=(DomainLock&&) = delete;

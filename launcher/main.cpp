@@ -2,6 +2,7 @@
 // a function of its own file.
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,8 @@
 #include "fault_command.h"
 #include "launch_plan.h"
 #include "network_commands.h"
+#include "node_command.h"
+#include "plan_command.h"
 #include "params_command.h"
 #include "report_command.h"
 #include "run_command.h"
@@ -200,6 +203,47 @@ int main(int argc, char** argv) {
   clean_cmd->add_option("--domain", clean.domain_id, "only this DDS domain's, even if a run still holds it")
       ->check(CLI::Range(0, 232));
 
+  nmg::launcher::NodeOptions node;
+  node.bin_dir = run.bin_dir;
+  auto* node_cmd = app.add_subcommand("node", "Run one process of a run on its own, for runs across machines: it joins "
+                                              "the other nodes by DDS domain id, over UDPv4 to --peers; the plant "
+                                              "stays the time master (docs/deployment.md; `nmg plan` prints the "
+                                              "commands)");
+  node_cmd->add_option("process", node.process, "plant | agent | relay")->required();
+  node_cmd->add_option("number", node.id, "agent: the IBR id, relay: the breaker id");
+  node_cmd->add_option("--scenario", node.scenario_path, "scenario YAML file, the same on every machine")->required();
+  node_cmd->add_option("--domain", node.domain_id, "the run's DDS domain id, the same on every machine")
+      ->required()
+      ->check(CLI::Range(0, 232));
+  node_cmd->add_option("--peers", node.peers,
+                       "the run's machines, comma-separated: an IPv4 address stands for every participant port of "
+                       "the run there, address:port for one; DDS then uses unicast UDPv4 only (default: this machine "
+                       "only, loopback and shared memory)")
+      ->delimiter(',');
+  node_cmd->add_option("--address", node.address, "with --peers: this machine's IPv4 address, the only one DDS uses");
+  node_cmd->add_option("--out", node.out_dir, "output folder (default: nmg-node-<domain>, shared by the nodes of a "
+                                              "run on one machine; outputs of the same process are replaced)");
+  node_cmd->add_option("--run-token", node.run_token,
+                       "12 hex digits, the same on every node (`nmg plan` makes one): only the run's own writers "
+                       "count (default: none, every writer counts)");
+  node_cmd->add_option("--startup-timeout-ms", node.startup_timeout_ms,
+                       "give up and exit 1 when the run's other processes are not all found within this time "
+                       "(default: the scenario's dds.startup_timeout_ms, 60000)")
+      ->check(CLI::Range(std::int64_t{10}, std::numeric_limits<std::int64_t>::max() / 1'000'000));
+
+  nmg::launcher::PlanOptions plan;
+  plan.nmg = std::filesystem::canonical("/proc/self/exe").string();
+  auto* plan_cmd = app.add_subcommand("plan", "Print the `nmg node` command for every process of a run across "
+                                              "machines, from a hosts.yaml that maps plant, agent<i>, relay<b> to "
+                                              "IPv4 addresses (docs/deployment.md)");
+  plan_cmd->add_option("scenario", plan.scenario_path, "scenario YAML file")->required();
+  plan_cmd->add_option("--hosts", plan.hosts_path, "hosts.yaml: every process name to its machine's address")
+      ->required();
+  plan_cmd->add_option("--domain", plan.domain_id, "the run's DDS domain id (default: the scenario's dds.domain_id)")
+      ->check(CLI::Range(0, 232));
+  plan_cmd->add_option("--out", plan.out_dir, "each node's output folder (default: the node's own)");
+  plan_cmd->add_option("--nmg", plan.nmg, "the nmg executable on the machines (default: this one's path)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -223,6 +267,8 @@ int main(int argc, char** argv) {
     if (*params_cmd) return nmg::launcher::params_command(params);
     if (*sweep_cmd) return nmg::launcher::sweep_command(sweep);
     if (*clean_cmd) return nmg::launcher::clean_command(clean);
+    if (*node_cmd) return nmg::launcher::node_command(node);
+    if (*plan_cmd) return nmg::launcher::plan_command(plan);
   } catch (const nmg::InputError& e) {
     std::fprintf(stderr, "nmg: bad input: %s\n", e.what());
     return 2;

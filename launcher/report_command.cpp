@@ -45,6 +45,14 @@ std::string facts_line(const nlohmann::json& summary) {
   return line + times;
 }
 
+bool has_event_files(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("events_", 0) == 0 && e.path().extension() == ".jsonl") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int report_command(const ReportOptions& opt) {
@@ -53,6 +61,8 @@ int report_command(const ReportOptions& opt) {
   require_file(dir / "scenario.yaml");
   require_file(dir / "plant.csv");
   const Scenario s = load_scenario((dir / "scenario.yaml").string());
+  // A run across machines leaves events_*.jsonl on each (docs/deployment.md): merged once copied together.
+  if (has_event_files(dir)) merge_events(opt.dir);
   nlohmann::json summary = earlier_summary(dir / "summary.json");
   results::ResultsOptions options;
   options.plots = opt.plots;

@@ -180,6 +180,12 @@ void write_summary(const std::string& out_dir, const Scenario& s, const RunOutco
   write_json_file(out_dir + "/summary.json", j);
 }
 
+void write_run_facts(const std::string& out_dir, const Scenario& s, const RunOutcome& r) {
+  nlohmann::json j = run_facts(s, r);
+  add_reproducibility(out_dir, s, r, j);
+  write_json_file(out_dir + "/summary.json", j);
+}
+
 void write_json_file(const std::string& path, const nlohmann::json& j) { std::ofstream(path) << j.dump(2) << "\n"; }
 
 }  // namespace nmg::launcher

@@ -47,6 +47,10 @@ void merge_events(const std::string& out_dir);
 // fails the run: it is a warning on stderr and plot_error / results_error.
 // plots = false: no fig6.gp/png and no comtrade/ (`nmg run --no-plots`, sweeps).
 void write_summary(const std::string& out_dir, const Scenario& s, const RunOutcome& r, bool plots = true);
+// summary.json with the run facts alone: what the plant's `nmg node` leaves
+// (docs/deployment.md); `nmg report DIR` adds the results once every process's
+// outputs are in DIR.
+void write_run_facts(const std::string& out_dir, const Scenario& s, const RunOutcome& r);
 void write_json_file(const std::string& path, const nlohmann::json& j);
 
 }  // namespace nmg::launcher

@@ -65,17 +65,6 @@ RunWallBreakdown wall_breakdown(SteadyClock::time_point spawned, std::optional<S
   return {seconds(spawned, ticking_from), seconds(ticking_from, plant_done), seconds(plant_done, end)};
 }
 
-// A child's last line of output: a process that fails at start says why there
-// (a bad security file: its name, docs/security.md).
-std::string last_line_of(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
-
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
@@ -251,7 +240,7 @@ struct DdsRun {
           // would wait for it until the start-up timeout. Fail at once.
           if (!recording::read_progress(opt.out_dir)) {
             const std::string log = opt.out_dir + "/" + to_string(e.who) + ".log";
-            stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log): " + last_line_of(log);
+            stop_reason = e.describe() + " during start-up (see " + to_string(e.who) + ".log): " + last_log_line(log);
           }
         }
       }

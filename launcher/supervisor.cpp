@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <sched.h>
 #include <stdexcept>
 #include <sys/prctl.h>
@@ -16,6 +17,15 @@ namespace nmg::launcher {
 std::string ChildExit::describe() const {
   return to_string(who) + (signaled ? " killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")"
                                     : " exited with code " + std::to_string(exit_code));
+}
+
+std::string last_log_line(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
 }
 
 Supervisor::~Supervisor() {

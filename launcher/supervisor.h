@@ -20,6 +20,10 @@ struct ChildExit {
   std::string describe() const;
 };
 
+// The last non-empty line of a child's log: a process that fails says why there
+// (a bad security file: its name, docs/security.md).
+std::string last_log_line(const std::string& log_path);
+
 class Supervisor {
  public:
   Supervisor() = default;

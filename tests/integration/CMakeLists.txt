@@ -36,3 +36,12 @@ target_link_libraries(nmg_intruder PRIVATE nmg_dds nmg_idl fastrtps fastcdr)
 nmg_set_warnings(nmg_intruder)
 add_dependencies(integration_tests nmg_intruder)
 target_compile_definitions(integration_tests PRIVATE NMG_INTRUDER="$<TARGET_FILE:nmg_intruder>")
+
+# Runs across machines (docs/deployment.md) rehearsed on one: `nmg plan` and
+# separate `nmg node` processes; a binary of its own, like the test hosts'.
+nmg_add_test(node_tests
+  SOURCES nmg_process.cpp node_run_test.cpp
+  LIBS nmg_launcher nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(node_tests nmg)

@@ -1,6 +1,7 @@
 #include "nmg/dds/node_runtime.h"
 
 #include <csignal>
+#include <limits>
 #include <cstdio>
 #include <sys/prctl.h>
 #include <thread>
@@ -103,6 +104,10 @@ int node_main(int argc, char** argv, Role role,
                  "on a test host (docs/deployment.md): its IPv4 address, the only one DDS uses");
   app.add_option("--peers", args.peers, "on a test host: the run's discovery locators, address:port, comma-separated")
       ->delimiter(',');
+  app.add_option("--startup-timeout-ms", args.startup_timeout_ms,
+                 "in place of the scenario's dds.startup_timeout_ms (`nmg node`, docs/deployment.md); its bounds: >= 10, "
+                 "and no overflow in ns")
+      ->check(CLI::Range(std::int64_t{10}, std::numeric_limits<std::int64_t>::max() / 1'000'000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -112,7 +117,8 @@ int node_main(int argc, char** argv, Role role,
   spdlog::set_pattern("[%H:%M:%S.%e] [" + to_string(ProcessId{role, args.id}) + "] %v");
   int code = 1;
   try {
-    const Scenario s = load_scenario(args.scenario_path);
+    Scenario s = load_scenario(args.scenario_path);
+    if (args.startup_timeout_ms) s.dds.startup_timeout_ns = *args.startup_timeout_ms * 1'000'000;
     code = body(args, s);  // the participant is deleted by now
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -4,6 +4,7 @@
 // handshake and the process status. A node's main is wiring only.
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct NodeArgs {
   std::string security_dir;       // a secure run's security folder (participant_security.h); "" plain
   std::string host_address;       // on a test host: its address (HostNetwork); "" this host's loopback
   std::vector<std::string> peers;  // on a test host: the run's discovery locators
+  std::optional<std::int64_t> startup_timeout_ms;  // `nmg node --startup-timeout-ms`; none: the scenario's
 };
 
 // The participant of a node process of this run.
