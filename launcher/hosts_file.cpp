@@ -1,10 +1,9 @@
 #include "hosts_file.h"
 
-#include <filesystem>
-
 #include <yaml-cpp/yaml.h>
 
 #include "nmg/core/input_error.h"
+#include "nmg/core/input_file.h"
 #include "node_plan.h"
 
 namespace nmg::launcher {
@@ -20,10 +19,10 @@ std::string plan_names(const LaunchPlan& plan) {
 }  // namespace
 
 std::map<std::string, std::string> load_hosts_file(const std::string& path, const LaunchPlan& plan) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "file", "missing or not a file");
+  const std::string text = read_input_file(path, "--hosts");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "line " + std::to_string(e.mark.line + 1), "not YAML: " + e.msg);
   }

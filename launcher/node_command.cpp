@@ -7,6 +7,8 @@
 #include <thread>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "domain_lock.h"
 #include "interrupt_flag.h"
 #include "launch_plan.h"
@@ -73,12 +75,23 @@ void refuse_what_needs_the_launcher(const Scenario& s, const NodeOptions& opt) {
   }
 }
 
-bool startup_failed(const std::string& events_file) {
+struct LastEvents {
+  bool startup_failed = false;
+  std::string last;  // "kind: detail" of the process's last event
+};
+
+// Why the process ended, from its events file (its log often has no line on it).
+LastEvents last_events(const std::string& events_file) {
   std::ifstream in(events_file);
+  LastEvents out;
   for (std::string line; std::getline(in, line);) {
-    if (line.find("\"startup_failed\"") != std::string::npos) return true;
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (!j.is_object()) continue;  // a partial last line
+    const std::string kind = j.value("kind", "");
+    out.startup_failed = out.startup_failed || kind == "startup_failed";
+    out.last = kind + ": " + j.value("detail", "");
   }
-  return false;
+  return out;
 }
 
 }  // namespace
@@ -161,14 +174,16 @@ int node_command(const NodeOptions& opt) {
     return 0;
   }
   const std::string how = exit ? exit->describe() : "stopped";
-  if (startup_failed(recording::events_path(out, who))) {
+  const LastEvents events = last_events(recording::events_path(out, who));
+  if (events.startup_failed) {
     std::fprintf(stderr,
                  "nmg node %s: did not find its peers within the start-up timeout of %.3f s "
                  "(dds.startup_timeout_ms, or --startup-timeout-ms): %s; see %s\n",
                  name.c_str(), static_cast<double>(s.dds.startup_timeout_ns) * 1e-9, how.c_str(), log.c_str());
   } else {
+    const std::string why = events.last.empty() ? last_log_line(log) : events.last;
     std::fprintf(stderr, "nmg node %s: %s%s after %.2f s: %s (see %s)\n", name.c_str(),
-                 interrupted() ? "interrupted, " : "", how.c_str(), wall_s, last_log_line(log).c_str(), log.c_str());
+                 interrupted() ? "interrupted, " : "", how.c_str(), wall_s, why.c_str(), log.c_str());
   }
   return 1;
 }

@@ -63,6 +63,9 @@ std::vector<Command> file_commands(const std::string& out) {
       {"export_network", {"export-network", "PATH", "--out", out + "/n.json"}},
       {"sweep", {"sweep", "PATH", "--out", out + "/sweep"}},
       {"params_update_docs", {"params", "--update-docs", "PATH"}},
+      {"plan", {"plan", "PATH", "--hosts", out + "/none.yaml", "--domain", "5"}},
+      {"plan_hosts", {"plan", source_path("configs/standin_7mg.yaml"), "--hosts", "PATH", "--domain", "5"}},
+      {"node", {"node", "agent", "1", "--scenario", "PATH", "--domain", "5", "--out", out + "/node"}},
   };
 }
 

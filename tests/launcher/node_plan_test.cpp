@@ -171,7 +171,7 @@ TEST(NodePlan, ABadHostsFileNamesTheFieldThatIsWrong) {
     load_hosts_file("/nonexistent/hosts.yaml", plan);
     ADD_FAILURE() << "no error for a missing file";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "file");
+    EXPECT_EQ(e.field(), "--hosts");
   }
 }
 
