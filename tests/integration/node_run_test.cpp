@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <unistd.h>
 
@@ -68,6 +70,34 @@ std::vector<pid_t> children_of(pid_t pid) {
   return out;
 }
 
+// `nmg plan`'s commands for a hosts.yaml with every process on 127.0.0.1, each
+// started as a process of its own; each killed with its process group if the test fails.
+struct NodesOnThisMachine {
+  NodesOnThisMachine(const std::string& scenario, const std::string& dir, const std::string& out, int domain) {
+    const Finished plan = run_nmg({"plan", scenario, "--hosts", write_file(dir, "hosts.yaml", hosts_yaml_on(scenario, "127.0.0.1")),
+                                   "--domain", std::to_string(domain), "--out", out});
+    commands = printed_commands(plan.stderr_text);  // NmgProcess gives stdout and stderr one file
+    if (plan.exit_code != 0 || commands.size() != launcher::make_launch_plan(load_scenario(scenario)).size()) {
+      why_not = "nmg plan: " + plan.stderr_text;
+      return;
+    }
+    for (const auto& c : commands) nodes.push_back(std::make_unique<NmgProcess>(std::vector<std::string>(c.begin() + 1, c.end())));
+    started = true;
+  }
+  // The node of `name` (plant, agent3), in plan order.
+  NmgProcess& node(const std::string& name) {
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      const std::string n = commands[i][2] == "plant" ? "plant" : commands[i][2] + commands[i][3];
+      if (n == name) return *nodes[i];
+    }
+    throw std::invalid_argument(name + " not in the plan");
+  }
+  std::vector<std::vector<std::string>> commands;
+  std::vector<std::unique_ptr<NmgProcess>> nodes;
+  bool started = false;
+  std::string why_not;
+};
+
 TEST(NodeRun, ABadHostsFileExitsTwoNamingTheFileAndTheProcess) {
   const std::string dir = fresh_dir("node_bad_hosts");
   std::string text = hosts_yaml_on(kStandin, "10.0.0.2");
@@ -116,23 +146,17 @@ TEST(NodeRun, ALoneAgentWithoutPeersGivesUpWithinItsTimeoutAndLeavesNothing) {
   EXPECT_EQ(left_behind(held, domain), std::vector<std::string>{});
 }
 
-TEST(NodeRun, FifteenNodesFromThePlanMakeTheSameRunAsTheLauncher) {
+TEST(NodeRun, TheNodesOfThePlanTogetherMakeTheSameRunAsTheLauncher) {
   // The reduced paper case (averaged inverters, EMT plant), 2 s: past the 0.5 s soft start.
   const std::string scenario = scenario_extending(
       source_path("configs/ieee123_nmg7_averaged.yaml"), "node_paper.yaml",
       "time: {duration_s: 2.0}\nplant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}");
   const std::string dir = fresh_dir("node_run"), out = dir + "/out", ref = fresh_dir("node_run_ref");
   const int domain = free_domain();
-  const Finished plan = run_nmg({"plan", scenario, "--hosts", write_file(dir, "hosts.yaml", hosts_yaml_on(scenario, "127.0.0.1")),
-                                 "--domain", std::to_string(domain), "--out", out});
-  ASSERT_EQ(plan.exit_code, 0) << plan.stderr_text;
-  const auto commands = printed_commands(plan.stderr_text);  // NmgProcess gives stdout and stderr one file
-  ASSERT_EQ(commands.size(), launcher::make_launch_plan(load_scenario(scenario)).size());
-  std::vector<std::unique_ptr<NmgProcess>> nodes;  // killed with their process groups if the test fails
-  for (const auto& c : commands) {
-    ASSERT_GE(c.size(), 3u);
-    nodes.push_back(std::make_unique<NmgProcess>(std::vector<std::string>(c.begin() + 1, c.end())));
-  }
+  NodesOnThisMachine run(scenario, dir, out, domain);
+  ASSERT_TRUE(run.started) << run.why_not;
+  const auto& commands = run.commands;
+  auto& nodes = run.nodes;
   // Over UDPv4 alone (--peers): no process of the run holds a shared-memory file.
   ASSERT_TRUE(wait_for_tick(out, 20, std::chrono::seconds(120)));
   std::vector<pid_t> processes;
@@ -146,7 +170,7 @@ TEST(NodeRun, FifteenNodesFromThePlanMakeTheSameRunAsTheLauncher) {
   ASSERT_EQ(plant.exit_code, 0) << plant.stderr_text;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     const Finished f = nodes[i]->wait(std::chrono::seconds(30));
-    EXPECT_EQ(f.exit_code, 0) << commands[i][3] << ": " << f.stderr_text;
+    EXPECT_EQ(f.exit_code, 0) << commands[i][2] << commands[i][3] << ": " << f.stderr_text;
   }
   const auto summary = read_json(out + "/summary.json");
   EXPECT_TRUE(summary["completed"].get<bool>());
@@ -168,6 +192,31 @@ TEST(NodeRun, FifteenNodesFromThePlanMakeTheSameRunAsTheLauncher) {
   EXPECT_GT(logged, 0u);
   EXPECT_EQ(event_rows(out).size(), logged) << "events.csv merges every process's events";
   EXPECT_TRUE(read_json(out + "/summary.json")["completed"].get<bool>()) << "the plant's run facts stay";
+}
+
+TEST(NodeRun, AnAgentWhoseNodeIsKilledIsDroppedAtOnceAndTheRunCompletes) {
+  const std::string dir = fresh_dir("node_kill"), out = dir + "/out";
+  NodesOnThisMachine run(kStandin, dir, out, free_domain());
+  ASSERT_TRUE(run.started) << run.why_not;
+  ASSERT_TRUE(wait_for_tick(out, 100, std::chrono::seconds(120)));
+  // Its process ends in order on the parent-death signal: no lease runs out, and no
+  // launcher reports the exit; the plant learns it from the process's own status.
+  ASSERT_EQ(kill(run.node("agent3").pid(), SIGKILL), 0);
+  const auto killed_at = std::chrono::steady_clock::now();
+  const auto lease = std::chrono::milliseconds(load_scenario(kStandin).dds.lease_ns / 1'000'000);
+  bool dropped = false;
+  while (!dropped && std::chrono::steady_clock::now() - killed_at < lease) {
+    for (const std::string& line : csv_rows(out + "/events_plant.jsonl")) {
+      dropped = dropped || (line.find("process_dropped") != std::string::npos &&
+                            line.find("agent3: it left the run") != std::string::npos);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(dropped) << "agent3 not dropped within a lease of its node's death";
+  const Finished plant = run.node("plant").wait(std::chrono::seconds(120));
+  EXPECT_EQ(plant.exit_code, 0) << plant.stderr_text;
+  EXPECT_TRUE(read_json(out + "/summary.json")["completed"].get<bool>());
+  EXPECT_EQ(run.node("agent1").wait(std::chrono::seconds(30)).exit_code, 0);
 }
 
 }  // namespace

@@ -90,6 +90,10 @@ int FollowerNode::run() {
 
 void FollowerNode::leave(int code, const std::string& kind, const std::string& detail) {
   events_.log(next_tick_, kind, detail);
+  // A failure mid-run tells the plant, which drops this process at once: with
+  // no launcher to report the exit (`nmg node`, docs/deployment.md) it would
+  // otherwise wait for the stall timeout, since an orderly exit loses no lease.
+  if (code != 0 && active_) status_.publish(msg::PROCESS_FAILED, kind + ": " + detail);
   end_run(code);
 }
 

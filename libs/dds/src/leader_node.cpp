@@ -177,8 +177,11 @@ bool LeaderNode::handle_control_and_liveness() {
   }
   for (const auto& p : watch_.poll_lost()) drop(p, "DDS liveliness lost");
   status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo&) {
-    if (st.state() == msg::PROCESS_READY && st.detail() == "rejoin") {
-      core_.request_rejoin(ProcessId{static_cast<Role>(st.role()), st.id()});
+    const ProcessId who{static_cast<Role>(st.role()), st.id()};
+    if (st.state() == msg::PROCESS_READY && st.detail() == "rejoin") core_.request_rejoin(who);
+    // A follower that failed mid-run (FollowerNode::leave); the plant's own status is not one.
+    if (st.state() == msg::PROCESS_FAILED && (who.role == Role::Agent || who.role == Role::Relay)) {
+      drop(who, "it left the run: " + st.detail().to_string());
     }
   });
   return true;
