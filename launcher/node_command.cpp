@@ -175,7 +175,7 @@ int node_command(const NodeOptions& opt) {
   }
   const std::string how = exit ? exit->describe() : "stopped";
   const LastEvents events = last_events(recording::events_path(out, who));
-  if (events.startup_failed) {
+  if (events.startup_failed && !interrupted()) {  // a stop signal also ends the start-up wait
     std::fprintf(stderr,
                  "nmg node %s: did not find its peers within the start-up timeout of %.3f s "
                  "(dds.startup_timeout_ms, or --startup-timeout-ms): %s; see %s\n",

@@ -28,6 +28,8 @@ const std::string kStandin = source_path("configs/standin_7mg.yaml");
 // Beyond a node's start-up timeout: its own start (scenario, models, participant) and its
 // orderly end, on a loaded 2-core machine.
 constexpr std::chrono::seconds kGiveUpMargin{15};
+// A stopped node's process: SIGTERM, SIGKILL after the node's 1.5 s grace (node_command.cpp), and a margin.
+constexpr std::chrono::seconds kStoppedWithin{3};
 
 // A DDS domain no run on this machine holds now: the nodes of a test take it by id.
 int free_domain() { return launcher::DomainLock::acquire(std::nullopt).id(); }
@@ -144,6 +146,26 @@ TEST(NodeRun, ALoneAgentWithoutPeersGivesUpWithinItsTimeoutAndLeavesNothing) {
   EXPECT_FALSE(alive(started[0]));
   EXPECT_FALSE(held.empty()) << "shared memory on: the test would not see files left behind";
   EXPECT_EQ(left_behind(held, domain), std::vector<std::string>{});
+}
+
+TEST(NodeRun, CtrlCEndsTheNodesProcessAndSaysSo) {
+  const std::string out = fresh_dir("node_interrupted");
+  NmgProcess node({"node", "relay", "2", "--scenario", kStandin, "--domain", std::to_string(free_domain()), "--out", out});
+  std::vector<pid_t> started;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (started.empty() && std::chrono::steady_clock::now() - t0 < kGiveUpMargin) {
+    started = children_of(node.pid());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(started.size(), 1u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // its participant made, waiting for peers
+  ASSERT_EQ(kill(node.pid(), SIGINT), 0);
+  const auto interrupted_at = std::chrono::steady_clock::now();
+  const Finished f = node.wait(kStoppedWithin + kGiveUpMargin);
+  EXPECT_LT(std::chrono::steady_clock::now() - interrupted_at, kStoppedWithin);
+  EXPECT_EQ(f.exit_code, 1) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("nmg node relay2: interrupted"), std::string::npos) << f.stderr_text;
+  EXPECT_FALSE(alive(started[0]));
 }
 
 TEST(NodeRun, TheNodesOfThePlanTogetherMakeTheSameRunAsTheLauncher) {
