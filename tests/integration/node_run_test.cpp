@@ -31,8 +31,12 @@ constexpr std::chrono::seconds kGiveUpMargin{15};
 // A stopped node's process: SIGTERM, SIGKILL after the node's 1.5 s grace (node_command.cpp), and a margin.
 constexpr std::chrono::seconds kStoppedWithin{3};
 
-// A DDS domain no run on this machine holds now: the nodes of a test take it by id.
-int free_domain() { return launcher::DomainLock::acquire(std::nullopt).id(); }
+// A DDS domain no run on this machine holds, shared with the test's nodes while the test
+// holds it: no `nmg run` of a test beside it takes the id meanwhile.
+launcher::DomainLock held_domain() {
+  const int id = launcher::DomainLock::acquire(std::nullopt).id();
+  return launcher::DomainLock::share(id);
+}
 
 std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
@@ -100,6 +104,18 @@ struct NodesOnThisMachine {
   std::string why_not;
 };
 
+TEST(NodeRun, NodesShareTheirDomainAndNoLauncherTakesIt) {
+  const std::string dir = fresh_dir("node_domain_locks");
+  const int id = launcher::DomainLock::acquire(std::nullopt, dir).id();
+  {
+    const auto a = launcher::DomainLock::share(id, dir), b = launcher::DomainLock::share(id, dir);
+    EXPECT_THROW(launcher::DomainLock::acquire(id, dir), std::runtime_error);
+    EXPECT_NE(launcher::DomainLock::acquire(std::nullopt, dir).id(), id) << "a free id is another";
+  }
+  const auto run = launcher::DomainLock::acquire(id, dir);
+  EXPECT_THROW(launcher::DomainLock::share(id, dir), std::runtime_error) << "a node cannot join a launcher's domain";
+}
+
 TEST(NodeRun, ABadHostsFileExitsTwoNamingTheFileAndTheProcess) {
   const std::string dir = fresh_dir("node_bad_hosts");
   std::string text = hosts_yaml_on(kStandin, "10.0.0.2");
@@ -119,7 +135,8 @@ TEST(NodeRun, ABadHostsFileExitsTwoNamingTheFileAndTheProcess) {
 
 TEST(NodeRun, ALoneAgentWithoutPeersGivesUpWithinItsTimeoutAndLeavesNothing) {
   const std::string out = fresh_dir("node_lone_agent");
-  const int domain = free_domain();
+  const launcher::DomainLock lock = held_domain();
+  const int domain = lock.id();
   const int timeout_ms = 3000;
   const auto t0 = std::chrono::steady_clock::now();
   NmgProcess node({"node", "agent", "1", "--scenario", kStandin, "--domain", std::to_string(domain), "--out", out,
@@ -150,7 +167,8 @@ TEST(NodeRun, ALoneAgentWithoutPeersGivesUpWithinItsTimeoutAndLeavesNothing) {
 
 TEST(NodeRun, CtrlCEndsTheNodesProcessAndSaysSo) {
   const std::string out = fresh_dir("node_interrupted");
-  NmgProcess node({"node", "relay", "2", "--scenario", kStandin, "--domain", std::to_string(free_domain()), "--out", out});
+  const launcher::DomainLock lock = held_domain();
+  NmgProcess node({"node", "relay", "2", "--scenario", kStandin, "--domain", std::to_string(lock.id()), "--out", out});
   std::vector<pid_t> started;
   const auto t0 = std::chrono::steady_clock::now();
   while (started.empty() && std::chrono::steady_clock::now() - t0 < kGiveUpMargin) {
@@ -174,7 +192,8 @@ TEST(NodeRun, TheNodesOfThePlanTogetherMakeTheSameRunAsTheLauncher) {
       source_path("configs/ieee123_nmg7_averaged.yaml"), "node_paper.yaml",
       "time: {duration_s: 2.0}\nplant: {emt: {feeder: " + source_path("configs/ieee123/IEEE123Master.dss") + "}}");
   const std::string dir = fresh_dir("node_run"), out = dir + "/out", ref = fresh_dir("node_run_ref");
-  const int domain = free_domain();
+  const launcher::DomainLock lock = held_domain();
+  const int domain = lock.id();
   NodesOnThisMachine run(scenario, dir, out, domain);
   ASSERT_TRUE(run.started) << run.why_not;
   const auto& commands = run.commands;
@@ -218,7 +237,8 @@ TEST(NodeRun, TheNodesOfThePlanTogetherMakeTheSameRunAsTheLauncher) {
 
 TEST(NodeRun, AnAgentWhoseNodeIsKilledIsDroppedAtOnceAndTheRunCompletes) {
   const std::string dir = fresh_dir("node_kill"), out = dir + "/out";
-  NodesOnThisMachine run(kStandin, dir, out, free_domain());
+  const launcher::DomainLock lock = held_domain();
+  NodesOnThisMachine run(kStandin, dir, out, lock.id());
   ASSERT_TRUE(run.started) << run.why_not;
   ASSERT_TRUE(wait_for_tick(out, 100, std::chrono::seconds(120)));
   // Its process ends in order on the parent-death signal: no lease runs out, and no
