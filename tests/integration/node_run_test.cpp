@@ -17,9 +17,12 @@
 #include <unistd.h>
 
 #include "domain_lock.h"
+#include "host_plan.h"
 #include "launch_plan.h"
 #include "nmg/scenario/scenario_loader.h"
 #include "nmg_process.h"
+#include "supervisor.h"
+#include "test_hosts.h"
 
 namespace nmg::test {
 namespace {
@@ -259,6 +262,52 @@ TEST(NodeRun, AnAgentWhoseNodeIsKilledIsDroppedAtOnceAndTheRunCompletes) {
   EXPECT_EQ(plant.exit_code, 0) << plant.stderr_text;
   EXPECT_TRUE(read_json(out + "/summary.json")["completed"].get<bool>());
   EXPECT_EQ(run.node("agent1").wait(std::chrono::seconds(30)).exit_code, 0);
+}
+
+// The rehearsal of docs/deployment.md with an address per process: each node in a
+// network namespace of its own (the test hosts of `nmg run --hosts netns`, here
+// without a launcher), 14 machines' worth of --peers. Needs root; skipped elsewhere.
+TEST(NodeRun, TheNodesOfThePlanEachOnATestHostOfItsOwnMakeTheSameRun) {
+  if (const std::string missing = launcher::missing_privileges(false); !missing.empty()) {
+    GTEST_SKIP() << "test hosts impossible here: " << missing;
+  }
+  const std::string dir = fresh_dir("node_hosts"), out = dir + "/out", ref = fresh_dir("node_hosts_ref");
+  const launcher::DomainLock lock = held_domain();
+  const Scenario s = load_scenario(kStandin);
+  const launcher::LaunchPlan plan = launcher::make_launch_plan(s);
+  const launcher::TestHosts hosts(launcher::make_host_plan(plan, s, lock.id()));
+  std::string hosts_yaml;
+  for (const auto& h : hosts.plan().hosts) hosts_yaml += to_string(h.who) + ": " + h.address + "\n";
+  const Finished printed = run_nmg({"plan", kStandin, "--hosts", write_file(dir, "hosts.yaml", hosts_yaml), "--domain",
+                                    std::to_string(lock.id()), "--out", out});
+  ASSERT_EQ(printed.exit_code, 0) << printed.stderr_text;
+  const auto commands = printed_commands(printed.stderr_text);
+  ASSERT_EQ(commands.size(), plan.size());
+  // Gone before their hosts (members and locals end in reverse).
+  launcher::Supervisor nodes;
+  for (std::size_t i = 0; i < plan.size(); ++i) {  // `nmg plan` prints in launch plan order
+    nodes.spawn(plan[i].who, commands[i], dir + "/" + to_string(plan[i].who) + ".node.txt", false,
+                hosts.netns_path(plan[i].who));
+  }
+  std::vector<launcher::ChildExit> exits;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (nodes.any_running() && std::chrono::steady_clock::now() < deadline) {
+    const auto more = nodes.reap();
+    exits.insert(exits.end(), more.begin(), more.end());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(nodes.any_running()) << "the nodes did not all finish within 120 s";
+  ASSERT_EQ(exits.size(), plan.size());
+  for (const auto& e : exits) {
+    EXPECT_TRUE(!e.signaled && e.exit_code == 0)
+        << e.describe() << ": " << read_text(dir + "/" + to_string(e.who) + ".node.txt");
+  }
+  EXPECT_TRUE(read_json(out + "/summary.json")["completed"].get<bool>());
+  ASSERT_EQ(run_nmg({"run", kStandin, "--out", ref, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
+  for (const auto& e : plan) {
+    const std::string f = to_string(e.who) + ".csv";
+    EXPECT_EQ(first_difference(out + "/" + f, ref + "/" + f), "") << f << " differs";
+  }
 }
 
 }  // namespace
