@@ -115,6 +115,13 @@ int node_command(const NodeOptions& opt) {
   DomainLock lock = DomainLock::share(opt.domain_id);
   // What `nmg report` reads with the outputs, from every node alike.
   std::ofstream(out + "/scenario.yaml") << resolved_yaml_text(opt.scenario_path);
+  // An earlier run's files that this node reads back at the end: a process that fails
+  // before it writes its own must not be judged by them. The others' files are theirs.
+  fs::remove(recording::events_path(out, who));
+  if (who.role == Role::Plant) {
+    fs::remove(out + "/progress.json");
+    fs::remove(out + "/summary.json");
+  }
 
   NodeValues values;
   values.run.bin_dir = opt.bin_dir;
