@@ -60,6 +60,11 @@ void KluSolver::solve_in_place(std::span<double> rhs) { klu_->fixed.solve_in_pla
 
 void KluSolver::klu_solve_in_place(std::span<double> rhs) { klu_->solve_in_place(rhs.data()); }
 
+std::size_t KluSolver::factor_nonzeros() const {
+  const klu_numeric* n = klu_->numeric();
+  return n == nullptr ? 0 : static_cast<std::size_t>(n->lnz + n->unz + n->nzoff);
+}
+
 double KluSolver::condition_estimate() {
   return klu_->condition_estimate(system_.col_ptr_data(), system_.values_data());
 }

@@ -101,6 +101,7 @@ void Simulation::factor_checked(bool first) {
                               " (a floating node or a loop of ideal sources?)");
   }
   stats_.rcond = solver_->rcond();
+  stats_.factor_nonzeros = solver_->factor_nonzeros();
 }
 
 void Simulation::initialize_zero_state() {

@@ -6,6 +6,7 @@
 // (errors.hpp): a zero pivot, naming the column, or a reciprocal condition estimate below
 // the threshold.
 
+#include <cstddef>
 #include <memory>
 #include <span>
 
@@ -39,6 +40,9 @@ class KluSolver {
   /// klu_condest of the current factors: 1-norm condition estimate (costs a few solves).
   double condition_estimate();
   double rcond() const { return rcond_; }
+  /// Entries of the current factors: KLU's lnz + unz + nzoff (L and U each with the diagonal,
+  /// F the off-diagonal blocks), what the solve reads. 0 before the first factorization.
+  std::size_t factor_nonzeros() const;
 
   /// Column KLU found singular, or -1. Set before SingularMatrixError is thrown.
   int singular_column() const { return singular_col_; }

@@ -64,6 +64,7 @@ struct SolverStats {
   double condition_1norm = 0.0; ///< klu_condest at finalize
   int unknowns = 0;
   std::size_t nonzeros = 0;
+  std::size_t factor_nonzeros = 0;  ///< entries of the current L, U and F (KluSolver::factor_nonzeros)
 };
 
 class Simulation {
