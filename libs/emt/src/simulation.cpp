@@ -1,6 +1,7 @@
 #include "nmg/emt/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -183,10 +184,17 @@ void Simulation::solve_and_advance(double t_end_s) {
 }
 
 void Simulation::check_finite(double t_end_s) const {
-  // One sum: a NaN or infinity anywhere makes it non-finite; the search runs only then.
-  double sum = 0.0;
-  for (double v : buffer_) sum += v;
-  if (std::isfinite(sum)) return;
+  // One sum: a NaN or infinity anywhere makes it non-finite; the search runs only then. Four
+  // partial sums, because one chain of dependent additions costs an addition's latency per
+  // unknown (perf: 2.9 % of the plant's step, 1.0 % with four).
+  std::array<double, 4> partial{};
+  const std::size_t n = buffer_.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (std::size_t j = 0; j < 4; ++j) partial[j] += buffer_[i + j];
+  }
+  for (; i < n; ++i) partial[0] += buffer_[i];
+  if (std::isfinite((partial[0] + partial[1]) + (partial[2] + partial[3]))) return;
   for (std::size_t k = 1; k < buffer_.size(); ++k) {
     if (!std::isfinite(buffer_[k])) {
       const auto u = static_cast<UnknownIndex>(k - 1);

@@ -6,7 +6,11 @@
 namespace nmg::emt_plant {
 
 SlidingPhasors::SlidingPhasors(std::size_t channels, std::size_t cycle, double omega_step_rad)
-    : cycle_(cycle), omega_step_rad_(omega_step_rad), ring_(channels * cycle, 0.0), sums_(channels, 0.0) {}
+    : channels_(channels),
+      cycle_(cycle),
+      omega_step_rad_(omega_step_rad),
+      ring_(channels * cycle, 0.0),
+      sums_(channels, 0.0) {}
 
 void SlidingPhasors::begin_step(std::int64_t step_index) {
   rotation_ =

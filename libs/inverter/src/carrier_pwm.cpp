@@ -24,15 +24,21 @@ double on_time_in_period(double m, double u) {
 }
 }  // namespace
 
-double TriangleCarrier::on_fraction(double m, double t0_s, double t1_s) const {
-  m = std::clamp(m, -1.0, 1.0);
+TriangleCarrier::Step TriangleCarrier::locate(double t0_s, double t1_s) const {
   const double k0 = std::floor(t0_s / period_s_);
   const double k1 = std::floor(t1_s / period_s_);
   // Phases in [0, 1]; floor can land one period off at an exact boundary, clamp keeps H valid.
-  const double u0 = std::clamp((t0_s - k0 * period_s_) / period_s_, 0.0, 1.0);
-  const double u1 = std::clamp((t1_s - k1 * period_s_) / period_s_, 0.0, 1.0);
-  const double on_periods = (k1 - k0) * 0.5 * (1.0 + m) + on_time_in_period(m, u1) - on_time_in_period(m, u0);
-  return std::clamp(on_periods * period_s_ / (t1_s - t0_s), 0.0, 1.0);
+  return {.whole_periods = k1 - k0,
+          .u0 = std::clamp((t0_s - k0 * period_s_) / period_s_, 0.0, 1.0),
+          .u1 = std::clamp((t1_s - k1 * period_s_) / period_s_, 0.0, 1.0),
+          .length_s = t1_s - t0_s};
+}
+
+double TriangleCarrier::on_fraction(double m, const Step& step) const {
+  m = std::clamp(m, -1.0, 1.0);
+  const double on_periods =
+      step.whole_periods * 0.5 * (1.0 + m) + on_time_in_period(m, step.u1) - on_time_in_period(m, step.u0);
+  return std::clamp(on_periods * period_s_ / step.length_s, 0.0, 1.0);
 }
 
 }  // namespace nmg::inverter

@@ -71,8 +71,10 @@ void GridFormingInverter::before_step(double t_s) {
   if (model_ == BridgeModel::averaged) {
     for (int k = 0; k < 3; ++k) e[k] = std::clamp(m_abc_[k], -1.0, 1.0) * half_v_dc;
   } else {
-    const double t0 = step_index * step_s_, t1 = (step_index + 1.0) * step_s_;
-    for (int k = 0; k < 3; ++k) e[k] = (2.0 * carrier_.on_fraction(m_abc_[k], t0, t1) - 1.0) * half_v_dc;
+    // The step located on the carrier once for the three legs: before_step was 4.6 % of the
+    // plant's switching step (perf), mostly these divisions done per leg.
+    const TriangleCarrier::Step step = carrier_.locate(step_index * step_s_, (step_index + 1.0) * step_s_);
+    for (int k = 0; k < 3; ++k) e[k] = (2.0 * carrier_.on_fraction(m_abc_[k], step) - 1.0) * half_v_dc;
   }
   h_.bridge->set_step_average_voltage(e);
 }

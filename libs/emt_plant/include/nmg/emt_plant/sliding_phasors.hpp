@@ -21,7 +21,7 @@ class SlidingPhasors {
   // The rotation exp(-j omega t_k) of this step (step_index is the simulation's).
   void begin_step(std::int64_t step_index);
   void push(std::size_t channel, double x) {
-    std::complex<double>& oldest = ring_[channel * cycle_ + next_];
+    std::complex<double>& oldest = ring_[next_ * channels_ + channel];
     const std::complex<double> newest = x * rotation_;
     sums_[channel] += newest - oldest;
     oldest = newest;
@@ -33,10 +33,14 @@ class SlidingPhasors {
   std::size_t cycle() const { return cycle_; }
 
  private:
+  std::size_t channels_;
   std::size_t cycle_;
   double omega_step_rad_;
   std::complex<double> rotation_ = 1.0;
-  std::vector<std::complex<double>> ring_;  // per channel, the last cycle's x_k exp(-j omega t_k)
+  // The last cycle's x_k exp(-j omega t_k), step-major: one step's channels are contiguous, so
+  // a step touches a few cache lines rather than one line (and page) per channel of a
+  // ring of megabytes.
+  std::vector<std::complex<double>> ring_;
   std::vector<std::complex<double>> sums_;  // per channel
   std::size_t next_ = 0;
 };

@@ -22,9 +22,18 @@ class TriangleCarrier {
   double period_s() const { return period_s_; }
   /// Carrier value at t (for tests and plots).
   double value(double t_s) const;
+  /// A step [t0, t1] located on the carrier: whole periods between its ends and their phases.
+  /// It does not depend on the modulation, so the legs of one bridge share it.
+  struct Step {
+    double whole_periods;  // floor(t1 / T) - floor(t0 / T)
+    double u0, u1;         // phases of t0 and t1 in [0, 1]
+    double length_s;       // t1 - t0
+  };
+  Step locate(double t0_s, double t1_s) const;
   /// Fraction of [t0, t1] (t1 > t0) during which the leg is on the positive rail, for a
   /// modulation m held over the interval (clamped to [-1, 1]).
-  double on_fraction(double m, double t0_s, double t1_s) const;
+  double on_fraction(double m, double t0_s, double t1_s) const { return on_fraction(m, locate(t0_s, t1_s)); }
+  double on_fraction(double m, const Step& step) const;
 
  private:
   double period_s_;
