@@ -1,7 +1,8 @@
 // EMT plant alone, fixed references (omega nominal, V nominal, delta 0), black start:
 //  1. the EMT step with 7 inverters (averaged 20 us, switching 5 us) as a ratio to one bare
 //     klu_solve of the same matrix, and the solve specialised to the fixed pattern (the one the
-//     step uses, nmg/sparse/fixed_pattern_lu.hpp) as a ratio to klu_solve;
+//     step uses, nmg/sparse/fixed_pattern_lu.hpp) as a ratio to klu_solve, in the thread's CPU
+//     time (robust to the shared machine's load);
 //  2. the step that applies or clears a short against an ordinary step;
 //  3. wall time of `seconds` simulated (default 10) with the averaged bridge at 20 us and the
 //     switching bridge at 5 us, and the real-time factor = simulated / wall seconds (> 1:
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "nmg/emt_plant/emt_plant_model.hpp"
+#include "cpu_time.h"
 #include "klu_bench_cases.h"
 
 namespace nmg::emt_plant::bench {
@@ -68,21 +70,9 @@ void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t
               wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
 }
 
-// Mean wall time per call of f, in microseconds.
-template <class F>
-double microseconds_per_call(F&& f, int calls) {
-  const Clock::time_point t0 = Clock::now();
-  for (int k = 0; k < calls; ++k) f();
-  return seconds_since(t0) / calls * 1e6;
-}
-
-double median_of(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-// Medians over 7 rounds; the rounds alternate between the three cases, so a burst of load on
-// the shared machine hits all of them alike.
+// Medians over 7 rounds of the thread's CPU time (being descheduled by the other jobs of the
+// shared machine does not count); the rounds alternate between the three cases, so a burst of
+// load hits all of them alike.
 void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_t step_ns) {
   EmtPlantModel plant(config(bridge, step_ns));
   fixed_references(plant);
@@ -94,14 +84,15 @@ void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_
   double sink = 0.0;
   std::vector<double> step_us, klu_us, fixed_us;
   for (int round = 0; round < 7; ++round) {
-    step_us.push_back(microseconds_per_call(
+    step_us.push_back(nmg::bench::cpu_microseconds_per_call(
                           [&] { plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns); }, 20) /
                       static_cast<double>(steps_per_period));
-    klu_us.push_back(microseconds_per_call([&] { sink += klu.solve()[0]; }, solves));
-    fixed_us.push_back(microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, solves));
+    klu_us.push_back(nmg::bench::cpu_microseconds_per_call([&] { sink += klu.solve()[0]; }, solves));
+    fixed_us.push_back(nmg::bench::cpu_microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, solves));
   }
-  const double step = median_of(step_us), bare = median_of(klu_us), fixed = median_of(fixed_us);
-  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros; median of 7 rounds): EMT step %.2f us, bare "
+  const double step = nmg::bench::median_of(step_us), bare = nmg::bench::median_of(klu_us);
+  const double fixed = nmg::bench::median_of(fixed_us);
+  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros; CPU time, median of 7 rounds): EMT step %.2f us, bare "
               "klu_solve %.2f us, fixed-pattern solve %.2f us: EMT step / klu_solve %.2f, fixed-pattern solve / "
               "klu_solve %.2f%s\n",
               name, static_cast<long long>(step_ns / 1000), plant.simulation().stats().unknowns,
@@ -173,7 +164,7 @@ void fault_event_case() {
     plant.advance(t, t + 20'000);
     (event ? event_us : normal_us).push_back(seconds_since(t0) * 1e6);
   }
-  const double e = median_of(event_us), n = median_of(normal_us);
+  const double e = nmg::bench::median_of(event_us), n = nmg::bench::median_of(normal_us);
   std::printf("short applied or cleared (%zu events): step %.2f us, ordinary step %.2f us: ratio %.2f\n",
               event_us.size(), e, n, e / n);
 }

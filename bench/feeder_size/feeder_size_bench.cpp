@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -24,10 +23,14 @@
 #include "nmg/feeder/steady_state.hpp"
 #include "nmg/network/opendss_reader.hpp"
 #include "nmg/powerflow/powerflow.hpp"
+#include "cpu_time.h"
 #include "klu_bench_cases.h"
 
 namespace nmg::feeder::bench {
 namespace {
+
+using nmg::bench::cpu_microseconds_per_call;
+using nmg::bench::median_of;
 
 constexpr double kStep_s = 20e-6;  // the plant's averaged-model step (as bench/feeder)
 constexpr double kMinRcond = 1e-14;
@@ -55,25 +58,6 @@ struct Row {
   double step_us = 0.0, klu_us = 0.0, fixed_us = 0.0;
 };
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-// Mean CPU time per call of f, in microseconds.
-template <class F>
-double microseconds_per_call(F&& f, int calls) {
-  const double t0 = thread_cpu_s();
-  for (int k = 0; k < calls; ++k) f();
-  return (thread_cpu_s() - t0) / calls * 1e6;
-}
-
-double median_of(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 // The feeder's EMT simulation in the phasor steady state of the same circuit.
 std::unique_ptr<emt::Simulation> grid_connected(const network::Network& net, AssembledCircuit& circuit) {
   const powerflow::PowerFlowResult pf =
@@ -95,9 +79,9 @@ Row measure(const FeederCase& feeder, int rounds) {
   double sink = 0.0;
   std::vector<double> step_us, klu_us, fixed_us;
   for (int round = 0; round < rounds; ++round) {
-    step_us.push_back(microseconds_per_call([&] { sim->step(); }, kCallsPerRound));
-    klu_us.push_back(microseconds_per_call([&] { sink += klu.solve()[0]; }, kCallsPerRound));
-    fixed_us.push_back(microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, kCallsPerRound));
+    step_us.push_back(cpu_microseconds_per_call([&] { sim->step(); }, kCallsPerRound));
+    klu_us.push_back(cpu_microseconds_per_call([&] { sink += klu.solve()[0]; }, kCallsPerRound));
+    fixed_us.push_back(cpu_microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, kCallsPerRound));
   }
   if (!std::isfinite(sink + sim->solution()[0])) std::printf("(non-finite solution in %s)\n", feeder.name);
   row.nodes = sim->circuit().node_count();

@@ -11,7 +11,7 @@
 // reload after klu_refactor (same pattern) does not allocate.
 //
 // Solve order, for A x = b with (R^-1 A)(P, Q) = L U + F (KLU's block triangular form):
-//   y[k] = b[P[k]] / Rs[k];
+//   y[k] = b[P[k]] / Rs[k] (the gather, then the divisions two at a time);
 //   for each diagonal block, last to first: L forward (columns ascending), U backward
 //   (columns descending, divide by the pivot), then the block's columns of F (ascending);
 //   x[Q[k]] = y[k].
@@ -21,6 +21,7 @@
 #include <klu.h>
 
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace nmg::sparse {
@@ -38,7 +39,8 @@ class FixedPatternLu {
     double* __restrict y = y_.data();
     const int* __restrict p = row_perm_.data();
     const double* __restrict rs = row_scale_.data();
-    for (int k = 0; k < n_; ++k) y[k] = b[p[k]] / rs[k];
+    for (int k = 0; k < n_; ++k) y[k] = b[p[k]];
+    scale_rows(y, rs);
     const int* __restrict rows = rows_.data();
     const double* __restrict values = values_.data();
     int e = 0;
@@ -68,6 +70,21 @@ class FixedPatternLu {
   };
   void add_column(int pivot, bool divide, double diag, const int* rows, const double* values, int begin, int end,
                   int skip_row);
+  // y[k] /= rs[k], two quotients per instruction (GCC's vector extension; SSE2 divpd on x86-64):
+  // the scaling's n independent divisions are throughput-bound, and each quotient is the same
+  // correctly rounded division as one at a time.
+  void scale_rows(double* __restrict y, const double* __restrict rs) const {
+    using Double2 = double __attribute__((vector_size(2 * sizeof(double))));
+    int k = 0;
+    for (; k + 2 <= n_; k += 2) {
+      Double2 num, den;
+      std::memcpy(&num, y + k, sizeof num);
+      std::memcpy(&den, rs + k, sizeof den);
+      num /= den;
+      std::memcpy(y + k, &num, sizeof num);
+    }
+    if (k < n_) y[k] /= rs[k];
+  }
 
   int n_ = 0;
   std::vector<int> row_perm_, col_perm_;  // KLU's P (Pnum) and Q
