@@ -49,12 +49,17 @@ void fixed_references(EmtPlantModel& plant) {
                          .delta_rad = 0.0});
 }
 
-// Whole control periods covering `seconds`; returns the wall time of the stepping alone.
-double run_periods(EmtPlantModel& plant, double seconds) {
+struct Elapsed {
+  double wall_s, cpu_s;
+};
+
+// Whole control periods covering `seconds`; returns the wall and CPU time of the stepping alone.
+Elapsed run_periods(EmtPlantModel& plant, double seconds) {
   const auto periods = static_cast<std::int64_t>(std::ceil(seconds * 1e9 / kControlPeriod_ns));
   const Clock::time_point t0 = Clock::now();
+  const double cpu0 = nmg::bench::thread_cpu_s();
   for (std::int64_t k = 0; k < periods; ++k) plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns);
-  return seconds_since(t0);
+  return {seconds_since(t0), nmg::bench::thread_cpu_s() - cpu0};
 }
 
 void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t step_ns, double seconds) {
@@ -62,12 +67,13 @@ void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t
   EmtPlantModel plant(config(bridge, step_ns));
   const double build_s = seconds_since(t0);
   fixed_references(plant);
-  const double wall_s = run_periods(plant, seconds);
+  const Elapsed t = run_periods(plant, seconds);
   const double simulated_s = static_cast<double>(plant.time_ns()) * 1e-9;
-  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall (build %.3f s): "
+  // CPU time too: on the shared machine the wall time includes waiting for a core.
+  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall, %.3f s CPU (build %.3f s): "
               "real-time factor (simulated / wall) %.3f, %.2f us/step\n",
-              name, static_cast<long long>(step_ns / 1000), simulated_s, wall_s, build_s, simulated_s / wall_s,
-              wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
+              name, static_cast<long long>(step_ns / 1000), simulated_s, t.wall_s, t.cpu_s, build_s,
+              simulated_s / t.wall_s, t.wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
 }
 
 // Medians over 7 rounds of the thread's CPU time (being descheduled by the other jobs of the
@@ -92,12 +98,12 @@ void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_
   }
   const double step = nmg::bench::median_of(step_us), bare = nmg::bench::median_of(klu_us);
   const double fixed = nmg::bench::median_of(fixed_us);
-  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros; CPU time, median of 7 rounds): EMT step %.2f us, bare "
+  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros, %zu factor entries; CPU time, median of 7 rounds): EMT step %.2f us, bare "
               "klu_solve %.2f us, fixed-pattern solve %.2f us: EMT step / klu_solve %.2f, fixed-pattern solve / "
               "klu_solve %.2f%s\n",
               name, static_cast<long long>(step_ns / 1000), plant.simulation().stats().unknowns,
-              plant.simulation().stats().nonzeros, step, bare, fixed, step / bare, fixed / bare,
-              sink == 12345.678 ? " " : "");
+              plant.simulation().stats().nonzeros, plant.simulation().stats().factor_nonzeros, step, bare, fixed,
+              step / bare, fixed / bare, sink == 12345.678 ? " " : "");
 }
 
 // What callgrind measures (--toggle-collect='*profiled_periods*'): whole control periods.
