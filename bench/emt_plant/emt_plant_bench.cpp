@@ -1,7 +1,8 @@
 // EMT plant alone, fixed references (omega nominal, V nominal, delta 0), black start:
 //  1. the EMT step with 7 inverters (averaged 20 us, switching 5 us) as a ratio to one bare
 //     klu_solve of the same matrix, and the solve specialised to the fixed pattern (the one the
-//     step uses, nmg/sparse/fixed_pattern_lu.hpp) as a ratio to klu_solve;
+//     step uses, nmg/sparse/fixed_pattern_lu.hpp) as a ratio to klu_solve, in the thread's CPU
+//     time (robust to the shared machine's load);
 //  2. the step that applies or clears a short against an ordinary step;
 //  3. wall time of `seconds` simulated (default 10) with the averaged bridge at 20 us and the
 //     switching bridge at 5 us, and the real-time factor = simulated / wall seconds (> 1:
@@ -22,6 +23,7 @@
 
 #include "nmg/emt_plant/emt_plant_model.hpp"
 #include "nmg/scenario/layout_loader.h"
+#include "cpu_time.h"
 #include "klu_bench_cases.h"
 
 namespace nmg::emt_plant::bench {
@@ -49,12 +51,17 @@ void fixed_references(EmtPlantModel& plant) {
                          .delta_rad = 0.0});
 }
 
-// Whole control periods covering `seconds`; returns the wall time of the stepping alone.
-double run_periods(EmtPlantModel& plant, double seconds) {
+struct Elapsed {
+  double wall_s, cpu_s;
+};
+
+// Whole control periods covering `seconds`; returns the wall and CPU time of the stepping alone.
+Elapsed run_periods(EmtPlantModel& plant, double seconds) {
   const auto periods = static_cast<std::int64_t>(std::ceil(seconds * 1e9 / kControlPeriod_ns));
   const Clock::time_point t0 = Clock::now();
+  const double cpu0 = nmg::bench::thread_cpu_s();
   for (std::int64_t k = 0; k < periods; ++k) plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns);
-  return seconds_since(t0);
+  return {seconds_since(t0), nmg::bench::thread_cpu_s() - cpu0};
 }
 
 void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t step_ns, double seconds) {
@@ -62,29 +69,18 @@ void real_time_case(const char* name, inverter::BridgeModel bridge, std::int64_t
   EmtPlantModel plant(config(bridge, step_ns));
   const double build_s = seconds_since(t0);
   fixed_references(plant);
-  const double wall_s = run_periods(plant, seconds);
+  const Elapsed t = run_periods(plant, seconds);
   const double simulated_s = static_cast<double>(plant.time_ns()) * 1e-9;
-  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall (build %.3f s): "
+  // CPU time too: on the shared machine the wall time includes waiting for a core.
+  std::printf("%-10s h = %2lld us: %.3f s simulated in %.3f s wall, %.3f s CPU (build %.3f s): "
               "real-time factor (simulated / wall) %.3f, %.2f us/step\n",
-              name, static_cast<long long>(step_ns / 1000), simulated_s, wall_s, build_s, simulated_s / wall_s,
-              wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
+              name, static_cast<long long>(step_ns / 1000), simulated_s, t.wall_s, t.cpu_s, build_s,
+              simulated_s / t.wall_s, t.wall_s / static_cast<double>(plant.simulation().step_index()) * 1e6);
 }
 
-// Mean wall time per call of f, in microseconds.
-template <class F>
-double microseconds_per_call(F&& f, int calls) {
-  const Clock::time_point t0 = Clock::now();
-  for (int k = 0; k < calls; ++k) f();
-  return seconds_since(t0) / calls * 1e6;
-}
-
-double median_of(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-// Medians over 7 rounds; the rounds alternate between the three cases, so a burst of load on
-// the shared machine hits all of them alike.
+// Medians over 7 rounds of the thread's CPU time (being descheduled by the other jobs of the
+// shared machine does not count); the rounds alternate between the three cases, so a burst of
+// load hits all of them alike.
 void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_t step_ns) {
   EmtPlantModel plant(config(bridge, step_ns));
   fixed_references(plant);
@@ -96,19 +92,20 @@ void step_ratio_case(const char* name, inverter::BridgeModel bridge, std::int64_
   double sink = 0.0;
   std::vector<double> step_us, klu_us, fixed_us;
   for (int round = 0; round < 7; ++round) {
-    step_us.push_back(microseconds_per_call(
+    step_us.push_back(nmg::bench::cpu_microseconds_per_call(
                           [&] { plant.advance(plant.time_ns(), plant.time_ns() + kControlPeriod_ns); }, 20) /
                       static_cast<double>(steps_per_period));
-    klu_us.push_back(microseconds_per_call([&] { sink += klu.solve()[0]; }, solves));
-    fixed_us.push_back(microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, solves));
+    klu_us.push_back(nmg::bench::cpu_microseconds_per_call([&] { sink += klu.solve()[0]; }, solves));
+    fixed_us.push_back(nmg::bench::cpu_microseconds_per_call([&] { sink += klu.solve_fixed_pattern()[0]; }, solves));
   }
-  const double step = median_of(step_us), bare = median_of(klu_us), fixed = median_of(fixed_us);
-  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros; median of 7 rounds): EMT step %.2f us, bare "
+  const double step = nmg::bench::median_of(step_us), bare = nmg::bench::median_of(klu_us);
+  const double fixed = nmg::bench::median_of(fixed_us);
+  std::printf("7 inverters, %s %lld us (%d unknowns, %zu nonzeros, %zu factor entries; CPU time, median of 7 rounds): EMT step %.2f us, bare "
               "klu_solve %.2f us, fixed-pattern solve %.2f us: EMT step / klu_solve %.2f, fixed-pattern solve / "
               "klu_solve %.2f%s\n",
               name, static_cast<long long>(step_ns / 1000), plant.simulation().stats().unknowns,
-              plant.simulation().stats().nonzeros, step, bare, fixed, step / bare, fixed / bare,
-              sink == 12345.678 ? " " : "");
+              plant.simulation().stats().nonzeros, plant.simulation().stats().factor_nonzeros, step, bare, fixed,
+              step / bare, fixed / bare, sink == 12345.678 ? " " : "");
 }
 
 // What callgrind measures (--toggle-collect='*profiled_periods*'): whole control periods.
@@ -175,7 +172,7 @@ void fault_event_case() {
     plant.advance(t, t + 20'000);
     (event ? event_us : normal_us).push_back(seconds_since(t0) * 1e6);
   }
-  const double e = median_of(event_us), n = median_of(normal_us);
+  const double e = nmg::bench::median_of(event_us), n = nmg::bench::median_of(normal_us);
   std::printf("short applied or cleared (%zu events): step %.2f us, ordinary step %.2f us: ratio %.2f\n",
               event_us.size(), e, n, e / n);
 }
