@@ -49,19 +49,8 @@ ProcessId selected_process(const NodeOptions& opt) {
   return {opt.process == "agent" ? Role::Agent : Role::Relay, static_cast<std::uint16_t>(*opt.id)};
 }
 
-// What a lone node cannot carry out without `nmg run`'s launcher.
-void refuse_what_needs_the_launcher(const Scenario& s, const NodeOptions& opt) {
-  if (s.security.enabled) {
-    throw InputError(s.source_file, "security.enabled",
-                     "a secure run's keys and certificates are made by `nmg run`'s launcher: not with `nmg node`");
-  }
-  if (!s.faults.processes.empty()) {
-    throw InputError(s.source_file, "faults",
-                     "kills, pauses and restarts are carried out by `nmg run`'s launcher: not with `nmg node`");
-  }
-  if (!s.faults.wire.empty()) {
-    throw InputError(s.source_file, "faults", "a fault with `wire: true` needs test hosts (`nmg run --hosts netns`)");
-  }
+// The node's own options: --peers and --address together, a unicast address, no profiles then.
+void check_node_transport(const Scenario& s, const NodeOptions& opt) {
   if (opt.peers.empty() != opt.address.empty()) {
     throw InputError("nmg node", opt.peers.empty() ? "--address" : "--peers",
                      "--peers and --address go together: the machines of the run, and this machine's own address "
@@ -74,6 +63,24 @@ void refuse_what_needs_the_launcher(const Scenario& s, const NodeOptions& opt) {
     throw InputError(s.source_file, "dds.profiles_xml", "--peers sets the node's own transports: not with profiles");
   }
 }
+
+}  // namespace
+
+void refuse_what_needs_the_launcher(const Scenario& s) {
+  if (s.security.enabled) {
+    throw InputError(s.source_file, "security.enabled",
+                     "a secure run's keys and certificates are made by `nmg run`'s launcher: not with `nmg node`");
+  }
+  if (!s.faults.processes.empty()) {
+    throw InputError(s.source_file, "faults",
+                     "kills, pauses and restarts are carried out by `nmg run`'s launcher: not with `nmg node`");
+  }
+  if (!s.faults.wire.empty()) {
+    throw InputError(s.source_file, "faults", "a fault with `wire: true` needs test hosts (`nmg run --hosts netns`)");
+  }
+}
+
+namespace {
 
 struct LastEvents {
   bool startup_failed = false;
@@ -100,7 +107,8 @@ int node_command(const NodeOptions& opt) {
   const ProcessId who = selected_process(opt);
   Scenario s = load_scenario(opt.scenario_path);
   models::check_models(s);
-  refuse_what_needs_the_launcher(s, opt);
+  refuse_what_needs_the_launcher(s);
+  check_node_transport(s, opt);
   const LaunchPlan plan = make_launch_plan(s);
   const std::string name = to_string(who);
   const LaunchEntry* entry = find_entry(plan, name);

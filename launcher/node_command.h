@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "nmg/scenario/scenario.h"
+
 namespace nmg::launcher {
 
 struct NodeOptions {
@@ -29,5 +31,9 @@ struct NodeOptions {
 // Exit code: the process's own (0 completed; 1 failed, did not find its peers
 // within the start-up timeout, or stopped); InputError (exit 2) propagates.
 int node_command(const NodeOptions& opt);
+
+// InputError (exit 2) for a scenario a lone node cannot run: secure runs, scheduled process
+// faults, wire faults. `nmg plan` refuses the same before it prints a command.
+void refuse_what_needs_the_launcher(const Scenario& s);
 
 }  // namespace nmg::launcher

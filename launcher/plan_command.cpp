@@ -6,6 +6,7 @@
 
 #include "hosts_file.h"
 #include "launch_plan.h"
+#include "node_command.h"
 #include "node_plan.h"
 #include "nmg/core/input_error.h"
 #include "nmg/dds/writer_owner.h"
@@ -17,6 +18,11 @@ namespace nmg::launcher {
 int plan_command(const PlanOptions& opt) {
   const Scenario s = load_scenario(opt.scenario_path);
   models::check_models(s);
+  refuse_what_needs_the_launcher(s);
+  // Every printed command carries --peers, which sets the transports itself.
+  if (!s.dds.profiles_xml.empty()) {
+    throw InputError(s.source_file, "dds.profiles_xml", "the nodes' --peers set their own transports: not with profiles");
+  }
   const std::optional<int> domain = opt.domain_id ? opt.domain_id : s.dds.domain_id;
   if (!domain) {
     throw InputError(opt.scenario_path, "dds.domain_id", "not set: give the run's domain with --domain");

@@ -87,7 +87,7 @@ cases:
   - {name: LinkOverrideBetweenNonNeighbours, file: scenarios/link_between_strangers.yaml,
      expect: ["communication.links[0]", "IBRs 1 and 7 are not communication neighbours"]}
   - {name: PaperAgentWithoutSetpoints, file: scenarios/paper_agent_without_setpoint.yaml,
-     expect: ["ibrs[3]", "needs p_star_kw and q_star_kvar"]}
+     expect: ["ibrs", "IBR 4 needs p_star_kw and q_star_kvar"]}
 
   # Paper agent parameters that would silently break the scheme
   - {name: ConsensusAgeLimitWithinTcom, file: scenarios/consensus_age_within_tcom.yaml,

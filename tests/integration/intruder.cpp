@@ -6,6 +6,8 @@
 //   consensus reads nmg/measurement/<ibr> and writes a marker Omega (omega
 //             as omega_secondary_rad_s) on nmg/consensus/<ibr> every ms;
 //   listen    only reads nmg/measurement/<ibr>.
+//   status    reads nmg/measurement/<ibr> and says, every 10 ms on the shared
+//             nmg/process_status, that agent <ibr> failed (PROCESS_FAILED).
 // With a security folder and a name it authenticates with that identity
 // (participant_security.h), else it joins unauthenticated.
 //   intruder DOMAIN IBR OMEGA_RAD_S V_PEAK_V [command|consensus|listen [SECURITY_DIR NAME]]
@@ -61,7 +63,7 @@ fdds::Topic* topic(fdds::DomainParticipant* p, const std::string& name) {
 
 int main(int argc, char** argv) {
   if (argc != 5 && argc != 6 && argc != 8) {
-    std::fprintf(stderr, "usage: intruder DOMAIN IBR OMEGA_RAD_S V_PEAK_V [command|consensus|listen [SECURITY_DIR NAME]]\n");
+    std::fprintf(stderr, "usage: intruder DOMAIN IBR OMEGA_RAD_S V_PEAK_V [command|consensus|listen|status [SECURITY_DIR NAME]]\n");
     return 2;
   }
   const int domain = std::atoi(argv[1]);
@@ -97,7 +99,15 @@ int main(int argc, char** argv) {
   rq.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   fdds::DataReader* reader = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(in_topic, rq);
   fdds::DataWriter* writer = nullptr;
-  if (mode != "listen") {
+  const bool status = mode == "status";
+  if (status) {
+    fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
+    wq.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    wq.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;  // the run's readers of it are (qos.cpp, State)
+    writer = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
+                 ->create_datawriter(topic<nmg::msg::ProcessStatusPubSubType>(p, "nmg/process_status"), wq);
+    if (!writer) return 1;
+  } else if (mode != "listen") {
     fdds::Topic* out_topic = commands ? topic<nmg::msg::CommandPubSubType>(p, "nmg/command/" + n)
                                       : topic<nmg::msg::ConsensusPubSubType>(p, "nmg/consensus/" + n);
     fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
@@ -139,6 +149,16 @@ int main(int argc, char** argv) {
     } else {
       while (reader->take_next_sample(&measurement, &info) == ReturnCode_t::RETCODE_OK) {
         if (info.valid_data) tick = measurement.header().tick();
+      }
+      if (status) {
+        nmg::msg::ProcessStatus failed;
+        failed.role(nmg::msg::ROLE_AGENT);
+        failed.id(ibr);
+        failed.state(nmg::msg::PROCESS_FAILED);
+        failed.detail("forged");
+        if (writer->write(&failed)) ++written;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        continue;
       }
       if (writer) {
         stamp(marker.header());

@@ -136,6 +136,17 @@ TEST(NodeRun, ABadHostsFileExitsTwoNamingTheFileAndTheProcess) {
   EXPECT_NE(no_such.stderr_text.find("agent9"), std::string::npos) << no_such.stderr_text;
 }
 
+// What every node would refuse (here a secure run, whose keys only `nmg run` makes), the plan
+// refuses before it prints a command.
+TEST(NodeRun, APlanForAScenarioNoNodeCanRunExitsTwo) {
+  const std::string dir = fresh_dir("node_plan_secure");
+  const std::string secure = scenario_extending(kStandin, "secure_standin.yaml", "security: {enabled: true}\n");
+  const Finished f = run_nmg({"plan", secure, "--hosts", write_file(dir, "hosts.yaml", hosts_yaml_on(kStandin, "10.0.0.2")),
+                              "--domain", "5"});
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_NE(f.stderr_text.find("security.enabled"), std::string::npos) << f.stderr_text;
+}
+
 TEST(NodeRun, ALoneAgentWithoutPeersGivesUpWithinItsTimeoutAndLeavesNothing) {
   const std::string out = fresh_dir("node_lone_agent");
   const launcher::DomainLock lock = held_domain();

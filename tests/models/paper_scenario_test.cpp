@@ -163,7 +163,7 @@ void expect_input_error(const std::string& path, const std::string& field, const
 TEST(PaperScenario, BadModelSectionsNameTheFieldAndTheProblem) {
   expect_input_error(variant("bridge: switching", "bridge: swiching"), "plant.emt.bridge", "averaged or switching");
   expect_input_error(variant("ieee123/IEEE123Master.dss", "ieee123/missing.dss"), "plant.emt.feeder", "does not exist");
-  expect_input_error(variant("{id: 1, p_star_kw: 380.4, q_star_kvar: 210.4}", "{id: 1}"), "ibrs[0]", "p_star_kw");
+  expect_input_error(variant("{id: 1, p_star_kw: 380.4, q_star_kvar: 210.4}", "{id: 1}"), "ibrs", "IBR 1 needs p_star_kw");
   expect_input_error(variant("kappa_s: 0.1", "kapa_s: 0.1"), "agents.paper.dapi.kapa_s", "unknown field");
 }
 

@@ -79,7 +79,7 @@ communication: {graph: explicit, edges: [[c, a], [a, b]]}
   EXPECT_EQ(s.ibrs[1].rating_va, 7.5e5);
 }
 
-TEST(LayoutScenario, ARelativeLayoutIsTakenFromTheScenariosFolderAndSurvivesTheResolvedCopy) {
+TEST(LayoutScenario, ARelativeLayoutIsTakenFromTheScenariosFolder) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "layout_here";
   std::filesystem::create_directories(dir / "sub");
   std::filesystem::copy_file(kLayout, dir / "sub" / "l.yaml", std::filesystem::copy_options::overwrite_existing);

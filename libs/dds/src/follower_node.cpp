@@ -93,7 +93,10 @@ void FollowerNode::leave(int code, const std::string& kind, const std::string& d
   // A failure mid-run tells the plant, which drops this process at once: with
   // no launcher to report the exit (`nmg node`, docs/deployment.md) it would
   // otherwise wait for the stall timeout, since an orderly exit loses no lease.
-  if (code != 0 && active_) status_.publish(msg::PROCESS_FAILED, kind + ": " + detail);
+  // Bounded wait for its delivery: a dead plant never acknowledges (chosen: 1 s, a few
+  // retransmissions on a lossy link, and short beside the 20 s stall timeout it saves).
+  constexpr std::int64_t kFailureNoticeWaitNs = 1'000'000'000;
+  if (code != 0 && active_) status_.publish_and_wait(msg::PROCESS_FAILED, kind + ": " + detail, kFailureNoticeWaitNs);
   end_run(code);
 }
 

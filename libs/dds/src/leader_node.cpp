@@ -74,12 +74,14 @@ LeaderNode::LeaderNode(const NodeArgs& args, const Scenario& s, std::unique_ptr<
     command_readers_.push_back(ctx_.reader<msg::CommandPubSubType>(topic, QosClass::TickStream, 1, &answers_,
                                                                    dds::fdds::StatusMask::data_available()));
     command_readers_.back().only_from(ctx_.owner_check({Role::Agent, i.id}, topic, foreign));
+    status_owners_.emplace(ProcessId{Role::Agent, i.id}, ctx_.owner_check({Role::Agent, i.id}, dds::kProcessStatusTopic, foreign));
   }
   for (const auto& b : s.breakers) {
     const std::string topic = dds::breaker_command_topic(b.id);
     breaker_command_readers_.push_back(ctx_.reader<msg::BreakerCommandPubSubType>(
         topic, QosClass::TickStream, 1, &answers_, dds::fdds::StatusMask::data_available()));
     breaker_command_readers_.back().only_from(ctx_.owner_check({Role::Relay, b.id}, topic, foreign));
+    status_owners_.emplace(ProcessId{Role::Relay, b.id}, ctx_.owner_check({Role::Relay, b.id}, dds::kProcessStatusTopic, foreign));
   }
   // Run control and heartbeats are polled every kHousekeepingPeriod rather
   // than waking the plant.
@@ -176,11 +178,14 @@ bool LeaderNode::handle_control_and_liveness() {
     }
   }
   for (const auto& p : watch_.poll_lost()) drop(p, "DDS liveliness lost");
-  status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo&) {
+  status_reader_.take_all([&](const msg::ProcessStatus& st, const dds::fdds::SampleInfo& info) {
     const ProcessId who{static_cast<Role>(st.role()), st.id()};
     if (st.state() == msg::PROCESS_READY && st.detail() == "rejoin") core_.request_rejoin(who);
-    // A follower that failed mid-run (FollowerNode::leave); the plant's own status is not one.
-    if (st.state() == msg::PROCESS_FAILED && (who.role == Role::Agent || who.role == Role::Relay)) {
+    // A follower that failed mid-run (FollowerNode::leave), told by its own writer: another
+    // run's or a stray writer must not drop it (docs/protocol.md, "Who may write").
+    const auto owner = status_owners_.find(who);
+    if (st.state() == msg::PROCESS_FAILED && owner != status_owners_.end() &&
+        owner->second.accepts(info.sample_identity.writer_guid())) {
       drop(who, "it left the run: " + st.detail().to_string());
     }
   });

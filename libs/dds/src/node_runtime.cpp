@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "nmg/core/input_error.h"
+#include "nmg/dds/duration.h"
 #include "nmg/dds/shm_cleanup.h"
 #include "nmg/dds/topics.h"
 #include "nmg/scenario/scenario_loader.h"
@@ -141,6 +142,11 @@ void StatusWriter::publish(msg::ProcessState state, const std::string& detail) {
   st.state(state);
   st.detail(detail.substr(0, 255));
   writer_.publish(st, 0);
+}
+
+void StatusWriter::publish_and_wait(msg::ProcessState state, const std::string& detail, std::int64_t limit_ns) {
+  publish(state, detail);
+  writer_.raw()->wait_for_acknowledgments(duration_of(limit_ns));
 }
 
 RunControlReader::RunControlReader(DdsContext& ctx)

@@ -45,10 +45,11 @@ std::size_t mg_count(const Scenario& s) {
 control::IbrControllerParams paper_controller_params(const Scenario& s, std::uint16_t ibr_id) {
   const std::size_t index = ibr_index(s, ibr_id);
   const IbrConfig& ibr = s.ibrs[index];
-  const std::string at = "ibrs[" + std::to_string(index) + "]";
   if (!ibr.p_star_w || !ibr.q_star_var) {
-    throw InputError(s.source_file, at, "needs p_star_kw and q_star_kvar with agents.model: paper "
-                                        "(the islanded setpoints: the MG's served load, paper Sec. IV)");
+    // Named by id: with a layout, the IBR list is the layout's, not the order the file writes.
+    throw InputError(s.source_file, "ibrs", "IBR " + std::to_string(ibr_id) +
+                                                " needs p_star_kw and q_star_kvar with agents.model: paper "
+                                                "(the islanded setpoints: the MG's served load, paper Sec. IV)");
   }
   const PaperAgentSection section = paper_agent_section(s);
   control::IbrControllerParams p = section.controller;

@@ -8,6 +8,7 @@
 // (plant/main.cpp builds the one the scenario names), so the node framework
 // knows no concrete model.
 #include <chrono>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -76,6 +77,8 @@ class LeaderNode {
   std::vector<dds::Reader<msg::Command>> command_readers_;
   std::vector<dds::Reader<msg::BreakerCommand>> breaker_command_readers_;
   dds::Reader<msg::ProcessStatus> status_reader_;
+  // The status topic is shared; only a follower's own writer may say that it failed.
+  std::map<ProcessId, dds::OwnerCheck> status_owners_;
   recording::CsvRecorder recorder_;
   std::unique_ptr<recording::WaveformRecorder> waveform_recorder_;  // only when the plant records waveforms
   recording::ClosingsFile closings_;

@@ -3,6 +3,7 @@
 // launcher, dying with the launcher, stop signals, the ready
 // handshake and the process status. A node's main is wiring only.
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -46,6 +47,9 @@ class StatusWriter {
  public:
   explicit StatusWriter(DdsContext& ctx);
   void publish(msg::ProcessState state, const std::string& detail);
+  // Publishes, then waits up to `limit_ns` for every matched reader to acknowledge it: for a
+  // last word before the process goes (a lost packet would otherwise go with it).
+  void publish_and_wait(msg::ProcessState state, const std::string& detail, std::int64_t limit_ns);
 
  private:
   Writer<msg::ProcessStatus> writer_;
