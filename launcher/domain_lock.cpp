@@ -14,8 +14,7 @@ namespace {
 constexpr int kFirstDomain = 1;
 constexpr int kLastDomain = 232;
 
-int try_lock(const std::string& dir, int id, int how = LOCK_EX) {
-  const std::string path = dir + "/domain_" + std::to_string(id) + ".lock";
+int try_lock_file(const std::string& path, int how) {
   // Read-only is enough for flock, and opens a lock file another user (root,
   // under its umask) made 0644: runs of different users share the domains.
   // No O_CLOEXEC: the children inherit the lock (domain_lock.h).
@@ -26,6 +25,9 @@ int try_lock(const std::string& dir, int id, int how = LOCK_EX) {
     return -1;
   }
   return fd;
+}
+int try_lock(const std::string& dir, int id, int how = LOCK_EX) {
+  return try_lock_file(dir + "/domain_" + std::to_string(id) + ".lock", how);
 }
 void make_lock_dir(const std::string& lock_dir) {
   std::filesystem::create_directories(lock_dir);
@@ -54,6 +56,16 @@ DomainLock DomainLock::share(int id, const std::string& lock_dir) {
   make_lock_dir(lock_dir);
   const int fd = try_lock(lock_dir, id, LOCK_SH);
   if (fd < 0) throw std::runtime_error("DDS domain " + std::to_string(id) + " is in use by an `nmg run` on this machine");
+  return DomainLock(id, fd);
+}
+
+DomainLock DomainLock::claim_process(int id, const std::string& process, const std::string& lock_dir) {
+  make_lock_dir(lock_dir);
+  const int fd = try_lock_file(lock_dir + "/domain_" + std::to_string(id) + "." + process + ".lock", LOCK_EX);
+  if (fd < 0) {
+    throw std::runtime_error(process + " of DDS domain " + std::to_string(id) +
+                             " runs already in another `nmg node` on this machine");
+  }
   return DomainLock(id, fd);
 }
 

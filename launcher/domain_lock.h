@@ -16,6 +16,9 @@ class DomainLock {
   // nodes of the run on this machine, so that no `nmg run` takes the id
   // while they live; fails while a `nmg run` holds it.
   static DomainLock share(int id, const std::string& lock_dir = "/tmp/nmg-domains");
+  // `nmg node`: one process of the run per machine, exclusively (two nodes of "agent3" would
+  // take the same participant id and write the same files); fails while another holds it.
+  static DomainLock claim_process(int id, const std::string& process, const std::string& lock_dir = "/tmp/nmg-domains");
   ~DomainLock();
   DomainLock(DomainLock&& o) noexcept;
   DomainLock& operator=(DomainLock&&) = delete;

@@ -121,6 +121,7 @@ int node_command(const NodeOptions& opt) {
   if (ec || !fs::is_directory(out)) throw InputError(out, "--out", "cannot create the output folder: " + ec.message());
   // Held by this node and its process; the other nodes on this machine share it.
   DomainLock lock = DomainLock::share(opt.domain_id);
+  const DomainLock only_one = DomainLock::claim_process(opt.domain_id, name);
   // What `nmg report` reads with the outputs, from every node alike.
   std::ofstream(out + "/scenario.yaml") << resolved_yaml_text(opt.scenario_path);
   // An earlier run's files that this node reads back at the end: a process that fails

@@ -119,6 +119,15 @@ TEST(NodeRun, NodesShareTheirDomainAndNoLauncherTakesIt) {
   EXPECT_THROW(launcher::DomainLock::share(id, dir), std::runtime_error) << "a node cannot join a launcher's domain";
 }
 
+TEST(NodeRun, OneNodePerProcessOfARunOnAMachine) {
+  const std::string dir = fresh_dir("node_process_locks");
+  const int id = 7;
+  const auto agent3 = launcher::DomainLock::claim_process(id, "agent3", dir);
+  EXPECT_THROW(launcher::DomainLock::claim_process(id, "agent3", dir), std::runtime_error) << "a second agent3 node";
+  EXPECT_NO_THROW(launcher::DomainLock::claim_process(id, "agent4", dir));
+  EXPECT_NO_THROW(launcher::DomainLock::claim_process(id + 1, "agent3", dir)) << "another run's agent3";
+}
+
 TEST(NodeRun, ABadHostsFileExitsTwoNamingTheFileAndTheProcess) {
   const std::string dir = fresh_dir("node_bad_hosts");
   std::string text = hosts_yaml_on(kStandin, "10.0.0.2");
