@@ -6,7 +6,7 @@ nmg_add_test(integration_tests
           writer_owner_run_test.cpp short_fault_run_test.cpp coordination_run_test.cpp validate_plan_test.cpp sweep_run_test.cpp
           intruder_process.cpp security_run_test.cpp security_files_test.cpp file_argument_test.cpp
           stuck_process_test.cpp reopened_tick_test.cpp attack_run_test.cpp
-  LIBS nmg_launcher nlohmann_json::nlohmann_json yaml-cpp
+  LIBS nmg_launcher nmg_results nlohmann_json::nlohmann_json yaml-cpp
   LABELS integration
   TIMEOUT 240)
 add_dependencies(integration_tests nmg)

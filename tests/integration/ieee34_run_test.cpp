@@ -3,33 +3,22 @@
 // a horizon shortened to 5 s (every breaker closes at 3.26 s; the 10 s run is in the docs).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <map>
-#include <numeric>
-#include <sstream>
-#include <vector>
+#include <fstream>
+#include <string>
 
+#include "nmg/results/csv_table.h"
 #include "nmg_process.h"
 
 namespace nmg::test {
 namespace {
 
-// The CSV's rows as maps column -> value.
-std::vector<std::map<std::string, double>> table(const std::string& csv) {
-  const std::vector<std::string> rows = csv_rows(csv);
-  std::vector<std::string> names;
-  std::stringstream header(rows.front());
-  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
-  std::vector<std::map<std::string, double>> out;
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    std::stringstream line(rows[r]);
-    std::map<std::string, double> row;
-    std::string v;
-    for (std::size_t k = 0; k < names.size() && std::getline(line, v, ','); ++k) row[names[k]] = std::stod(v);
-    out.push_back(std::move(row));
-  }
-  return out;
+results::Table table(const std::string& csv) {
+  std::ifstream in(csv);
+  return results::parse_csv_table(in, csv);
 }
+
+// Column `name` of the table's last row.
+double last(const results::Table& t, const std::string& name) { return t.at(t.row_count() - 1, t.column(name).value()); }
 
 TEST(Ieee34Run, EightProcessesEqualTheInProcessRunAndCloseEveryBreakerWithinIeee1547) {
   const std::string scenario =
@@ -58,25 +47,23 @@ TEST(Ieee34Run, EightProcessesEqualTheInProcessRunAndCloseEveryBreakerWithinIeee
   const std::string islands = fresh_dir("ieee34_islands");
   ASSERT_EQ(run_nmg({"run", untrimmed, "--out", islands, "--in-process", "--quiet", "--no-plots"}).exit_code, 0);
   EXPECT_EQ(read_json(islands + "/summary.json")["closings_total"].get<int>(), 0);
-  const auto islands_plant = table(islands + "/plant.csv");
-  const auto& islanded = islands_plant.back();
+  const results::Table islanded = table(islands + "/plant.csv");
   double served_w = 0.0;
   for (int i = 1; i <= 4; ++i) {
     const std::string p = "ibr" + std::to_string(i) + "_";
-    const double p_star_w = table(islands + "/agent" + std::to_string(i) + ".csv").back().at("p_star_w");
+    const double p_star_w = last(table(islands + "/agent" + std::to_string(i) + ".csv"), "p_star_w");
     served_w += p_star_w;
-    EXPECT_NEAR(islanded.at(p + "p_w") / p_star_w, 1.0, 0.015) << "IBR" << i;
-    EXPECT_NEAR(islanded.at(p + "f_hz"), 60.0, 0.01) << "IBR" << i;
+    EXPECT_NEAR(last(islanded, p + "p_w") / p_star_w, 1.0, 0.015) << "IBR" << i;
+    EXPECT_NEAR(last(islanded, p + "f_hz"), 60.0, 0.01) << "IBR" << i;
   }
-  const auto plant = table(dds + "/plant.csv");
   // Joined, four equal ratings share the load equally (DAPI, paper eq. 6-7), and the total is
   // still the four islands' load, within the voltage and loss differences of the joined circuit.
-  const auto& joined = plant.back();
+  const results::Table joined = table(dds + "/plant.csv");
   double total_w = 0.0;
-  for (int i = 1; i <= 4; ++i) total_w += joined.at("ibr" + std::to_string(i) + "_p_w");
+  for (int i = 1; i <= 4; ++i) total_w += last(joined, "ibr" + std::to_string(i) + "_p_w");
   EXPECT_NEAR(total_w / served_w, 1.0, 0.05);
   for (int i = 1; i <= 4; ++i)
-    EXPECT_NEAR(joined.at("ibr" + std::to_string(i) + "_p_w") / (total_w / 4.0), 1.0, 0.10) << "IBR" << i;
+    EXPECT_NEAR(last(joined, "ibr" + std::to_string(i) + "_p_w") / (total_w / 4.0), 1.0, 0.10) << "IBR" << i;
 }
 
 }  // namespace

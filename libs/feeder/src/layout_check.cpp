@@ -128,23 +128,31 @@ class Checker {
         if (l != nullptr) cut_lines_.insert(l);
         continue;
       }
-      const std::string host_field = field + ".series_on_line";
-      const network::Line* host = line(b.series_on_line);
-      if (host == nullptr) {
-        problem(host_field, who + ": line '" + b.series_on_line + "' to put it in series with is not in the feeder");
-      } else if (!joins(*host, b.bus_a, b.bus_b)) {
-        problem(host_field, who + ": line." + host->name + " joins " + host->from.bus + " and " + host->to.bus +
-                                ", not " + b.bus_a + " and " + b.bus_b);
-      } else {
+      const network::Line* host = series_host(field, who, b.series_on_line, b.switch_line);
+      if (host != nullptr && !joins(*host, b.bus_a, b.bus_b)) {
+        problem(field + ".series_on_line", who + ": line." + host->name + " joins " + host->from.bus + " and " +
+                                               host->to.bus + ", not " + b.bus_a + " and " + b.bus_b);
+      } else if (host != nullptr) {
         cut_lines_.insert(host);
       }
-      if (line(b.switch_line) != nullptr) {
-        problem(field + ".switch_line", who + ": new switch line '" + b.switch_line + "' exists already");
-      }
-      if (bus_exists(to_lower(b.switch_line))) {
-        problem(field + ".switch_line", who + ": its new bus '" + b.switch_line + "' exists already");
-      }
     }
+  }
+
+  // The line a new switch `new_switch` goes in series with (a breaker's or the grid switch's,
+  // fields under `field`), or nullptr; problems if it is missing or the new names are taken.
+  const network::Line* series_host(const std::string& field, const std::string& who, const std::string& host_line,
+                                   const std::string& new_switch) {
+    const network::Line* host = line(host_line);
+    if (host == nullptr) {
+      problem(field + ".series_on_line", who + ": line '" + host_line + "' to put it in series with is not in the feeder");
+    }
+    if (line(new_switch) != nullptr) {
+      problem(field + ".switch_line", who + ": new switch line '" + new_switch + "' exists already");
+    }
+    if (bus_exists(to_lower(new_switch))) {
+      problem(field + ".switch_line", who + ": its new bus '" + new_switch + "' exists already");
+    }
+    return host;
   }
 
   void check_ties_and_grid_switch() {
@@ -177,11 +185,8 @@ class Checker {
   // A new grid switch in series with a feeder line, at that line's substation end.
   void check_new_grid_switch(const std::string& who) {
     const std::string field = "grid_switch.series_on_line";
-    const network::Line* host = line(layout_.grid_switch_series_on_line);
-    if (host == nullptr) {
-      problem(field, who + ": line '" + layout_.grid_switch_series_on_line + "' to put it in series with is not in the feeder");
-      return;
-    }
+    const network::Line* host = series_host("grid_switch", who, layout_.grid_switch_series_on_line, layout_.grid_switch);
+    if (host == nullptr) return;
     cut_lines_.insert(host);
     const std::string& at = layout_.grid_switch_at_bus;
     if (host->from.bus != at && host->to.bus != at) {
@@ -193,8 +198,6 @@ class Checker {
                owner(far).empty() || owner(far) == kSubstation || owner(far) == kDummy) {
       problem(field, who + ": line." + host->name + "'s other end, bus " + far + ", is in no microgrid");
     }
-    if (line(layout_.grid_switch) != nullptr || bus_exists(to_lower(layout_.grid_switch)))
-      problem("grid_switch.switch_line", who + ": the new switch's name is taken in the feeder");
   }
 
   void check_islands() {
